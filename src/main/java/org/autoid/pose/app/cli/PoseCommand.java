@@ -1,0 +1,50 @@
+package org.autoid.pose.app.cli;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+import java.util.concurrent.Callable;
+
+/**
+ * The root {@code pose} command. Each mode of the program is a subcommand registered in
+ * {@link #commandLine()}; {@code --batch} and {@code --station} are top-level flags that the
+ * issues spell out, so they are rewritten to the matching subcommand before parsing.
+ */
+@Command(name = "pose", mixinStandardHelpOptions = true, version = "pose 0.1.0",
+        description = "Pose identification of boxes: RFID (BRI) + ONS/PML + one overhead camera.")
+public final class PoseCommand implements Callable<Integer> {
+
+    /** Exit codes shared by all subcommands. */
+    public static final int EXIT_OK = 0, EXIT_SOME_FAILED = 1, EXIT_USAGE = 2;
+
+    @Override
+    public Integer call() {
+        CommandLine.usage(this, System.out);
+        return EXIT_OK;
+    }
+
+    public static CommandLine commandLine() {
+        CommandLine cl = new CommandLine(new PoseCommand());
+        // Subcommands: one line each. Keep this list sorted by issue.
+        cl.addSubcommand(new BenchCommand());
+        cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
+            cmd.getErr().println("pose: " + ex.getMessage());
+            return EXIT_SOME_FAILED;
+        });
+        return cl;
+    }
+
+    public static int run(String[] args) {
+        return commandLine().execute(rewriteModeFlags(args));
+    }
+
+    /** {@code --batch ...} → {@code batch ...}, {@code --station ...} → {@code station ...}. */
+    static String[] rewriteModeFlags(String[] args) {
+        if (args.length > 0 && (args[0].equals("--batch") || args[0].equals("--station"))) {
+            String[] out = args.clone();
+            out[0] = args[0].substring(2);
+            return out;
+        }
+        return args;
+    }
+}
