@@ -26,7 +26,7 @@ public final class PoseCommand implements Callable<Integer> {
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new PoseCommand());
         // Subcommands: one line each. Keep this list sorted by issue.
-        cl.addSubcommand(new BenchCommand());
+        // (issue 2) bench
         cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
             cmd.getErr().println("pose: " + ex.getMessage());
             return EXIT_SOME_FAILED;
