@@ -1,0 +1,161 @@
+package org.autoid.pose.core.vision;
+
+import org.autoid.pose.core.vision.image.GrayU8;
+
+import java.util.Arrays;
+
+/**
+ * Sub-pixel refinement of the marker's outer rectangle on the gray image. The moments of the
+ * filled bar give the angle to the pixel grid's resolution only; here each of the four edges is
+ * located along many normals by the area under the normalised gray profile (unbiased for any
+ * symmetric blur, and it averages noise), a line is fitted to each edge by total least squares
+ * with one round of outlier rejection, and the corners are the lines' intersections. Under
+ * perspective the diagonals' intersection is exactly the image of the marker centre.
+ */
+public final class EdgeRefiner {
+    /** Refined outer rectangle; corners in the tentative frame (axis = bar's θ). */
+    public record Result(double[] corners, double fgLevel, double bgLevel, double rmsPx, int points) {}
+
+    private final double[] px = new double[256], py = new double[256], res = new double[256];
+
+    /**
+     * @param light true when the marker is lighter than its surround
+     * @return null when fewer than three good points remain on any edge
+     */
+    public Result refine(GrayU8 g, FilledBar bar, boolean light) {
+        double ca = Math.cos(bar.theta()), sa = Math.sin(bar.theta());
+        double cx = bar.cx(), cy = bar.cy(), hl = bar.length() / 2, hw = bar.width() / 2;
+        double module = bar.length() / 7;
+        // Edge k: centre offset along its normal, normal (nx, ny), tangent (tx, ty), half extent.
+        double[][] lines = new double[4][];
+        double fgSum = 0, bgSum = 0, rmsSum = 0;
+        int levelN = 0, pts = 0;
+        for (int pass = 0; pass < 2; pass++) {
+            fgSum = 0; bgSum = 0; rmsSum = 0; levelN = 0; pts = 0;
+            for (int k = 0; k < 4; k++) {
+                double nx, ny, dist, half;
+                switch (k) {
+                    case 0 -> { nx = sa; ny = -ca; dist = hw; half = hl; }   // marker y = +1.5 edge (normal = -b)
+                    case 1 -> { nx = ca; ny = sa; dist = hl; half = hw; }    // marker x = +3.5 edge
+                    case 2 -> { nx = -sa; ny = ca; dist = hw; half = hl; }   // marker y = -1.5 edge
+                    default -> { nx = -ca; ny = -sa; dist = hl; half = hw; } // marker x = -3.5 edge
+                }
+                double tx = -ny, ty = nx;
+                double ox, oy;
+                if (pass == 1 && lines[k] != null) {
+                    // Second pass: centre the profiles on the first pass's line.
+                    double[] l = lines[k];
+                    double t = (cx - l[0]) * l[2] + (cy - l[1]) * l[3];
+                    ox = l[0] + t * l[2]; oy = l[1] + t * l[3];
+                    double s = (ox - cx) * nx + (oy - cy) * ny;
+                    dist = s;
+                } else { ox = cx + dist * nx; oy = cy + dist * ny; }
+                int n = (int) Math.min(px.length, Math.max(6, Math.round(2 * half * 0.8)));
+                int got = 0;
+                double span = 0.8 * half - 0.5 * module;
+                if (span <= 0) span = 0.5 * half;
+                for (int i = 0; i < n; i++) {
+                    double t = -span + 2 * span * (i + 0.5) / n;
+                    double bx = ox + t * tx, by = oy + t * ty;
+                    double[] e = edgeAlong(g, bx, by, nx, ny, module, light, (i * 0.6180339887) % 1.0);
+                    if (e == null) continue;
+                    px[got] = bx + e[0] * nx; py[got] = by + e[0] * ny; got++;
+                    fgSum += e[1]; bgSum += e[2]; levelN++;
+                }
+                if (got < 3) return null;
+                double[] line = fitLine(got);
+                if (line == null) return null;
+                lines[k] = line;
+                rmsSum += line[4] * line[4] * line[5];
+                pts += (int) line[5];
+            }
+        }
+        double[] corners = new double[8];
+        // Corner order: marker (-3.5,-1.5), (3.5,-1.5), (3.5,1.5), (-3.5,1.5).
+        int[][] pairs = {{3, 2}, {1, 2}, {1, 0}, {3, 0}};
+        for (int i = 0; i < 4; i++) {
+            double[] p = intersect(lines[pairs[i][0]], lines[pairs[i][1]]);
+            if (p == null) return null;
+            corners[2 * i] = p[0]; corners[2 * i + 1] = p[1];
+        }
+        return new Result(corners, fgSum / levelN, bgSum / levelN, Math.sqrt(rmsSum / Math.max(1, pts)), pts);
+    }
+
+    /**
+     * Edge offset along the normal from (bx, by): samples the profile over ±0.6 module, takes the
+     * inside (marker) and outside (quiet zone) levels at its ends and integrates the normalised
+     * profile. Returns {offset, fgLevel, bgLevel} or null when the contrast is too low.
+     */
+    private static double[] edgeAlong(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase) {
+        double reach = 0.6 * module, step = 0.2;
+        int m = (int) Math.ceil(2 * reach / step);
+        // Sample positions -reach + (j + phase)·step: the phase differs from profile to profile, so the
+        // discretisation error of the integral averages out along the edge instead of biasing it.
+        double[] s = new double[m];
+        double inside = 0, outside = 0;
+        int ni = 0, no = 0;
+        for (int j = 0; j < m; j++) {
+            double d = -reach + (j + phase) * step;
+            double v = Bilinear.sample(g, bx + d * nx, by + d * ny);
+            if (Double.isNaN(v)) return null;
+            s[j] = v;
+            // Levels from the outer 40 % of the window on each side.
+            if (d < -0.6 * reach) { inside += v; ni++; } else if (d > 0.6 * reach) { outside += v; no++; }
+        }
+        if (ni == 0 || no == 0) return null;
+        inside /= ni; outside /= no;
+        double contrast = light ? inside - outside : outside - inside;
+        if (contrast < 12) return null;
+        double sum = 0;
+        for (int j = 0; j < m; j++) sum += Math.max(0, Math.min(1, (s[j] - outside) / (inside - outside)));
+        // The inside fraction of the window places the edge.
+        // Sample j is inside when -reach + (j + phase)·step < edge, so the count of inside samples is
+        // (edge + reach)/step - phase + ½ on average.
+        return new double[] {-reach + (sum - 0.5 + phase) * step, inside, outside};
+    }
+
+    /** Total least squares line through px/py[0..n); returns {x0, y0, dx, dy, rms, count}. */
+    private double[] fitLine(int n) {
+        double[] l = tls(n, null);
+        if (l == null) return null;
+        for (int i = 0; i < n; i++) res[i] = Math.abs((px[i] - l[0]) * -l[3] + (py[i] - l[1]) * l[2]);
+        double[] sorted = Arrays.copyOf(res, n);
+        Arrays.sort(sorted);
+        double cut = Math.max(0.3, 3 * sorted[n / 2]);
+        boolean[] keep = new boolean[n];
+        int kept = 0;
+        for (int i = 0; i < n; i++) if (res[i] <= cut) { keep[i] = true; kept++; }
+        if (kept >= 3 && kept < n) l = tls(n, keep);
+        return l;
+    }
+
+    private double[] tls(int n, boolean[] keep) {
+        double mx = 0, my = 0;
+        int c = 0;
+        for (int i = 0; i < n; i++) if (keep == null || keep[i]) { mx += px[i]; my += py[i]; c++; }
+        if (c < 2) return null;
+        mx /= c; my /= c;
+        double sxx = 0, sxy = 0, syy = 0;
+        for (int i = 0; i < n; i++) if (keep == null || keep[i]) {
+            double dx = px[i] - mx, dy = py[i] - my;
+            sxx += dx * dx; sxy += dx * dy; syy += dy * dy;
+        }
+        double ang = 0.5 * Math.atan2(2 * sxy, sxx - syy);
+        double dx = Math.cos(ang), dy = Math.sin(ang);
+        double ss = 0;
+        for (int i = 0; i < n; i++) if (keep == null || keep[i]) {
+            double r = (px[i] - mx) * -dy + (py[i] - my) * dx;
+            ss += r * r;
+        }
+        return new double[] {mx, my, dx, dy, Math.sqrt(ss / c), c};
+    }
+
+    static double[] intersect(double[] a, double[] b) {
+        // a0 + s·da = b0 + t·db
+        double det = a[2] * -b[3] - a[3] * -b[2];
+        if (Math.abs(det) < 1e-9) return null;
+        double rx = b[0] - a[0], ry = b[1] - a[1];
+        double s = (rx * -b[3] - ry * -b[2]) / det;
+        return new double[] {a[0] + s * a[2], a[1] + s * a[3]};
+    }
+}

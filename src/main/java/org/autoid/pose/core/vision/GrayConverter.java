@@ -1,0 +1,45 @@
+package org.autoid.pose.core.vision;
+
+import org.autoid.pose.core.vision.image.GrayU8;
+import org.autoid.pose.core.vision.image.RgbU8;
+
+/**
+ * Colour to gray with the NTSC luma weights 0.299 R + 0.587 G + 0.114 B (paper §4.2), fused with
+ * the 256-bin histogram the threshold needs, so the frame is read once.
+ */
+public final class GrayConverter {
+    // 16-bit fixed point weights; they sum to 65536 so white stays 255.
+    private static final int WR = 19595, WG = 38470, WB = 7471;
+
+    private GrayConverter() {}
+
+    /** Writes {@code dst} (same size as {@code src}) and adds every pixel to {@code hist} (256 bins, cleared first) if not null. */
+    public static void convert(RgbU8 src, GrayU8 dst, int[] hist) {
+        if (dst.width != src.width || dst.height != src.height) throw new IllegalArgumentException("gray size differs from colour size");
+        if (hist != null) java.util.Arrays.fill(hist, 0);
+        byte[] s = src.data, d = dst.data;
+        int w = src.width;
+        for (int y = 0; y < src.height; y++) {
+            int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride, end = di + w;
+            if (hist != null) {
+                for (; di < end; di++, si += 3) {
+                    int g = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
+                    d[di] = (byte) g;
+                    hist[g]++;
+                }
+            } else {
+                for (; di < end; di++, si += 3)
+                    d[di] = (byte) ((WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16);
+            }
+        }
+    }
+
+    /** Histogram of a gray image (for frames that arrive gray). */
+    public static void histogram(GrayU8 img, int[] hist) {
+        java.util.Arrays.fill(hist, 0);
+        for (int y = 0; y < img.height; y++) {
+            int i = img.offset + y * img.stride, end = i + img.width;
+            for (; i < end; i++) hist[img.data[i] & 0xFF]++;
+        }
+    }
+}

@@ -1,0 +1,186 @@
+package org.autoid.pose.core.vision;
+
+import org.autoid.pose.core.vision.image.GrayU8;
+import org.autoid.pose.core.vision.image.RgbU8;
+
+import org.autoid.pose.core.vision.DetectionResult.Rejection;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+
+/**
+ * Finds side markers (marker.md) in a frame with the paper's pipeline (§4): gray + histogram,
+ * threshold, pattern isolation, pattern localization, angle, side identification — plus a
+ * sub-pixel edge fit of the outer rectangle. Returns every marker that passes all checks, ranked
+ * by quality; the caller (the pose solver) decides which is the box's up side.
+ *
+ * <p>Lens distortion is not removed from the frame here: the camera model undistorts the refined
+ * corners exactly, which gives the same pose for a fraction of the cost (see docs/vision.md).
+ * Not thread-safe: one detector per thread; buffers are reused across frames of the same size.
+ */
+public final class MarkerDetector {
+    private static final double ASPECT = 7.0 / 3.0;
+    private static final int MAX_REJECTIONS = 32;
+
+    private final DetectorConfig cfg;
+    private final CollectionLabeler labeler = new CollectionLabeler();
+    private final PixelCollections pcs = new PixelCollections();
+    private final HoleFiller filler = new HoleFiller();
+    private final EdgeRefiner refiner = new EdgeRefiner();
+    private final SideReader reader = new SideReader();
+    private final LocalThreshold local = new LocalThreshold();
+    private final int[] hist = new int[256];
+    private GrayU8 gray;
+
+    public MarkerDetector() { this(DetectorConfig.defaults()); }
+
+    public MarkerDetector(DetectorConfig cfg) { this.cfg = cfg; }
+
+    public DetectorConfig config() { return cfg; }
+
+    /** The gray image of the last colour frame (valid until the next call). */
+    public GrayU8 lastGray() { return gray; }
+
+    /** The histogram of the last frame (valid until the next call). */
+    public int[] lastHistogram() { return hist; }
+
+    public DetectionResult detect(RgbU8 frame) {
+        long t0 = System.nanoTime();
+        if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
+        GrayConverter.convert(frame, gray, hist);
+        long t1 = System.nanoTime();
+        return detectGray(gray, t1 - t0);
+    }
+
+    /** Detection on a gray frame (the histogram is computed here). */
+    public DetectionResult detect(GrayU8 g) {
+        long t0 = System.nanoTime();
+        GrayConverter.histogram(g, hist);
+        return detectGray(g, System.nanoTime() - t0);
+    }
+
+    private DetectionResult detectGray(GrayU8 g, long grayNanos) {
+        long[] nanos = {grayNanos, 0, 0, 0};
+        List<Rejection> rej = new ArrayList<>();
+        if (g.width < 16 || g.height < 8) {
+            rej.add(new Rejection(0, 0, "frame " + g.width + "x" + g.height + " is too small to hold a marker"));
+            return new DetectionResult(List.of(), new ThresholdSelector.Choice(0, ThresholdSelector.Method.OTSU, -1, -1), false, 0, rej, nanos);
+        }
+        long t = System.nanoTime();
+        ThresholdSelector.Choice choice = ThresholdSelector.select(hist);
+        nanos[1] += System.nanoTime() - t;
+        Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
+        int[] candidates = {0};
+        List<MarkerObservation> found = new ArrayList<>();
+        for (Polarity p : order) {
+            scan(g, p, choice.value(), null, ThresholdSelector.Method.valueOf(choice.method().name()), found, rej, candidates, nanos);
+            if (!found.isEmpty()) break;
+        }
+        boolean usedLocal = false;
+        if (found.isEmpty() && cfg.localFallback()) {
+            usedLocal = true;
+            t = System.nanoTime();
+            local.compute(g, LocalThreshold.tileFor(g.width, g.height), choice.value(), 40);
+            nanos[1] += System.nanoTime() - t;
+            for (Polarity p : order) {
+                scan(g, p, choice.value(), local, ThresholdSelector.Method.LOCAL, found, rej, candidates, nanos);
+                if (!found.isEmpty()) break;
+            }
+        }
+        found.sort(Comparator.comparingDouble(MarkerObservation::quality).reversed());
+        return new DetectionResult(found, choice, usedLocal, candidates[0], rej, nanos);
+    }
+
+    private void scan(GrayU8 g, Polarity p, int threshold, LocalThreshold lt, ThresholdSelector.Method method,
+                      List<MarkerObservation> found, List<Rejection> rej, int[] candidates, long[] nanos) {
+        boolean light = p == Polarity.LIGHT;
+        long t = System.nanoTime();
+        labeler.label(g, light, threshold, lt, pcs);
+        long t2 = System.nanoTime();
+        nanos[2] += t2 - t;
+        double minArea = 0.75 * 18 * cfg.minModulePx() * cfg.minModulePx();
+        double maxArea = cfg.maxAreaFraction() * g.width * g.height;
+        for (int c = 0; c < pcs.count(); c++) {
+            int a = pcs.area(c);
+            if (a < minArea || a > maxArea) continue;
+            if (pcs.minX(c) <= 0 || pcs.minY(c) <= 0 || pcs.maxX(c) >= g.width - 1 || pcs.maxY(c) >= g.height - 1) continue;
+            // Cheap shape test on the raw collection before any per-pixel work.
+            double[] m = pcs.centralMoments(c);
+            FilledBar raw = FilledBar.fromMoments(a, 0, 0, 0, m[0], m[1], m[2]);
+            if (raw.aspect() < 1.4 || raw.aspect() > 3.6 || raw.rectangularity() < 0.6 || raw.rectangularity() > 1.15) continue;
+            candidates[0]++;
+            MarkerObservation o = examine(g, c, light, method, rej);
+            if (o != null) found.add(o);
+        }
+        nanos[3] += System.nanoTime() - t2;
+    }
+
+    private MarkerObservation examine(GrayU8 g, int c, boolean light, ThresholdSelector.Method method, List<Rejection> rej) {
+        FilledBar bar = filler.fill(pcs, c);
+        double tol = cfg.aspectTolerance();
+        if (bar.holes() < 1 || bar.holes() > 3) return reject(rej, bar, bar.holes() + " holes (a marker has 1 or 2)");
+        if (Math.abs(bar.aspect() / ASPECT - 1) > tol) return reject(rej, bar, String.format("filled aspect %.2f, not 7:3", bar.aspect()));
+        if (bar.rectangularity() < 0.85 || bar.rectangularity() > 1.1) return reject(rej, bar, String.format("filled bar is not a rectangle (%.2f)", bar.rectangularity()));
+        if (bar.length() / 7 < cfg.minModulePx()) return reject(rej, bar, String.format("module %.1f px too small", bar.length() / 7));
+        EdgeRefiner.Result edges = refiner.refine(g, bar, light);
+        if (edges == null) return reject(rej, bar, "outer edges not found");
+        double[] k = edges.corners();
+        double e01 = dist(k, 0, 1), e32 = dist(k, 3, 2), e03 = dist(k, 0, 3), e12 = dist(k, 1, 2);
+        double refinedAspect = (e01 + e32) / (e03 + e12);
+        if (Math.abs(refinedAspect / ASPECT - 1) > tol) return reject(rej, bar, String.format("refined aspect %.2f, not 7:3", refinedAspect));
+        Homography h = Homography.fit(new double[] {-3.5, -1.5, 3.5, -1.5, 3.5, 1.5, -3.5, 1.5}, k);
+        if (h == null) return reject(rej, bar, "degenerate corners");
+        double level = (edges.fgLevel() + edges.bgLevel()) / 2, contrast = Math.abs(edges.fgLevel() - edges.bgLevel());
+        SideReader.Reading r = reader.read(g, h, level, contrast, light);
+        if (r == null) return reject(rej, bar, reader.lastFailure());
+        double[] corners = r.reversed() ? new double[] {k[4], k[5], k[6], k[7], k[0], k[1], k[2], k[3]} : k;
+        double[] centre = diagonalCentre(corners);
+        if (centre == null) return reject(rej, bar, "diagonals do not cross");
+        double angle = axisAngle(corners, centre);
+        double module = ((e01 + e32) / 14 + (e03 + e12) / 6) / 2;
+        double shape = Math.max(0, 1 - Math.abs(refinedAspect / ASPECT - 1) / tol);
+        double quality = r.margin() * shape * Math.exp(-edges.rmsPx());
+        return new MarkerObservation(r.side(), centre[0], centre[1], angle, corners, module, quality,
+                light ? Polarity.LIGHT : Polarity.DARK, method, r.bits(), edges.rmsPx());
+    }
+
+    private static MarkerObservation reject(List<Rejection> rej, FilledBar bar, String why) {
+        if (rej.size() < MAX_REJECTIONS) rej.add(new Rejection(bar.cx(), bar.cy(), why));
+        return null;
+    }
+
+    private static double dist(double[] k, int i, int j) { return Math.hypot(k[2 * i] - k[2 * j], k[2 * i + 1] - k[2 * j + 1]); }
+
+    /** Intersection of the diagonals 0–2 and 1–3: the image of the marker centre under perspective. */
+    static double[] diagonalCentre(double[] k) {
+        double[] d1 = {k[0], k[1], k[4] - k[0], k[5] - k[1]}, d2 = {k[2], k[3], k[6] - k[2], k[7] - k[3]};
+        return EdgeRefiner.intersect(d1, d2);
+    }
+
+    /**
+     * Screen angle (counter-clockwise, degrees) of the marker's axis through the centre. The axis
+     * is parallel to the long edges in the world, so in the image it runs from the centre toward
+     * their vanishing point; for nearly parallel edges that is their mean direction.
+     */
+    static double axisAngle(double[] k, double[] c) {
+        double dx = (k[2] - k[0]) + (k[4] - k[6]), dy = (k[3] - k[1]) + (k[5] - k[7]);
+        double[] l1 = cross(k[0], k[1], 1, k[2], k[3], 1), l2 = cross(k[6], k[7], 1, k[4], k[5], 1);
+        double[] vp = cross(l1[0], l1[1], l1[2], l2[0], l2[1], l2[2]);
+        double scale = Math.hypot(dx, dy);
+        if (Math.abs(vp[2]) > 1e-12) {
+            double vx = vp[0] / vp[2] - c[0], vy = vp[1] / vp[2] - c[1];
+            double far = Math.hypot(vx, vy);
+            if (far < 1e6 * scale && far > scale) {
+                double sign = Math.signum(vx * dx + vy * dy);
+                dx = sign * vx; dy = sign * vy;
+            }
+        }
+        double deg = Math.toDegrees(Math.atan2(-dy, dx));
+        return deg < 0 ? deg + 360 : deg >= 360 ? deg - 360 : deg;
+    }
+
+    private static double[] cross(double a0, double a1, double a2, double b0, double b1, double b2) {
+        return new double[] {a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0};
+    }
+}
