@@ -1,0 +1,60 @@
+package org.autoid.pose.core.geometry;
+
+/**
+ * Marker in the image + box dimensions + camera → the box's pose (geometry.md, "The pose").
+ * The face carrying the marker lies in the plane {@code z = e} (e = the box's vertical extent
+ * with that side up). Exact model: the four refined corners and the centre are carried onto that
+ * plane along their rays; the yaw is the world direction of the marker's axis. Paper model
+ * (§5.1.5): the centre through the paper's linear footprint map, the yaw the image angle.
+ *
+ * <p>Auto-ID checks vision here: carried onto its plane, a marker must have the module the PML
+ * implies (marker.md). A foreshortened marker on a vertical face, carried onto the plane of the
+ * side it names, comes out the wrong size and is refused.
+ */
+public final class PoseSolver {
+    private final CameraModel camera;
+    private final boolean paper;
+    private final double moduleTolerance;
+
+    /** @param moduleTolerance accepted relative module error, e.g. 0.12 */
+    public PoseSolver(CameraModel camera, double moduleTolerance) {
+        this.camera = camera;
+        this.paper = camera instanceof PaperCamera;
+        this.moduleTolerance = moduleTolerance;
+    }
+
+    public double moduleTolerance() { return moduleTolerance; }
+
+    /**
+     * @param side        side number read from the marker
+     * @param u           image centre of the marker
+     * @param v           image centre of the marker
+     * @param angleImgDeg marker axis in the image, counter-clockwise on screen
+     * @param corners     outer corners in reading order (marker.md points (-3.5,-1.5), (3.5,-1.5), (3.5,1.5), (-3.5,1.5))
+     * @return the estimate, or null when a ray misses the plane
+     */
+    public PoseEstimate solve(int side, double u, double v, double angleImgDeg, double[] corners, BoxDimensions box) {
+        Side s = Side.of(side);
+        double e = s.verticalExtent(box);
+        Vec3 c = camera.pixelToPlane(u, v, e);
+        Vec3[] w = new Vec3[4];
+        for (int i = 0; i < 4; i++) {
+            w[i] = camera.pixelToPlane(corners[2 * i], corners[2 * i + 1], e);
+            if (w[i] == null) return null;
+        }
+        if (c == null) return null;
+        double longM = (w[1].minus(w[0]).norm() + w[2].minus(w[3]).norm()) / 14;
+        double shortM = (w[3].minus(w[0]).norm() + w[2].minus(w[1]).norm()) / 6;
+        double fit = Math.max(Math.abs(longM / box.module() - 1), Math.abs(shortM / box.module() - 1));
+        double yaw;
+        if (paper) yaw = angleImgDeg; // the paper: "the angle of the box is assumed to be the angle of the pattern"
+        else {
+            Vec3 axis = w[1].minus(w[0]).plus(w[2].minus(w[3]));
+            yaw = Math.toDegrees(Math.atan2(axis.y(), axis.x()));
+        }
+        return new PoseEstimate(Pose.resting(box, s, c.x(), c.y(), yaw), longM, shortM, fit);
+    }
+
+    /** Whether an estimate's module agrees with the box's PML module. */
+    public boolean fits(PoseEstimate est) { return est.moduleFit() <= moduleTolerance; }
+}
