@@ -24,6 +24,14 @@ public record Rotation(double[] m) {
 
     private static double comp(Vec3 v, int i) { return i == 0 ? v.x() : i == 1 ? v.y() : v.z(); }
 
+    /** A copy: a record would hand out its internal array, letting callers mutate the rotation. */
+    @Override public double[] m() { return m.clone(); }
+
+    // A record compares array components by reference; rotations are equal when their entries are.
+    @Override public boolean equals(Object o) { return o instanceof Rotation r && java.util.Arrays.equals(m, r.m); }
+    @Override public int hashCode() { return java.util.Arrays.hashCode(m); }
+    @Override public String toString() { return "Rotation" + java.util.Arrays.toString(m); }
+
     public Vec3 apply(Vec3 v) {
         return new Vec3(m[0] * v.x() + m[1] * v.y() + m[2] * v.z(),
                 m[3] * v.x() + m[4] * v.y() + m[5] * v.z(),
