@@ -28,7 +28,7 @@ public final class PoseCommand implements Callable<Integer> {
         // Subcommands: one line each. Keep this list sorted by issue.
         // (issue 2) bench
         cl.addSubcommand(new BenchCommand());
-        cl.addSubcommand(new org.autoid.pose.app.cli.batch.BatchCommand());
+        cl.addSubcommand(new AccuracyCommand());
         cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
             cmd.getErr().println("pose: " + ex.getMessage());
             return EXIT_SOME_FAILED;
