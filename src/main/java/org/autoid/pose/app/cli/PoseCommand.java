@@ -27,6 +27,9 @@ public final class PoseCommand implements Callable<Integer> {
         CommandLine cl = new CommandLine(new PoseCommand());
         // Subcommands: one line each. Keep this list sorted by issue.
         // (issue 2) bench
+        cl.addSubcommand(new EpcCommand());      // (issue 4) epc decode/encode
+        cl.addSubcommand(new OnsCommand());      // (issue 4) ons resolve
+        cl.addSubcommand(new PmlCommand());      // (issue 4) pml show
         cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
             cmd.getErr().println("pose: " + ex.getMessage());
             return EXIT_SOME_FAILED;
