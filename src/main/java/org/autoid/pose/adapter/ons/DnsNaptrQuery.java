@@ -92,6 +92,9 @@ final class DnsNaptrQuery implements NaptrQuery {
     private DnsFailure failure(Throwable error) {
         Throwable e = error instanceof CompletionException && error.getCause() != null ? error.getCause() : error;
         for (Throwable t = e; t != null; t = t.getCause()) {
+            if (t instanceof java.net.PortUnreachableException) {
+                return new DnsFailure(DnsFailure.Kind.SERVER, "no DNS server listening on " + hostPort() + " (port unreachable)", e);
+            }
             if (t instanceof SocketTimeoutException || t instanceof TimeoutException) {
                 return new DnsFailure(DnsFailure.Kind.TIMEOUT, "no answer from " + hostPort() + " within " + timeout.toMillis() + " ms", e);
             }

@@ -103,7 +103,12 @@ public final class PmlClient {
             if (!REDIRECTS.contains(status)) throw new PmlFetchException(current.toString(), "HTTP status " + status);
             String location = r.headers().firstValue("Location").orElseThrow(() ->
                     new PmlFetchException(first.toString(), "HTTP " + status + " redirect without a Location"));
-            URI next = current.resolve(location.trim());
+            URI next;
+            try {
+                next = current.resolve(location.trim());
+            } catch (IllegalArgumentException e) {
+                throw new PmlFetchException(first.toString(), "HTTP " + status + " redirect to a malformed Location: " + location, e);
+            }
             String s = next.getScheme() == null ? "" : next.getScheme().toLowerCase(Locale.ROOT);
             if (!s.equals("http") && !s.equals("https")) {
                 throw new PmlFetchException(first.toString(), "redirect to " + next
@@ -136,6 +141,9 @@ public final class PmlClient {
             if (c instanceof IOException && c.getCause() instanceof PmlFetchException p) throw p;
             if (c instanceof HttpTimeoutException) {
                 throw new PmlFetchException(source, "timed out after " + requestTimeout.toMillis() + " ms (" + c.getMessage() + ")", c);
+            }
+            if (c instanceof java.net.ConnectException) {
+                throw new PmlFetchException(source, "cannot connect to " + uri.getHost() + ":" + uri.getPort() + " (" + c + ")", c);
             }
             throw new PmlFetchException(source, "HTTP request failed: " + c, c);
         }

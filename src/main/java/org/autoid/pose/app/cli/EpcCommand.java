@@ -33,7 +33,7 @@ public final class EpcCommand implements Callable<Integer> {
     }
 
     /** Parses an EPC argument; a bad one is a usage error with one clear line. */
-    static Epc parseArgument(String text, CommandLine.Model.CommandSpec spec) {
+    static Epc parseArgument(String text) {
         try {
             return Epc.parse(text);
         } catch (EpcFormatException e) {
@@ -52,7 +52,7 @@ public final class EpcCommand implements Callable<Integer> {
         @Override
         public Integer call() throws Exception {
             return BadArgument.guard(spec, () -> {
-                Epc e = parseArgument(epc, spec);
+                Epc e = parseArgument(epc);
                 Map<String, Object> out = new LinkedHashMap<>();
                 out.put("scheme", e.scheme().tagName());
                 out.put("fields", e.fields());
@@ -90,7 +90,7 @@ public final class EpcCommand implements Callable<Integer> {
         @Override
         public Integer call() throws Exception {
             return BadArgument.guard(spec, () -> {
-                Epc e = parseArgument(uri, spec);
+                Epc e = parseArgument(uri);
                 if (filter != null) e = withFilter(e, filter);
                 spec.commandLine().getOut().println((bri ? "H" : "") + e.toHex());
                 spec.commandLine().getOut().flush();

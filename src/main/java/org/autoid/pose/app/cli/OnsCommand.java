@@ -46,7 +46,7 @@ public final class OnsCommand implements Callable<Integer> {
         @Override
         public Integer call() throws Exception {
             return BadArgument.guard(spec, () -> {
-                Epc e = EpcCommand.parseArgument(epc, spec);
+                Epc e = EpcCommand.parseArgument(epc);
                 List<URI> urls = resolver().resolve(e, service);
                 urls.forEach(spec.commandLine().getOut()::println);
                 spec.commandLine().getOut().flush();

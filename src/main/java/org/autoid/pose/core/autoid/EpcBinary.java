@@ -12,7 +12,7 @@ final class EpcBinary {
         // BRI READ prints an EPC as 'H' + hex (BRI Programmer Reference, autoid.md).
         if (hex.length() == 25 && (hex.charAt(0) == 'H' || hex.charAt(0) == 'h')) hex = hex.substring(1);
         if (!hex.chars().allMatch(c -> Character.digit(c, 16) >= 0) || hex.isEmpty()) {
-            throw new EpcFormatException("EPC hex contains a non-hex character", text);
+            throw new EpcFormatException("EPC hex contains a non-hex character (expected 24 hex digits, H + 24 hex digits, or an urn:epc: URI)", text);
         }
         if (hex.length() != 24) {
             throw new EpcFormatException("EPC hex must have 24 hex digits (96 bits), has " + hex.length(), text);

@@ -100,7 +100,7 @@ class DnsOnsResolverTest {
     void otherRootIsNotServedHere() {
         OnsResolver other = OnsResolver.dns(dns.address(), Duration.ofSeconds(2), "ons.example.test");
         assertThatThrownBy(() -> other.resolve(Epc.parse("urn:epc:id:gid:95100000.12345.1")))
-                .isInstanceOf(OnsException.class)
+                .isInstanceOf(OnsServerException.class).hasMessageContaining("REFUSED")
                 .hasMessageContaining("12345.95100000.gid.id.ons.example.test");
     }
 }

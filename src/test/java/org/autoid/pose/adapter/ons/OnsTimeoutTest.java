@@ -27,4 +27,13 @@ class OnsTimeoutTest {
             assertThat((System.nanoTime() - t0) / 1e6).isBetween(250.0, 3000.0);
         }
     }
+
+    @Test
+    void nothingListeningIsAServerError() {
+        int port = org.autoid.pose.testing.Tools.freeUdpPort();
+        OnsResolver r = OnsResolver.dns(new InetSocketAddress("127.0.0.1", port), Duration.ofMillis(500), "onsepc.com");
+        assertThatThrownBy(() -> r.resolve(Epc.parse("urn:epc:id:gid:95100000.12345.1")))
+                .isInstanceOf(OnsException.class).hasMessageContaining("12345.95100000.gid.id.onsepc.com")
+                .hasMessageContaining("127.0.0.1:" + port);
+    }
 }
