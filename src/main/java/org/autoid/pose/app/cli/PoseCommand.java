@@ -29,6 +29,10 @@ public final class PoseCommand implements Callable<Integer> {
         // (issue 2) bench
         cl.addSubcommand(new BenchCommand());
         cl.addSubcommand(new AccuracyCommand());
+        cl.addSubcommand(new org.autoid.pose.app.cli.batch.BatchCommand());
+        cl.addSubcommand(new EpcCommand());      // (issue 4) epc decode/encode
+        cl.addSubcommand(new OnsCommand());      // (issue 4) ons resolve
+        cl.addSubcommand(new PmlCommand());      // (issue 4) pml show
         cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
             cmd.getErr().println("pose: " + ex.getMessage());
             return EXIT_SOME_FAILED;
