@@ -31,6 +31,7 @@ public final class AccuracyCommand implements Callable<Integer> {
             completionCandidates = Suites.class) List<String> suites;
     @Option(names = "--count", defaultValue = "500", description = "Scenes per suite (default ${DEFAULT-VALUE}).") int count;
     @Option(names = "--seed", defaultValue = "2002") long seed;
+    @Option(names = "--motion-px", description = "Override the motion blur length (px) of every scene.") Double motionPx;
     @Option(names = "--verbose", description = "Print every miss and wrong side.") boolean verbose;
 
     static final class Suites extends java.util.ArrayList<String> {
@@ -45,7 +46,8 @@ public final class AccuracyCommand implements Callable<Integer> {
             ErrorTable exact = new ErrorTable(), paper = new ErrorTable();
             int falsePositives = 0;
             MarkerDetector det = new MarkerDetector();
-            for (SceneSpec spec : SceneSuites.suite(name, count, seed)) {
+            for (SceneSpec spec0 : SceneSuites.suite(name, count, seed)) {
+                SceneSpec spec = motionPx == null ? spec0 : spec0.toBuilder().motion(motionPx, spec0.motion().angleDeg()).build();
                 RenderedScene scene = RenderedScenes.renderWithJpeg(spec);
                 DetectionResult d = det.detect(scene.image());
                 GroundTruth gt = scene.truth();

@@ -119,8 +119,9 @@ public final class MarkerDetector {
     private MarkerObservation examine(GrayU8 g, int c, boolean light, ThresholdSelector.Method method, List<Rejection> rej) {
         FilledBar bar = filler.fill(pcs, c);
         double tol = cfg.aspectTolerance();
-        if (bar.holes() < 1 || bar.holes() > 3) return reject(rej, bar, bar.holes() + " holes (a marker has 1 or 2)");
-        if (Math.abs(bar.aspect() / ASPECT - 1) > tol) return reject(rej, bar, String.format("filled aspect %.2f, not 7:3", bar.aspect()));
+        // A marker has 1 or 2 holes; blur can close them, so 0 is allowed and the cells decide.
+        if (bar.holes() > 3) return reject(rej, bar, bar.holes() + " holes (a marker has 1 or 2)");
+        if (Math.abs(bar.aspect() / ASPECT - 1) > 1.6 * tol) return reject(rej, bar, String.format("filled aspect %.2f, not 7:3", bar.aspect()));
         if (bar.rectangularity() < 0.85 || bar.rectangularity() > 1.1) return reject(rej, bar, String.format("filled bar is not a rectangle (%.2f)", bar.rectangularity()));
         if (bar.length() / 7 < cfg.minModulePx()) return reject(rej, bar, String.format("module %.1f px too small", bar.length() / 7));
         EdgeRefiner.Result edges = refiner.refine(g, bar, light);
@@ -131,8 +132,8 @@ public final class MarkerDetector {
         if (Math.abs(refinedAspect / ASPECT - 1) > tol) return reject(rej, bar, String.format("refined aspect %.2f, not 7:3", refinedAspect));
         Homography h = Homography.fit(new double[] {-3.5, -1.5, 3.5, -1.5, 3.5, 1.5, -3.5, 1.5}, k);
         if (h == null) return reject(rej, bar, "degenerate corners");
-        double level = (edges.fgLevel() + edges.bgLevel()) / 2, contrast = Math.abs(edges.fgLevel() - edges.bgLevel());
-        SideReader.Reading r = reader.read(g, h, level, contrast, light);
+        double contrast = Math.abs(edges.fgLevel() - edges.bgLevel());
+        SideReader.Reading r = reader.read(g, h, Math.max(10, 0.2 * contrast), light);
         if (r == null) return reject(rej, bar, reader.lastFailure());
         double[] corners = r.reversed() ? new double[] {k[4], k[5], k[6], k[7], k[0], k[1], k[2], k[3]} : k;
         double[] centre = diagonalCentre(corners);

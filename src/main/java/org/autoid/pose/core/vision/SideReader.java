@@ -7,7 +7,13 @@ import org.autoid.pose.core.vision.image.GrayU8;
  * homography of the refined rectangle, and each reading is checked against its neighbours (a 3×3
  * pattern at ±0.25 module) — the paper's guard against reading across a cell edge. The light
  * start cell and the dark stop cell fix the direction; codes 000 and 111 are not sides
- * (marker.md). The frame band is checked too, so a light blob with dark spots is not a marker.
+ * (marker.md).
+ *
+ * <p>Each cell is judged against its own level, halfway between the frame band beside it
+ * (marker colour, y = ±1) and the quiet zone beyond (surround colour, y = ±2), so a shadow edge
+ * or a gradient across the marker does not flip bits. A neighbour sample disagrees only when it
+ * lies clearly (a quarter of the local contrast) on the other side of the level: blur softens
+ * cell edges, but never moves a cell's centre across.
  */
 public final class SideReader {
     /** A successful reading: side 1..6, whether the tentative axis had to be reversed, bits in reading order, worst margin in [0,1]. */
@@ -15,38 +21,50 @@ public final class SideReader {
 
     private static final double[] OFF = {-0.25, 0, 0.25};
     private final double[] tmp = new double[2];
+    private String failure;
 
     /**
-     * @param h     marker coordinates (modules, tentative axis) → image
-     * @param level gray level halfway between marker and surround
-     * @param light whether the marker's foreground is light
+     * @param h           marker coordinates (modules, tentative axis) → image
+     * @param minContrast least gray difference between frame band and quiet zone
+     * @param light       whether the marker's foreground is light
      * @return the reading, or null with the reason left in {@link #lastFailure()}
      */
-    public Reading read(GrayU8 g, Homography h, double level, double contrast, boolean light) {
+    public Reading read(GrayU8 g, Homography h, double minContrast, boolean light) {
         failure = null;
         int[] fgCell = new int[5];
         double worst = 1;
+        double sign = light ? 1 : -1;
         for (int i = 0; i < 5; i++) {
-            int fg = 0, bg = 0;
+            double x = -2 + i;
+            double fg = (at(g, h, x, 1.0) + at(g, h, x, -1.0)) / 2, bg = (at(g, h, x, 2.0) + at(g, h, x, -2.0)) / 2;
+            if (Double.isNaN(fg) || Double.isNaN(bg)) { failure = "marker too near the image edge"; return null; }
+            double contrast = sign * (fg - bg);
+            if (contrast < minContrast) { failure = "frame band beside cell " + i + " has no contrast"; return null; }
+            double level = (fg + bg) / 2;
+            double sum = 0;
+            int clearlyFg = 0, clearlyBg = 0;
             for (double dy : OFF)
                 for (double dx : OFF) {
-                    h.map(-2 + i + dx, dy, tmp);
-                    double v = Bilinear.sample(g, tmp[0], tmp[1]);
+                    double v = at(g, h, x + dx, dy);
                     if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
-                    boolean isFg = light ? v > level : v < level;
-                    if (isFg) fg++; else bg++;
-                    worst = Math.min(worst, Math.abs(v - level) / (contrast / 2));
+                    double s = sign * (v - level) / (contrast / 2); // +1 = marker colour, -1 = surround
+                    sum += s;
+                    if (s > 0.25) clearlyFg++;
+                    else if (s < -0.25) clearlyBg++;
                 }
-            if (fg != 0 && bg != 0) { failure = "cell " + i + " not uniform (" + fg + " of 9 samples light)"; return null; }
-            fgCell[i] = fg > 0 ? 1 : 0;
+            if (clearlyFg > 0 && clearlyBg > 0) {
+                failure = "cell " + i + " not uniform (" + clearlyFg + " of 9 samples marker-coloured, " + clearlyBg + " surround-coloured)";
+                return null;
+            }
+            double mean = sum / 9;
+            if (Math.abs(mean) < 0.1) { failure = "cell " + i + " is neither light nor dark"; return null; }
+            fgCell[i] = mean > 0 ? 1 : 0;
+            worst = Math.min(worst, Math.abs(mean));
         }
-        // Frame band: light all round the window.
-        double[][] frame = {{-3, -1}, {-1.5, -1}, {0, -1}, {1.5, -1}, {3, -1}, {-3, 1}, {-1.5, 1}, {0, 1}, {1.5, 1}, {3, 1}, {-3, 0}, {3, 0}};
-        for (double[] f : frame) {
-            h.map(f[0], f[1], tmp);
-            double v = Bilinear.sample(g, tmp[0], tmp[1]);
-            if (Double.isNaN(v) || (light ? v <= level : v >= level)) { failure = "frame band broken"; return null; }
-            worst = Math.min(worst, Math.abs(v - level) / (contrast / 2));
+        // Ends of the frame band, beyond the start and stop cells, must be marker-coloured.
+        for (int end = -1; end <= 1; end += 2) {
+            double v = at(g, h, 3.0 * end, 0), bg = at(g, h, 4.0 * end, 0);
+            if (Double.isNaN(v) || Double.isNaN(bg) || sign * (v - bg) < minContrast) { failure = "frame band broken at the " + (end < 0 ? "start" : "stop") + " end"; return null; }
         }
         boolean reversed;
         if (fgCell[0] == 1 && fgCell[4] == 0) reversed = false;
@@ -59,7 +77,10 @@ public final class SideReader {
         return new Reading(side, reversed, bits, Math.min(1, worst));
     }
 
-    private String failure;
+    private double at(GrayU8 g, Homography h, double mx, double my) {
+        h.map(mx, my, tmp);
+        return Bilinear.sample(g, tmp[0], tmp[1]);
+    }
 
     public String lastFailure() { return failure; }
 }
