@@ -19,7 +19,14 @@ public final class AtomicFiles {
     public static Path temporaryFor(Path target) throws IOException {
         Path dir = target.toAbsolutePath().getParent();
         if (dir != null && !Files.isDirectory(dir)) throw new IOException(target + ": folder " + dir + " does not exist");
-        return Files.createTempFile(dir, "." + target.getFileName() + ".tmp-", "");
+        Path tmp = Files.createTempFile(dir, "." + target.getFileName() + ".tmp-", "");
+        // createTempFile makes the file private (0600); the result is an ordinary output file.
+        try {
+            Files.setPosixFilePermissions(tmp, java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--"));
+        } catch (UnsupportedOperationException e) {
+            // not a POSIX file system: keep its defaults
+        }
+        return tmp;
     }
 
     public static void commit(Path tmp, Path target) throws IOException {

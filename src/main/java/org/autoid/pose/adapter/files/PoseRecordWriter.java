@@ -10,7 +10,7 @@ import java.io.Closeable;
 import java.io.IOException;
 import java.io.Writer;
 
-/** Streams {@link PoseRecord}s as JSON lines or CSV (with a header of the same keys). */
+/** Streams {@link PoseRecord}s as JSON lines or CSV (with a header of the same keys). Closing flushes; the target stays open. */
 public final class PoseRecordWriter implements Closeable {
     public enum Format { JSONL, CSV }
 
@@ -24,6 +24,8 @@ public final class PoseRecordWriter implements Closeable {
         this.format = format;
         if (format == Format.CSV) {
             CsvMapper mapper = new CsvMapper();
+            // The caller owns the target (it may be stdout): never close it from here.
+            mapper.disable(com.fasterxml.jackson.core.JsonGenerator.Feature.AUTO_CLOSE_TARGET);
             CsvSchema schema = mapper.schemaFor(PoseRecord.class).withHeader().withNullValue("");
             this.csv = mapper.writer(schema).writeValues(out);
             this.json = null;

@@ -29,6 +29,7 @@ public final class PoseCommand implements Callable<Integer> {
         // (issue 2) bench
         cl.addSubcommand(new BenchCommand());
         cl.addSubcommand(new AccuracyCommand());
+        cl.addSubcommand(new RenderCommand());
         cl.addSubcommand(new org.autoid.pose.app.cli.batch.BatchCommand());
         cl.addSubcommand(new EpcCommand());      // (issue 4) epc decode/encode
         cl.addSubcommand(new OnsCommand());      // (issue 4) ons resolve

@@ -38,7 +38,6 @@ import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.EnumMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -128,7 +127,10 @@ public final class BatchCommand implements Callable<Integer> {
             err.println("pose batch: writing " + (out != null ? out : "stdout") + " failed: " + e.getCause().getMessage());
             return PoseCommand.EXIT_SOME_FAILED;
         }
-        if (tmp != null) AtomicFiles.commit(tmp, out);
+        if (tmp != null) {
+            w.close();
+            AtomicFiles.commit(tmp, out);
+        }
         double secs = (System.nanoTime() - t0) / 1e9;
         err.println(String.format(Locale.ROOT, "%d images: %d ok, %d no-marker, %d ambiguous, %d error in %.2f s (%s model)",
                 images.size(), counts.get("ok"), counts.get("no-marker"), counts.get("ambiguous"), counts.get("error"), secs, model));
