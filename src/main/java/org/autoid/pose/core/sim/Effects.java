@@ -37,7 +37,7 @@ final class Effects {
         }
     }
 
-    /** Separable Gaussian blur with clamped borders, radius ⌈3σ⌉. */
+    /** Separable Gaussian blur with clamped borders, radius ⌈3σ⌉; the interior runs without border tests. */
     static void gaussianBlur(float[] img, int w, int h, double sigma) {
         int r = (int) Math.ceil(3 * sigma);
         if (r < 1) return;
@@ -46,31 +46,41 @@ final class Effects {
         for (int i = -r; i <= r; i++) sum += kern[i + r] = (float) Math.exp(-i * i / (2 * sigma * sigma));
         for (int i = 0; i < kern.length; i++) kern[i] /= (float) sum;
         float[] tmp = new float[img.length];
+        int rs = 3 * w; // floats per row
+        // Horizontal: channels are interleaved, so a neighbour t pixels away is 3t floats away; the
+        // interior of a row is one flat loop, only r pixels at each end need clamping.
         for (int y = 0; y < h; y++) {
-            int row = y * w;
+            int row = y * rs;
             for (int x = 0; x < w; x++) {
-                float a = 0, b = 0, c = 0;
-                for (int t = -r; t <= r; t++) {
-                    int xx = x + t; xx = xx < 0 ? 0 : xx >= w ? w - 1 : xx;
-                    int i = 3 * (row + xx);
-                    float kv = kern[t + r];
-                    a += kv * img[i]; b += kv * img[i + 1]; c += kv * img[i + 2];
+                if (x == r && w - r > r) {
+                    int end = row + 3 * (w - r);
+                    for (int i = row + 3 * r; i < end; i++) {
+                        float acc = 0;
+                        for (int t = 0, p = i - 3 * r; t <= 2 * r; t++, p += 3) acc += kern[t] * img[p];
+                        tmp[i] = acc;
+                    }
+                    x = w - r - 1;
+                    continue;
                 }
-                int o = 3 * (row + x);
-                tmp[o] = a; tmp[o + 1] = b; tmp[o + 2] = c;
+                for (int c = 0; c < 3; c++) {
+                    float acc = 0;
+                    for (int t = -r; t <= r; t++) {
+                        int xx = x + t; xx = xx < 0 ? 0 : xx >= w ? w - 1 : xx;
+                        acc += kern[t + r] * img[row + 3 * xx + c];
+                    }
+                    tmp[row + 3 * x + c] = acc;
+                }
             }
         }
+        // Vertical: whole rows at a time, so memory is read in order.
+        java.util.Arrays.fill(img, 0f);
         for (int y = 0; y < h; y++) {
-            for (int x = 0; x < w; x++) {
-                float a = 0, b = 0, c = 0;
-                for (int t = -r; t <= r; t++) {
-                    int yy = y + t; yy = yy < 0 ? 0 : yy >= h ? h - 1 : yy;
-                    int i = 3 * (yy * w + x);
-                    float kv = kern[t + r];
-                    a += kv * tmp[i]; b += kv * tmp[i + 1]; c += kv * tmp[i + 2];
-                }
-                int o = 3 * (y * w + x);
-                img[o] = a; img[o + 1] = b; img[o + 2] = c;
+            int out = y * rs;
+            for (int t = -r; t <= r; t++) {
+                int yy = y + t; yy = yy < 0 ? 0 : yy >= h ? h - 1 : yy;
+                int in = yy * rs;
+                float kv = kern[t + r];
+                for (int i = 0; i < rs; i++) img[out + i] += kv * tmp[in + i];
             }
         }
     }
@@ -112,17 +122,52 @@ final class Effects {
         return out;
     }
 
+    /**
+     * Standard normal quantiles at (i + 0.5) / 2¹⁶: indexed by 16 random bits they are a Gaussian
+     * sample (tails cut at ±4.3σ, irrelevant for sensor noise) at a fraction of the cost of
+     * {@code nextGaussian}, four per {@code nextLong}.
+     */
+    private static final float[] GAUSS = new float[1 << 16];
+    static {
+        for (int i = 0; i < GAUSS.length; i++) GAUSS[i] = (float) inverseNormal((i + 0.5) / GAUSS.length);
+    }
+
+    /** Acklam's rational approximation of the standard normal quantile (relative error < 1.2e-9). */
+    static double inverseNormal(double p) {
+        double[] a = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02, 1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+        double[] b = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02, 6.680131188771972e+01, -1.328068155288572e+01};
+        double[] c = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00, -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+        double[] d = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00, 3.754408661907416e+00};
+        double lo = 0.02425, q, rr;
+        if (p < lo) {
+            q = Math.sqrt(-2 * Math.log(p));
+            return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+        }
+        if (p > 1 - lo) {
+            q = Math.sqrt(-2 * Math.log(1 - p));
+            return -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+        }
+        q = p - 0.5;
+        rr = q * q;
+        return (((((a[0] * rr + a[1]) * rr + a[2]) * rr + a[3]) * rr + a[4]) * rr + a[5]) * q
+                / (((((b[0] * rr + b[1]) * rr + b[2]) * rr + b[3]) * rr + b[4]) * rr + 1);
+    }
+
     /** Gain, additive Gaussian noise (independent per channel), rounding and clipping to 8 bits. */
     static RgbU8 finish(float[] img, int w, int h, double gain, double sigma, SplittableRandom rng) {
         RgbU8 out = new RgbU8(w, h);
         byte[] d = out.data;
-        float g = (float) gain;
+        float g = (float) gain, sg = (float) sigma;
         boolean noise = sigma > 0;
+        long bits = 0;
         for (int i = 0; i < img.length; i++) {
-            double v = img[i] * g;
-            if (noise) v += sigma * rng.nextGaussian();
-            int q = (int) Math.round(v);
-            d[i] = (byte) (q < 0 ? 0 : q > 255 ? 255 : q);
+            float v = img[i] * g;
+            if (noise) {
+                if ((i & 3) == 0) bits = rng.nextLong();
+                v += sg * GAUSS[(int) (bits >>> (16 * (i & 3))) & 0xFFFF];
+            }
+            int q = v <= 0 ? 0 : (int) (v + 0.5f);
+            d[i] = (byte) (q > 255 ? 255 : q);
         }
         return out;
     }

@@ -48,7 +48,7 @@ public final class SceneRenderer {
         byte[] out = new byte[w * h];
         for (int j = 0, i = 0; j < h; j++)
             for (int x = 0; x < w; x++, i++) {
-                int key = job.sample(x + 0.5, j + 0.5);
+                int key = job.sampleNormalized(job.rays.xn[i], job.rays.yn[i]);
                 out[i] = (byte) (key >= 16 && key < 64 ? (key - 16) / 4 + 1 : 0);
             }
         return out;
@@ -124,6 +124,11 @@ public final class SceneRenderer {
         // clutter on the table
         final Item[] items;
         final SplittableRandom noiseRng;
+        // The box's image in undistorted normalized coordinates lies inside the bounding box of its
+        // projected corners (a perspective image of a convex body is the hull of its corners' images):
+        // rays outside it skip the slab test.
+        double bxMin = Double.POSITIVE_INFINITY, bxMax = Double.NEGATIVE_INFINITY, byMin = Double.POSITIVE_INFINITY, byMax = Double.NEGATIVE_INFINITY;
+        final RayTable rays;
         // current sample's colour
         float sr, sg, sb;
 
@@ -166,9 +171,25 @@ public final class SceneRenderer {
                     faceCol[fi * 3 + MarkerPattern.LIGHT] = scaled(lit, sh);
                     faceCol[fi * 3 + MarkerPattern.DARK] = scaled(unlit, sh);
                 }
+                boolean allInFront = true;
+                for (int sx = -1; sx <= 1; sx += 2)
+                    for (int sy = -1; sy <= 1; sy += 2)
+                        for (int sz = -1; sz <= 1; sz += 2) {
+                            Vec3 q2 = cam.toCamera(pose.toWorld(new Vec3(sx * hx, sy * hy, sz * hz)));
+                            if (q2.z() <= 1e-9) { allInFront = false; continue; }
+                            double qx = q2.x() / q2.z(), qy = q2.y() / q2.z();
+                            bxMin = Math.min(bxMin, qx); bxMax = Math.max(bxMax, qx);
+                            byMin = Math.min(byMin, qy); byMax = Math.max(byMax, qy);
+                        }
+                if (!allInFront) { // part of the box behind the camera: no culling
+                    bxMin = byMin = Double.NEGATIVE_INFINITY; bxMax = byMax = Double.POSITIVE_INFINITY;
+                } else { // a hair of slack for rounding
+                    bxMin -= 1e-9; byMin -= 1e-9; bxMax += 1e-9; byMax += 1e-9;
+                }
             } else {
                 ox = oy = oz = 0;
             }
+            rays = RayTable.of(new RayTable.Key(w, h, cx, cy, fx, fy, k));
             // One root per frame: clutter and noise get independent streams, both fixed by the seed.
             SplittableRandom root = new SplittableRandom(spec.seed());
             SplittableRandom clutterRng = root.split();
@@ -195,14 +216,19 @@ public final class SceneRenderer {
                         double r2 = rr * rr;
                         double step = (rr + k * r2 * rr - rd) / (1 + 3 * k * r2);
                         rr -= step;
-                        if (Math.abs(step) < 1e-13) break;
+                        if (Math.abs(step) < 1e-15) break;
                     }
                     double s = rr / rd;
                     xn *= s; yn *= s;
                 }
             }
+            return sampleNormalized(xn, yn);
+        }
+
+        /** As {@link #sample}, for an already undistorted normalized image point (x, y). */
+        int sampleNormalized(double xn, double yn) {
             double wx = rx * xn + dx * yn + fxv, wy = ry * xn + dy * yn + fyv, wz = rz * xn + dz * yn + fzv;
-            if (box) {
+            if (box && xn >= bxMin && xn <= bxMax && yn >= byMin && yn <= byMax) {
                 double bx = m[0] * wx + m[3] * wy + m[6] * wz;
                 double by = m[1] * wx + m[4] * wy + m[7] * wz;
                 double bz = m[2] * wx + m[5] * wy + m[8] * wz;
@@ -273,12 +299,10 @@ public final class SceneRenderer {
             int n = w * h;
             float[] img = new float[n * 3];
             int[] key = new int[n];
-            for (int j = 0, i = 0; j < h; j++) {
-                double v = j + 0.5;
-                for (int x = 0; x < w; x++, i++) {
-                    key[i] = sample(x + 0.5, v);
-                    img[3 * i] = sr; img[3 * i + 1] = sg; img[3 * i + 2] = sb;
-                }
+            double[] xs = rays.xn, ys = rays.yn;
+            for (int i = 0; i < n; i++) {
+                key[i] = sampleNormalized(xs[i], ys[i]);
+                img[3 * i] = sr; img[3 * i + 1] = sg; img[3 * i + 2] = sb;
             }
             int s = spec.supersampling();
             if (s > 1) {

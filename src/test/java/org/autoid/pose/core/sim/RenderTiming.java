@@ -20,10 +20,12 @@ public final class RenderTiming {
     static void time(String name, List<SceneSpec> specs) {
         int reps = Math.max(1, 300 / specs.size());
         for (int warm = 0; warm < 2; warm++) for (SceneSpec s : specs) for (int r = 0; r < reps; r++) SceneRenderer.render(s);
-        long t0 = System.nanoTime();
+        // Thread CPU time as well as wall time: on a shared machine the wall time includes waiting for a core.
+        var mx = java.lang.management.ManagementFactory.getThreadMXBean();
+        long t0 = System.nanoTime(), c0 = mx.getCurrentThreadCpuTime();
         int n = 0;
         for (SceneSpec s : specs) for (int r = 0; r < reps; r++) { SceneRenderer.render(s); n++; }
-        double ms = (System.nanoTime() - t0) / 1e6 / n;
-        System.out.printf("%-40s %7.2f ms/frame (%d frames)%n", name, ms, n);
+        double ms = (System.nanoTime() - t0) / 1e6 / n, cpu = (mx.getCurrentThreadCpuTime() - c0) / 1e6 / n;
+        System.out.printf("%-40s wall %7.2f ms/frame  cpu %7.2f ms/frame (%d frames)%n", name, ms, cpu, n);
     }
 }
