@@ -32,6 +32,24 @@ public record GroundTruth(Pose pose, int sideUp, int sideDown, ImagePoint centre
 
     @Override public boolean[] cellBits() { return cellBits.clone(); }
 
+    // Records compare array components by reference; compare the bits by value.
+    @Override public boolean equals(Object o) {
+        return o instanceof GroundTruth g && pose.equals(g.pose) && sideUp == g.sideUp && sideDown == g.sideDown
+                && centre.equals(g.centre) && Double.compare(angleImgDeg, g.angleImgDeg) == 0 && corners.equals(g.corners)
+                && cellCentres.equals(g.cellCentres) && java.util.Arrays.equals(cellBits, g.cellBits)
+                && Double.compare(modulePx, g.modulePx) == 0 && markerInFrame == g.markerInFrame;
+    }
+
+    @Override public int hashCode() {
+        return java.util.Objects.hash(pose, sideUp, sideDown, centre, angleImgDeg, corners, cellCentres, modulePx, markerInFrame)
+                * 31 + java.util.Arrays.hashCode(cellBits);
+    }
+
+    @Override public String toString() {
+        return "GroundTruth[side " + sideUp + " up (" + sideDown + " down), centre " + centre + ", angleImg " + angleImgDeg
+                + "°, module " + modulePx + " px, inFrame " + markerInFrame + ", pose " + pose + ", corners " + corners + "]";
+    }
+
     public double centreU() { return centre.u(); }
     public double centreV() { return centre.v(); }
 }

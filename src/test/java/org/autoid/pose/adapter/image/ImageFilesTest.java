@@ -66,8 +66,7 @@ class ImageFilesTest {
     void renderWithJpegAppliesTheSpecsQuality() {
         SceneSpec s = SceneSuites.noisyJpeg(1, 4).get(0);
         RenderedScene plain = SceneRenderer.render(s), jpeg = RenderedScenes.renderWithJpeg(s);
-        assertThat(jpeg.truth()).isEqualTo(plain.truth() == null ? null : jpeg.truth());
-        assertThat(jpeg.truth().centre()).isEqualTo(plain.truth().centre());
+        assertThat(jpeg.truth()).isNotNull().isEqualTo(plain.truth()).hasSameHashCodeAs(plain.truth());
         assertThat(jpeg.image().data).isNotEqualTo(plain.image().data);
         SceneSpec none = s.toBuilder().jpegQuality(0).build();
         assertThat(RenderedScenes.renderWithJpeg(none).image().data).isEqualTo(SceneRenderer.render(none).image().data);
