@@ -50,7 +50,8 @@ public final class EdgeRefiner {
                     double s = (ox - cx) * nx + (oy - cy) * ny;
                     dist = s;
                 } else { ox = cx + dist * nx; oy = cy + dist * ny; }
-                int n = (int) Math.min(px.length, Math.max(6, Math.round(2 * half * 0.8)));
+                // About three profiles per module along the edge: more adds time, not accuracy.
+                int n = (int) Math.max(6, Math.min(px.length, Math.round(2 * half * 0.8 * 3 / module)));
                 int got = 0;
                 double span = 0.8 * half - 0.5 * module;
                 if (span <= 0) span = 0.5 * half;
@@ -87,7 +88,7 @@ public final class EdgeRefiner {
      * profile. Returns {offset, fgLevel, bgLevel} or null when the contrast is too low.
      */
     private static double[] edgeAlong(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase) {
-        double reach = 0.6 * module, step = 0.2;
+        double reach = 0.6 * module, step = Math.max(0.1, Math.min(0.25, module / 20));
         int m = (int) Math.ceil(2 * reach / step);
         // Sample positions -reach + (j + phase)·step: the phase differs from profile to profile, so the
         // discretisation error of the integral averages out along the edge instead of biasing it.

@@ -19,19 +19,31 @@ public final class GrayConverter {
         if (hist != null) java.util.Arrays.fill(hist, 0);
         byte[] s = src.data, d = dst.data;
         int w = src.width;
+        // Two interleaved histograms: neighbouring pixels are usually the same gray, and one shared
+        // counter would make every increment wait for the previous one.
+        int[] h0 = hist != null ? new int[256] : null, h1 = hist != null ? new int[256] : null;
         for (int y = 0; y < src.height; y++) {
             int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride, end = di + w;
             if (hist != null) {
-                for (; di < end; di++, si += 3) {
+                for (; di + 1 < end; di += 2, si += 6) {
+                    int g0 = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
+                    int g1 = (WR * (s[si + 3] & 0xFF) + WG * (s[si + 4] & 0xFF) + WB * (s[si + 5] & 0xFF) + 32768) >>> 16;
+                    d[di] = (byte) g0;
+                    d[di + 1] = (byte) g1;
+                    h0[g0]++;
+                    h1[g1]++;
+                }
+                if (di < end) {
                     int g = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
                     d[di] = (byte) g;
-                    hist[g]++;
+                    h0[g]++;
                 }
             } else {
                 for (; di < end; di++, si += 3)
                     d[di] = (byte) ((WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16);
             }
         }
+        if (hist != null) for (int i = 0; i < 256; i++) hist[i] = h0[i] + h1[i];
     }
 
     /** Histogram of a gray image (for frames that arrive gray). */
