@@ -3,6 +3,7 @@ package org.autoid.pose.app.cli;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.autoid.pose.adapter.image.ImageFiles;
+import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.pose.ErrorTable;
 import org.autoid.pose.core.sim.SceneRenderer;
 import org.autoid.pose.core.sim.SceneSpec;
@@ -55,8 +56,16 @@ public final class BenchCommand implements Callable<Integer> {
             String[] wh = size.toLowerCase(Locale.ROOT).split("x");
             if (wh.length != 2) throw new IllegalArgumentException("--size must be WxH, e.g. 640x480 (was " + size + ")");
             int w = Integer.parseInt(wh[0]), h = Integer.parseInt(wh[1]);
-            for (SceneSpec s : SceneSuites.suite(SceneSuites.NOMINAL, frames, seed))
-                imgs.add(SceneRenderer.render(s.toBuilder().camera(s.camera().withSize(w, h)).build()).image());
+            // The paper's rig at this size with square pixels, each box placed so its marker is in view.
+            CameraParams rig = CameraParams.paperRig();
+            CameraParams cam = CameraParams.of(w, h, rig.heightM(), rig.fovXDeg(), CameraParams.squarePixelFovY(rig.fovXDeg(), w, h),
+                    rig.tiltXDeg(), rig.tiltYDeg(), rig.lensK());
+            java.util.SplittableRandom rng = new java.util.SplittableRandom(seed);
+            for (SceneSpec s : SceneSuites.suite(SceneSuites.NOMINAL, frames, seed)) {
+                var side = s.pose().sideUp();
+                double[] xy = SceneSuites.placeMarkerInFrame(cam, s.box(), side, s.pose().yawDeg(), rng);
+                imgs.add(SceneRenderer.render(s.toBuilder().camera(cam).resting(side, xy[0], xy[1], s.pose().yawDeg()).build()).image());
+            }
             source = "rendered " + w + "x" + h;
         }
         MarkerDetector det = new MarkerDetector();
