@@ -1,0 +1,276 @@
+package org.autoid.pose.adapter.reader;
+
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+import java.io.IOException;
+import java.time.Duration;
+import java.time.Instant;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.CopyOnWriteArrayList;
+
+/**
+ * {@link TagReader} for Intermec readers speaking the Basic Reader Interface (BRI) over any
+ * {@link BriLink}.
+ *
+ * <p>On connect it configures the reader: {@code ATTRIB TAGTYPE=EPCC1G2} (Gen2 tags),
+ * {@code ATTRIB ANTS=...}, {@code ATTRIB NOTAGRPT=ON} (so an empty field answers {@code NOTAG}
+ * rather than a bare {@code OK>}), and reads {@code VER}. Each {@link #read()} sends
+ * {@code READ ANT,EPCID} so every tag line carries its antenna.
+ *
+ * <p>Failures: an error reply or a broken reply fails that read only. A link that errors or
+ * closes, or a reader that stops answering even {@code PING}, is dropped; the next calls
+ * reconnect after a back-off that doubles up to {@link BriReaderConfig#backoffMax()}
+ * (calls during the back-off fail fast without I/O). Thread-safe: calls are serialised.
+ */
+public final class BriReader implements TagReader {
+    private static final Logger log = LoggerFactory.getLogger(BriReader.class);
+
+    /** The read the driver sends; fields come back space-separated: {@code 1 H3005...}. */
+    public static final String READ_COMMAND = "READ ANT,EPCID";
+
+    private final BriLink.Opener opener;
+    private final BriReaderConfig config;
+    private final String name;
+    private final List<TagListener> tagListeners = new CopyOnWriteArrayList<>();
+    private final List<ConnectionListener> connectionListeners = new CopyOnWriteArrayList<>();
+
+    private BriChannel channel;
+    private volatile ConnectionStatus status = new ConnectionStatus(ConnectionState.DISCONNECTED, "", Instant.now());
+    private List<String> version = List.of();
+    private int failedAttempts;
+    private long nextAttemptNanos;
+    private String lastError = "";
+
+    public BriReader(BriLink.Opener opener, BriReaderConfig config, String name) {
+        this.opener = opener;
+        this.config = config;
+        this.name = name;
+    }
+
+    /** A reader on a serial port ({@code /dev/ttyUSB0}, {@code COM3}) at 115200 baud 8N1. */
+    public static BriReader serial(String portName) {
+        return serial(portName, SerialLink.DEFAULT_BAUD, BriReaderConfig.defaults());
+    }
+
+    public static BriReader serial(String portName, int baud, BriReaderConfig config) {
+        return new BriReader(SerialLink.opener(portName, baud), config, portName);
+    }
+
+    /** A network reader; BRI listens on TCP 2189. */
+    public static BriReader tcp(String host, int port) {
+        return tcp(host, port, BriReaderConfig.defaults());
+    }
+
+    public static BriReader tcp(String host, int port, BriReaderConfig config) {
+        int connectTimeout = (int) Math.max(100, Math.min(config.replyTimeout().toMillis() * 2, 5000));
+        return new BriReader(TcpLink.opener(host, port, connectTimeout), config, host + ":" + port);
+    }
+
+    /** Parses {@code host} or {@code host:port} (port 2189 by default). */
+    public static BriReader tcp(String hostAndPort, BriReaderConfig config) {
+        int colon = hostAndPort.lastIndexOf(':');
+        if (colon < 0) return tcp(hostAndPort, TcpLink.DEFAULT_PORT, config);
+        return tcp(hostAndPort.substring(0, colon), Integer.parseInt(hostAndPort.substring(colon + 1)), config);
+    }
+
+    /** Connects now (also resets a {@link ConnectionState#FAILED} reader). */
+    public synchronized void connect() throws ReaderException {
+        if (status.state() == ConnectionState.CLOSED) throw new ReaderException(name + " is closed", false);
+        if (channel != null) return;
+        failedAttempts = 0;
+        nextAttemptNanos = 0;
+        attemptConnect();
+    }
+
+    @Override
+    public synchronized Set<TagRead> read() throws ReaderException {
+        BriReply reply = execute(READ_COMMAND);
+        Instant now = Instant.now();
+        Map<String, TagRead> tags = new LinkedHashMap<>();
+        for (BriLine line : reply.lines()) {
+            if (line instanceof BriLine.Tag t) {
+                tags.putIfAbsent(t.epcHex(), new TagRead(t.epcHex(), t.antenna(), now));
+            } else if (!(line instanceof BriLine.NoTag)) {
+                // READ ANT,EPCID only prints tag lines; anything else means the reply is not trustworthy.
+                log.warn("reply to {} from {} discarded: unexpected line '{}'", READ_COMMAND, name, BriReply.text(line));
+                throw new BriProtocolException("reply to " + READ_COMMAND + " discarded: unexpected line '"
+                        + BriReply.text(line) + "'", false);
+            }
+        }
+        return Collections.unmodifiableSet(new LinkedHashSet<>(tags.values()));
+    }
+
+    /**
+     * Sends any BRI command (one line, at most 255 characters) and returns its reply; connects
+     * first when needed. Error replies throw {@link BriErrorException}.
+     */
+    public synchronized BriReply execute(String command) throws ReaderException {
+        ensureConnected();
+        try {
+            return channel.command(command);
+        } catch (ReaderException e) {
+            if (e.linkLost()) dropLink(e.getMessage());
+            throw e;
+        }
+    }
+
+    /**
+     * Waits up to {@code duration} for asynchronous reports and dispatches them (for use with
+     * {@link BriReaderConfig#eventReports()} when nothing else talks to the reader).
+     */
+    public synchronized void listen(Duration duration) throws ReaderException {
+        ensureConnected();
+        try {
+            channel.listen(duration);
+        } catch (ReaderException e) {
+            if (e.linkLost()) dropLink(e.getMessage());
+            throw e;
+        }
+    }
+
+    /** The reader's {@code VER} lines from the last connect. */
+    public synchronized List<String> version() {
+        return version;
+    }
+
+    public String name() {
+        return name;
+    }
+
+    @Override
+    public ConnectionStatus status() {
+        return status;
+    }
+
+    @Override
+    public void addTagListener(TagListener l) {
+        tagListeners.add(l);
+    }
+
+    @Override
+    public void removeTagListener(TagListener l) {
+        tagListeners.remove(l);
+    }
+
+    @Override
+    public void addConnectionListener(ConnectionListener l) {
+        connectionListeners.add(l);
+    }
+
+    @Override
+    public void removeConnectionListener(ConnectionListener l) {
+        connectionListeners.remove(l);
+    }
+
+    @Override
+    public synchronized void close() {
+        if (status.state() == ConnectionState.CLOSED) return;
+        if (channel != null) channel.link().close();
+        channel = null;
+        setStatus(ConnectionState.CLOSED, "closed");
+    }
+
+    private void ensureConnected() throws ReaderException {
+        if (channel != null) return;
+        switch (status.state()) {
+            case CLOSED -> throw new ReaderException(name + " is closed", false);
+            case FAILED -> throw new ReaderException(name + " failed: " + lastError, true);
+            default -> { }
+        }
+        long wait = nextAttemptNanos - System.nanoTime();
+        if (wait > 0) {
+            throw new ReaderException("not connected to " + name + ", next attempt in " + (wait / 1_000_000)
+                    + " ms (last error: " + lastError + ")", true);
+        }
+        attemptConnect();
+    }
+
+    private void attemptConnect() throws ReaderException {
+        BriLink link = null;
+        try {
+            link = opener.open();
+            BriChannel ch = new BriChannel(link, config.replyTimeout(), this::dispatchEvent);
+            configure(ch);
+            channel = ch;
+            failedAttempts = 0;
+            lastError = "";
+            log.info("connected to BRI reader {}: {}", name, version.isEmpty() ? "?" : version.get(0));
+            setStatus(ConnectionState.CONNECTED, version.isEmpty() ? "" : version.get(0));
+        } catch (IOException | RuntimeException e) {
+            if (link != null) link.close();
+            failedAttempts++;
+            lastError = e.getMessage();
+            long backoff = backoffMillis(failedAttempts);
+            nextAttemptNanos = System.nanoTime() + backoff * 1_000_000L;
+            if (config.maxAttempts() > 0 && failedAttempts >= config.maxAttempts()) {
+                log.error("giving up on BRI reader {} after {} attempts: {}", name, failedAttempts, lastError);
+                setStatus(ConnectionState.FAILED, lastError);
+            } else {
+                log.warn("connecting to BRI reader {} failed (attempt {}, next in {} ms): {}", name, failedAttempts,
+                        backoff, lastError);
+                setStatus(ConnectionState.RECONNECTING, "attempt " + failedAttempts + " failed: " + lastError);
+            }
+            throw e instanceof ReaderException re ? re : new ReaderException(lastError, true, e);
+        }
+    }
+
+    private void configure(BriChannel ch) throws ReaderException {
+        // Whatever a previous session left half-sent is discarded by the resync before the first command.
+        if (!ch.resync()) throw new ReaderException("reader at " + name + " does not answer PING", true);
+        ch.command("ATTRIB TAGTYPE=EPCC1G2");
+        ch.command("ATTRIB ANTS=" + config.antsAttribute());
+        ch.command("ATTRIB NOTAGRPT=ON");
+        version = ch.command("VER").texts();
+        if (config.eventReports()) ch.command(READ_COMMAND + " REPORT=EVENT");
+    }
+
+    private void dropLink(String reason) {
+        if (channel != null) channel.link().close();
+        channel = null;
+        failedAttempts = 0;
+        lastError = reason;
+        nextAttemptNanos = System.nanoTime() + backoffMillis(1) * 1_000_000L;
+        log.warn("lost BRI reader {}: {}; reconnecting", name, reason);
+        setStatus(ConnectionState.RECONNECTING, reason);
+    }
+
+    private long backoffMillis(int failures) {
+        long ms = config.backoffInitial().toMillis();
+        for (int i = 1; i < failures && ms < config.backoffMax().toMillis(); i++) ms *= 2;
+        return Math.min(ms, config.backoffMax().toMillis());
+    }
+
+    private void dispatchEvent(BriLine.Event ev) {
+        if (ev.tag().isEmpty()) {
+            log.info("reader {} event: {}", name, ev.raw());
+            return;
+        }
+        BriLine.Tag t = ev.tag().get();
+        TagRead read = new TagRead(t.epcHex(), t.antenna(), Instant.now());
+        for (TagListener l : tagListeners) {
+            try {
+                l.onTag(read);
+            } catch (RuntimeException e) {
+                log.error("tag listener failed on {}", read, e);
+            }
+        }
+    }
+
+    private void setStatus(ConnectionState state, String reason) {
+        ConnectionStatus s = new ConnectionStatus(state, reason, Instant.now());
+        status = s;
+        for (ConnectionListener l : connectionListeners) {
+            try {
+                l.onConnectionStatus(s);
+            } catch (RuntimeException e) {
+                log.error("connection listener failed on {}", s, e);
+            }
+        }
+    }
+}

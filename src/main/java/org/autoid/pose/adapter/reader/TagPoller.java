@@ -1,0 +1,159 @@
+package org.autoid.pose.adapter.reader;
+
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+import java.time.Duration;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.Executors;
+import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.TimeUnit;
+
+/**
+ * Reads a {@link TagReader} every period on one scheduled thread and turns the snapshots into
+ * arrivals and departures. A tag departs after {@code missesBeforeDeparture} consecutive
+ * successful reads without it; failed reads (timeouts, a lost link) count for nothing, so a
+ * pulled cable does not look like every box leaving. {@code EVT:TAG} reports count as
+ * sightings too. Reconnection with back-off is the reader's job ({@link BriReader}); the
+ * poller just keeps calling. {@link #stop()} is clean and idempotent.
+ */
+public final class TagPoller implements AutoCloseable {
+    private static final Logger log = LoggerFactory.getLogger(TagPoller.class);
+
+    public static final Duration DEFAULT_PERIOD = Duration.ofMillis(250);
+    public static final int DEFAULT_MISSES = 3;
+
+    /** What the poller reports; called on the poller thread. */
+    public interface Listener {
+        void onArrival(TagRead tag);
+
+        /** {@code lastSeen} is the tag's last sighting (its time is when it was last read). */
+        void onDeparture(TagRead lastSeen);
+
+        /** A read failed; the poller carries on. */
+        default void onReadFailed(ReaderException e) {}
+    }
+
+    private final TagReader reader;
+    private final Duration period;
+    private final int missesBeforeDeparture;
+    private final Listener listener;
+    private final TagListener eventSighting = this::sighted;
+
+    private final Map<String, TagRead> present = new LinkedHashMap<>();
+    private final Map<String, Integer> misses = new LinkedHashMap<>();
+    private ScheduledExecutorService executor;
+    private volatile Thread pollerThread;
+    private boolean stopped;
+
+    public TagPoller(TagReader reader, Listener listener) {
+        this(reader, DEFAULT_PERIOD, DEFAULT_MISSES, listener);
+    }
+
+    public TagPoller(TagReader reader, Duration period, int missesBeforeDeparture, Listener listener) {
+        if (period.isZero() || period.isNegative()) throw new IllegalArgumentException("period > 0");
+        if (missesBeforeDeparture < 1) throw new IllegalArgumentException("missesBeforeDeparture >= 1");
+        this.reader = reader;
+        this.period = period;
+        this.missesBeforeDeparture = missesBeforeDeparture;
+        this.listener = listener;
+    }
+
+    public synchronized void start() {
+        if (executor != null || stopped) throw new IllegalStateException("poller already started or stopped");
+        executor = Executors.newSingleThreadScheduledExecutor(r -> {
+            Thread t = new Thread(r, "tag-poller");
+            t.setDaemon(true);
+            pollerThread = t;
+            return t;
+        });
+        reader.addTagListener(eventSighting);
+        executor.scheduleWithFixedDelay(this::cycle, 0, period.toMillis(), TimeUnit.MILLISECONDS);
+    }
+
+    /** Stops polling and waits for the current read to finish; does not close the reader. */
+    public void stop() {
+        ScheduledExecutorService ex;
+        synchronized (this) {
+            if (stopped) return;
+            stopped = true;
+            ex = executor;
+        }
+        reader.removeTagListener(eventSighting);
+        if (ex == null) return;
+        ex.shutdown();
+        if (Thread.currentThread() == pollerThread) return; // stop() from a listener: the cycle ends by itself
+        try {
+            if (!ex.awaitTermination(5, TimeUnit.SECONDS)) {
+                log.warn("poller did not stop within 5 s; interrupting");
+                ex.shutdownNow();
+            }
+        } catch (InterruptedException e) {
+            ex.shutdownNow();
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    @Override
+    public void close() {
+        stop();
+    }
+
+    /** The tags currently counted as present. */
+    public synchronized Set<TagRead> present() {
+        return Set.copyOf(present.values());
+    }
+
+    private void cycle() {
+        if (isStopped()) return;
+        Set<TagRead> seen;
+        try {
+            seen = reader.read();
+        } catch (ReaderException e) {
+            log.debug("read failed: {}", e.getMessage());
+            safely(() -> listener.onReadFailed(e));
+            return;
+        } catch (RuntimeException e) {
+            log.error("read failed unexpectedly", e);
+            return;
+        }
+        update(seen);
+    }
+
+    private synchronized boolean isStopped() {
+        return stopped;
+    }
+
+    private synchronized void update(Set<TagRead> seen) {
+        for (TagRead t : seen) sighted(t);
+        Set<String> seenEpcs = new java.util.HashSet<>();
+        for (TagRead t : seen) seenEpcs.add(t.epcHex());
+        for (String epc : List.copyOf(present.keySet())) {
+            if (seenEpcs.contains(epc)) continue;
+            int m = misses.merge(epc, 1, Integer::sum);
+            if (m >= missesBeforeDeparture) {
+                TagRead last = present.remove(epc);
+                misses.remove(epc);
+                safely(() -> listener.onDeparture(last));
+            }
+        }
+    }
+
+    private synchronized void sighted(TagRead t) {
+        boolean isNew = !present.containsKey(t.epcHex());
+        present.put(t.epcHex(), t);
+        misses.put(t.epcHex(), 0);
+        if (isNew) safely(() -> listener.onArrival(t));
+    }
+
+    private void safely(Runnable r) {
+        try {
+            r.run();
+        } catch (RuntimeException e) {
+            log.error("poller listener failed", e);
+        }
+    }
+}

@@ -1,0 +1,34 @@
+package org.autoid.pose.adapter.reader;
+
+import java.util.Set;
+
+/**
+ * An RFID reader as the station sees it: "which EPCs are in the field now", plus tags the
+ * reader reports on its own, plus the state of the connection. BRI is the first
+ * implementation ({@link BriReader}); LLRP (TCP 5084) would be another behind this interface.
+ */
+public interface TagReader extends AutoCloseable {
+
+    /**
+     * Reads the field once. Connects (or reconnects, respecting the back-off) when needed.
+     *
+     * @return the EPCs in the field, one entry per EPC (empty when there is no tag)
+     * @throws ReaderException when this read failed; the reader stays usable, call again later
+     */
+    Set<TagRead> read() throws ReaderException;
+
+    /** Listener for asynchronous tag reports; called on the thread that is talking to the reader. */
+    void addTagListener(TagListener listener);
+
+    void removeTagListener(TagListener listener);
+
+    void addConnectionListener(ConnectionListener listener);
+
+    void removeConnectionListener(ConnectionListener listener);
+
+    ConnectionStatus status();
+
+    /** Closes the link; idempotent. */
+    @Override
+    void close();
+}
