@@ -27,6 +27,8 @@ public final class PoseCommand implements Callable<Integer> {
         CommandLine cl = new CommandLine(new PoseCommand());
         // Subcommands: one line each. Keep this list sorted by issue.
         // (issue 2) bench
+        cl.addSubcommand(new ReaderCommand());    // (issue 5) reader
+        cl.addSubcommand(new ReaderSimCommand()); // (issue 5) reader-sim
         cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
             cmd.getErr().println("pose: " + ex.getMessage());
             return EXIT_SOME_FAILED;
