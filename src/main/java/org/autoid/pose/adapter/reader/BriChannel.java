@@ -106,6 +106,11 @@ final class BriChannel {
      * @return whether the reader answered
      */
     boolean resync() {
+        // Two tries: a single lost reply (line noise on the PING or its OK>) should not cost the link.
+        return resyncOnce() || resyncOnce();
+    }
+
+    private boolean resyncOnce() {
         try {
             drainUntilQuiet();
             framer.reset();

@@ -223,11 +223,22 @@ public final class BriReader implements TagReader {
     private void configure(BriChannel ch) throws ReaderException {
         // Whatever a previous session left half-sent is discarded by the resync before the first command.
         if (!ch.resync()) throw new ReaderException("reader at " + name + " does not answer PING", true);
-        ch.command("ATTRIB TAGTYPE=EPCC1G2");
-        ch.command("ATTRIB ANTS=" + config.antsAttribute());
-        ch.command("ATTRIB NOTAGRPT=ON");
-        version = ch.command("VER").texts();
-        if (config.eventReports()) ch.command(READ_COMMAND + " REPORT=EVENT");
+        configCommand(ch, "ATTRIB TAGTYPE=EPCC1G2");
+        configCommand(ch, "ATTRIB ANTS=" + config.antsAttribute());
+        configCommand(ch, "ATTRIB NOTAGRPT=ON");
+        version = configCommand(ch, "VER").texts();
+        if (config.eventReports()) configCommand(ch, READ_COMMAND + " REPORT=EVENT");
+    }
+
+    /** Setup commands are idempotent, so one broken reply is retried instead of failing the connect. */
+    private static BriReply configCommand(BriChannel ch, String command) throws ReaderException {
+        try {
+            return ch.command(command);
+        } catch (BriProtocolException e) {
+            if (e.linkLost()) throw e;
+            log.warn("retrying '{}' once: {}", command, e.getMessage());
+            return ch.command(command);
+        }
     }
 
     private void dropLink(String reason) {
