@@ -67,7 +67,7 @@ final class BriChannel {
                 String why = framer.hasPartialLine()
                         ? "half line '" + framer.partialPreview() + "' and no OK> within " + replyTimeout.toMillis() + " ms"
                         : "no OK> within " + replyTimeout.toMillis() + " ms (" + lines.size() + " lines received)";
-                log.warn("reply to '{}' from {} discarded: {}; resynchronising", command, link.describe(), why);
+                log.error("reply to '{}' from {} discarded: {}; resynchronising", command, link.describe(), why);
                 framer.reset();
                 boolean synced = resync();
                 throw new BriProtocolException("reply to '" + command + "' discarded: " + why
@@ -91,7 +91,7 @@ final class BriChannel {
         }
         if (broken != null) {
             // We did reach OK>, so the stream is in step again; only this reply is lost.
-            log.warn("reply to '{}' from {} discarded: {}", command, link.describe(), broken);
+            log.error("reply to '{}' from {} discarded: {}", command, link.describe(), broken);
             throw new BriProtocolException("reply to '" + command + "' discarded: " + broken, false);
         }
         BriReply reply = new BriReply(command, lines);

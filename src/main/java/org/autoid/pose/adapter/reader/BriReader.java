@@ -98,7 +98,7 @@ public final class BriReader implements TagReader {
                 tags.putIfAbsent(t.epcHex(), new TagRead(t.epcHex(), t.antenna(), now));
             } else if (!(line instanceof BriLine.NoTag)) {
                 // READ ANT,EPCID only prints tag lines; anything else means the reply is not trustworthy.
-                log.warn("reply to {} from {} discarded: unexpected line '{}'", READ_COMMAND, name, BriReply.text(line));
+                log.error("reply to {} from {} discarded: unexpected line '{}'", READ_COMMAND, name, BriReply.text(line));
                 throw new BriProtocolException("reply to " + READ_COMMAND + " discarded: unexpected line '"
                         + BriReply.text(line) + "'", false);
             }
