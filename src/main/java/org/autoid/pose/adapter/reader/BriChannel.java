@@ -61,8 +61,10 @@ final class BriChannel {
         List<BriLine> lines = new ArrayList<>();
         String broken = null;
         long deadline = System.nanoTime() + replyTimeout.toNanos();
+        // A peer flooding us with lines that never include OK> must not keep us here forever.
+        long hardDeadline = deadline + replyTimeout.toNanos();
         while (true) {
-            BriFrame frame = nextFrame(deadline);
+            BriFrame frame = System.nanoTime() - hardDeadline > 0 ? null : nextFrame(deadline);
             if (frame == null) {
                 String why = framer.hasPartialLine()
                         ? "half line '" + framer.partialPreview() + "' and no OK> within " + replyTimeout.toMillis() + " ms"
@@ -117,8 +119,9 @@ final class BriChannel {
             frames.clear();
             link.write("PING\n".getBytes(StandardCharsets.US_ASCII));
             long deadline = System.nanoTime() + replyTimeout.toNanos();
+            long hardDeadline = deadline + replyTimeout.toNanos();
             while (true) {
-                BriFrame frame = nextFrame(deadline);
+                BriFrame frame = System.nanoTime() - hardDeadline > 0 ? null : nextFrame(deadline);
                 if (frame == null) {
                     log.warn("resynchronising {} failed: no OK> to PING within {} ms", link.describe(), replyTimeout.toMillis());
                     return false;
@@ -140,7 +143,8 @@ final class BriChannel {
 
     /** Dispatches {@code EVT:} lines that arrived between replies; drops anything else as stray. */
     void drainEvents() throws ReaderException {
-        while (true) {
+        long hardDeadline = System.nanoTime() + replyTimeout.toNanos();
+        while (System.nanoTime() - hardDeadline < 0) {
             BriFrame frame = nextFrame(System.nanoTime());
             if (frame == null) return;
             if (!frame.isLine()) {
@@ -156,7 +160,7 @@ final class BriChannel {
     /** Waits up to {@code duration} for asynchronous events (for event-report mode without polling). */
     void listen(Duration duration) throws ReaderException {
         long deadline = System.nanoTime() + duration.toNanos();
-        while (System.nanoTime() < deadline) {
+        while (System.nanoTime() - deadline < 0) {
             BriFrame frame = nextFrame(deadline);
             if (frame == null) return;
             if (frame.isLine() && BriReplyParser.parse(frame.text()) instanceof BriLine.Event ev) events.accept(ev);
@@ -174,11 +178,16 @@ final class BriChannel {
         framer.reset();
     }
 
-    /** The next frame, reading the link until {@code deadline} (System.nanoTime); null on timeout. */
+    /**
+     * The next frame, reading the link at least once and until {@code deadline}
+     * (System.nanoTime); null when none arrived in time. A peer that streams bytes without
+     * ever finishing a line still ends at the deadline.
+     */
     private BriFrame nextFrame(long deadline) throws ReaderException {
-        while (frames.isEmpty()) {
-            int n = readLink();
-            if (n == 0 && System.nanoTime() - deadline >= 0) return null;
+        if (frames.isEmpty()) {
+            do {
+                readLink();
+            } while (frames.isEmpty() && System.nanoTime() - deadline < 0);
         }
         return frames.poll();
     }

@@ -103,6 +103,11 @@ public final class TagPoller implements AutoCloseable {
     }
 
     /** The tags currently counted as present. */
+    /** The poller's thread (null before start); for tests. */
+    Thread thread() {
+        return pollerThread;
+    }
+
     public synchronized Set<TagRead> present() {
         return Set.copyOf(present.values());
     }

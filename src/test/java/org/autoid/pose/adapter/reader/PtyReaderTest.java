@@ -3,6 +3,7 @@ package org.autoid.pose.adapter.reader;
 import org.junit.jupiter.api.io.TempDir;
 
 import java.nio.file.Path;
+import java.time.Duration;
 
 /**
  * The jSerialComm driver against the simulator across a socat pty pair: the simulator
@@ -14,6 +15,12 @@ class PtyReaderTest extends ReaderTransportContract {
     @TempDir
     Path dir;
     private SocatPtyPair pty;
+
+    /** socat relays through two ptys; leave room for a scheduler hiccup. */
+    @Override
+    Duration replyTimeout() {
+        return Duration.ofMillis(250);
+    }
 
     @Override
     void startFarEnd() throws Exception {

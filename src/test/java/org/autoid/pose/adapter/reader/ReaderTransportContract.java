@@ -27,7 +27,12 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 abstract class ReaderTransportContract {
     static final String EPC1 = "3005FB63AC1F3681EC880468";
     static final String EPC2 = "35000000A0000000000004D2";
-    static final Duration REPLY_TIMEOUT = Duration.ofMillis(300);
+    static final Duration REPLY_TIMEOUT = Duration.ofMillis(250);
+
+    /** Short, to keep the suite fast; loopback answers in well under a millisecond. */
+    Duration replyTimeout() {
+        return Duration.ofMillis(150);
+    }
 
     protected BriSimulator sim;
     protected BriReader reader;
@@ -46,7 +51,11 @@ abstract class ReaderTransportContract {
     void afterSimDisconnect() throws Exception {}
 
     static BriReaderConfig testConfig() {
-        return BriReaderConfig.defaults().withAntennas(List.of(1, 2)).withReplyTimeout(REPLY_TIMEOUT)
+        return testConfig(REPLY_TIMEOUT);
+    }
+
+    static BriReaderConfig testConfig(Duration replyTimeout) {
+        return BriReaderConfig.defaults().withAntennas(List.of(1, 2)).withReplyTimeout(replyTimeout)
                 .withBackoff(Duration.ofMillis(50), Duration.ofMillis(200));
     }
 
@@ -55,7 +64,7 @@ abstract class ReaderTransportContract {
         sim = new BriSimulator();
         sim.setTags(List.of(SimTag.of(EPC1, 1)));
         startFarEnd();
-        reader = new BriReader(opener(), testConfig(), "test reader");
+        reader = new BriReader(opener(), testConfig(replyTimeout()), "test reader");
         reader.addConnectionListener(statuses::add);
         reader.addTagListener(events::add);
     }
@@ -154,7 +163,7 @@ abstract class ReaderTransportContract {
         long t0 = System.nanoTime();
         assertThatThrownBy(() -> reader.read())
                 .isInstanceOfSatisfying(BriProtocolException.class, e -> assertThat(e.linkLost()).isFalse());
-        assertThat(Duration.ofNanos(System.nanoTime() - t0)).isLessThan(REPLY_TIMEOUT.multipliedBy(4));
+        assertThat(Duration.ofNanos(System.nanoTime() - t0)).isLessThan(replyTimeout().multipliedBy(4));
         for (int i = 0; i < 3; i++) assertThat(epcs(reader.read())).containsExactly(EPC1);
         assertThat(reader.status().state()).isEqualTo(ConnectionState.CONNECTED);
     }
@@ -162,7 +171,7 @@ abstract class ReaderTransportContract {
     @Test
     void aSlowReplyWithinTheTimeoutIsFine() throws Exception {
         reader.read();
-        sim.faults().delayMs(REPLY_TIMEOUT.toMillis() / 3).once(SimFault.DELAY);
+        sim.faults().delayMs(replyTimeout().toMillis() / 3).once(SimFault.DELAY);
         assertThat(epcs(reader.read())).containsExactly(EPC1);
     }
 
@@ -170,7 +179,7 @@ abstract class ReaderTransportContract {
     void aReplyLaterThanTheTimeoutIsDiscardedAndDoesNotPoisonTheNext() throws Exception {
         reader.read();
         sim.setTags(List.of(SimTag.of(EPC2, 1)));
-        sim.faults().delayMs(REPLY_TIMEOUT.toMillis() + 150).once(SimFault.DELAY);
+        sim.faults().delayMs(replyTimeout().toMillis() + 150).once(SimFault.DELAY);
         assertThatThrownBy(() -> reader.read()).isInstanceOf(BriProtocolException.class);
         sim.setTags(List.of(SimTag.of(EPC1, 1)));
         for (int i = 0; i < 3; i++) assertThat(epcs(reader.read())).containsExactly(EPC1);
@@ -210,7 +219,7 @@ abstract class ReaderTransportContract {
         for (int i = 0; i < 3; i++) {
             long t0 = System.nanoTime();
             assertThatThrownBy(() -> reader.read()).isInstanceOf(ReaderException.class);
-            assertThat(Duration.ofNanos(System.nanoTime() - t0)).isLessThan(REPLY_TIMEOUT.multipliedBy(5));
+            assertThat(Duration.ofNanos(System.nanoTime() - t0)).isLessThan(replyTimeout().multipliedBy(5));
         }
         assertThat(reader.status().state()).isEqualTo(ConnectionState.RECONNECTING);
         startFarEnd();
@@ -223,7 +232,7 @@ abstract class ReaderTransportContract {
     void givesUpAfterMaxAttemptsWhenConfigured() throws Exception {
         reader.close();
         killFarEnd();
-        reader = new BriReader(opener(), testConfig().withMaxAttempts(2).withBackoff(Duration.ofMillis(10), Duration.ofMillis(10)), "t");
+        reader = new BriReader(opener(), testConfig(replyTimeout()).withMaxAttempts(2).withBackoff(Duration.ofMillis(10), Duration.ofMillis(10)), "t");
         reader.addConnectionListener(statuses::add);
         assertThatThrownBy(() -> reader.read()).isInstanceOf(ReaderException.class);
         Thread.sleep(20);

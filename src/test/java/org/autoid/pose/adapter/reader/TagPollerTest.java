@@ -146,7 +146,9 @@ class TagPollerTest {
         int reads = r.reads.get();
         Thread.sleep(30);
         assertThat(r.reads.get()).isEqualTo(reads);
-        assertThat(Thread.getAllStackTraces().keySet()).noneMatch(t -> t.getName().equals("tag-poller") && t.isAlive());
+        Thread t = holder[0].thread();
+        t.join(2000);
+        assertThat(t.isAlive()).isFalse();
     }
 
     @Test

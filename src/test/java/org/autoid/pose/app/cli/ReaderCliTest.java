@@ -35,12 +35,44 @@ class ReaderCliTest {
     record Run(int exit, String out, String err) {}
 
     static Run run(String... args) {
+        return run(new StringWriter(), args);
+    }
+
+    /** {@code out} may be watched from another thread (StringWriter is synchronised). */
+    static Run run(StringWriter out, String... args) {
         CommandLine cl = PoseCommand.commandLine();
-        StringWriter out = new StringWriter(), err = new StringWriter();
+        StringWriter err = new StringWriter();
         cl.setOut(new PrintWriter(out, true));
         cl.setErr(new PrintWriter(err, true));
         int exit = cl.execute(args);
         return new Run(exit, out.toString(), err.toString());
+    }
+
+    /** Runs on its own thread (not the common pool, which may have a single thread). */
+    static <T> CompletableFuture<T> inThread(java.util.function.Supplier<T> work) {
+        CompletableFuture<T> f = new CompletableFuture<>();
+        Thread t = new Thread(() -> {
+            try {
+                f.complete(work.get());
+            } catch (Throwable e) {
+                f.completeExceptionally(e);
+            }
+        });
+        t.setDaemon(true);
+        t.start();
+        return f;
+    }
+
+    static void awaitListening(int port) throws InterruptedException {
+        long deadline = System.nanoTime() + Duration.ofSeconds(3).toNanos();
+        while (System.nanoTime() < deadline) {
+            try (java.net.Socket ignored = new java.net.Socket("127.0.0.1", port)) {
+                return;
+            } catch (java.io.IOException e) {
+                Thread.sleep(20);
+            }
+        }
+        throw new AssertionError("reader-sim did not listen on " + port + " within 3 s");
     }
 
     static int freePort() throws Exception {
@@ -53,15 +85,21 @@ class ReaderCliTest {
     void readerPrintsArrivalsAndDeparturesAsJsonLines() throws Exception {
         try (BriSimulator sim = new BriSimulator(); SimTcpServer server = sim.listenTcp(0)) {
             sim.addTag(SimTag.of(EPC, 1));
-            CompletableFuture.runAsync(() -> {
-                try {
-                    Thread.sleep(400);
-                } catch (InterruptedException ignored) {
-                    return;
+            StringWriter out = new StringWriter();
+            Thread mover = new Thread(() -> {
+                long deadline = System.nanoTime() + Duration.ofSeconds(8).toNanos();
+                while (!out.toString().contains("arrival") && System.nanoTime() < deadline) {
+                    try {
+                        Thread.sleep(10);
+                    } catch (InterruptedException ignored) {
+                        return;
+                    }
                 }
-                sim.clearTags();
+                sim.clearTags(); // the box leaves the field
             });
-            Run r = run("reader", "--tcp", "127.0.0.1:" + server.port(), "--period", "20", "--misses", "2",
+            mover.setDaemon(true);
+            mover.start();
+            Run r = run(out, "reader", "--tcp", "127.0.0.1:" + server.port(), "--period", "20", "--misses", "2",
                     "--timeout", "300", "--count", "2", "--duration", "10s");
             assertThat(r.exit()).as(r.err()).isEqualTo(PoseCommand.EXIT_OK);
             List<String> lines = r.out().lines().toList();
@@ -99,13 +137,14 @@ class ReaderCliTest {
         Path tags = dir.resolve("tags.txt");
         Files.writeString(tags, "# two boxes\n" + EPC + " 2\n35000000A0000000000004D2 1 0 100000\n");
         int port = freePort();
-        CompletableFuture<Run> sim = CompletableFuture.supplyAsync(() ->
+        CompletableFuture<Run> sim = inThread(() ->
                 run("reader-sim", "--tcp", String.valueOf(port), "--tags", tags.toString(), "--drop-every", "4", "--duration", "4s"));
         BriReader reader = BriReader.tcp("127.0.0.1", port, BriReaderConfig.defaults().withAntennas(List.of(1, 2))
                 .withReplyTimeout(Duration.ofMillis(300)).withBackoff(Duration.ofMillis(20), Duration.ofMillis(50)));
+        awaitListening(port);
         int ok = 0, failed = 0;
         Set<TagRead> seen = Set.of();
-        long deadline = System.nanoTime() + Duration.ofSeconds(5).toNanos();
+        long deadline = System.nanoTime() + Duration.ofMillis(2500).toNanos();
         while (ok < 3 && System.nanoTime() < deadline) {
             try {
                 seen = reader.read();
@@ -127,7 +166,7 @@ class ReaderCliTest {
     @Test
     void readerSimAndReaderOverASocatPty(@TempDir Path dir) throws Exception {
         try (SocatPtyPair pty = new SocatPtyPair(dir)) {
-            CompletableFuture<Run> sim = CompletableFuture.supplyAsync(() ->
+            CompletableFuture<Run> sim = inThread(() ->
                     run("reader-sim", "--pty", pty.deviceEnd(), "--tag", EPC + ":1", "--duration", "2s"));
             Run r = run("reader", "--port", pty.hostEnd(), "--period", "20", "--timeout", "300", "--count", "1", "--duration", "1800ms");
             assertThat(r.exit()).as(r.err()).isEqualTo(PoseCommand.EXIT_OK);
