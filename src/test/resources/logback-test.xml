@@ -1,7 +1,7 @@
 <configuration>
   <appender name="STDERR" class="ch.qos.logback.core.ConsoleAppender">
     <target>System.err</target>
-    <encoder><pattern>%-5level %logger{36} - %msg%n</pattern></encoder>
+    <encoder><pattern>%d{HH:mm:ss.SSS} %-5level [%thread] %logger{20} - %msg%n</pattern></encoder>
   </appender>
-  <root level="WARN"><appender-ref ref="STDERR"/></root>
+  <root level="${POSE_LOG_LEVEL:-WARN}"><appender-ref ref="STDERR"/></root>
 </configuration>

@@ -34,6 +34,8 @@ public final class PoseCommand implements Callable<Integer> {
         cl.addSubcommand(new EpcCommand());      // (issue 4) epc decode/encode
         cl.addSubcommand(new OnsCommand());      // (issue 4) ons resolve
         cl.addSubcommand(new PmlCommand());      // (issue 4) pml show
+        cl.addSubcommand(new ReaderCommand());    // (issue 5) reader
+        cl.addSubcommand(new ReaderSimCommand()); // (issue 5) reader-sim
         cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
             cmd.getErr().println("pose: " + ex.getMessage());
             return EXIT_SOME_FAILED;
