@@ -52,7 +52,7 @@ public final class SideReader {
                     if (s > 0.25) clearlyFg++;
                     else if (s < -0.25) clearlyBg++;
                 }
-            if (Math.min(clearlyFg, clearlyBg) > 2) {
+            if (clearlyFg > 0 && clearlyBg > 0) {
                 failure = "cell " + i + " not uniform (" + clearlyFg + " of 9 samples marker-coloured, " + clearlyBg + " surround-coloured)";
                 return null;
             }
