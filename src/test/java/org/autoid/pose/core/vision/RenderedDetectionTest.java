@@ -75,6 +75,25 @@ class RenderedDetectionTest {
     }
 
     @Test
+    void heavyMotionBlurLosesMarkersButNeverReadsAWrongSide() {
+        MarkerDetector det = new MarkerDetector();
+        int wrong = 0, detected = 0, frames = 0;
+        for (double blur : new double[] {5, 6, 8}) {
+            for (SceneSpec s0 : SceneSuites.suite(SceneSuites.MOTION_BLUR, 60, 11)) {
+                SceneSpec s = s0.toBuilder().motion(blur, s0.motion().angleDeg()).build();
+                RenderedScene scene = SceneRenderer.render(s);
+                MarkerObservation m = nearest(det.detect(scene.image()), scene.truth());
+                frames++;
+                if (m == null) continue;
+                detected++;
+                if (m.side() != scene.truth().sideUp()) wrong++;
+            }
+        }
+        System.out.printf(Locale.ROOT, "[motion blur 5-8 px] %d of %d detected, %d wrong sides%n", detected, frames, wrong);
+        assertThat(wrong).isZero();
+    }
+
+    @Test
     void emptyTablesWithClutterAndTextGiveNoDetection() {
         MarkerDetector det = new MarkerDetector();
         int fp = 0;
