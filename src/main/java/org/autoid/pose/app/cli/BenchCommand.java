@@ -3,6 +3,7 @@ package org.autoid.pose.app.cli;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.autoid.pose.adapter.image.ImageFiles;
+import org.autoid.pose.app.cli.batch.ImageList;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.pose.ErrorTable;
 import org.autoid.pose.core.sim.SceneRenderer;
@@ -21,7 +22,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import java.util.stream.Stream;
 
 /**
  * {@code pose bench [DIR | --size WxH --frames N]}: decodes or renders all frames first, then
@@ -44,12 +44,7 @@ public final class BenchCommand implements Callable<Integer> {
         String source;
         if (dir != null) {
             if (!Files.isDirectory(dir)) throw new IllegalArgumentException(dir + " is not a folder");
-            try (Stream<Path> s = Files.list(dir)) {
-                for (Path p : s.sorted().toList()) {
-                    String n = p.getFileName().toString().toLowerCase(Locale.ROOT);
-                    if (n.endsWith(".png") || n.endsWith(".jpg") || n.endsWith(".jpeg") || n.endsWith(".bmp")) imgs.add(ImageFiles.read(p));
-                }
-            }
+            for (Path p : ImageList.expand(java.util.List.of(dir))) imgs.add(ImageFiles.read(p));
             if (imgs.isEmpty()) throw new IllegalArgumentException(dir + " holds no PNG, JPEG or BMP frames");
             source = dir.toString();
         } else {

@@ -12,16 +12,16 @@ import java.util.stream.Stream;
  * The batch's inputs: image files as given, and the PNG, JPEG and BMP files directly inside each
  * folder given, sorted by name (folders are not descended into).
  */
-final class ImageList {
+public final class ImageList {
     private ImageList() {}
 
-    static boolean isImageName(Path p) {
+    public static boolean isImageName(Path p) {
         String n = p.getFileName().toString().toLowerCase(Locale.ROOT);
         return n.endsWith(".png") || n.endsWith(".jpg") || n.endsWith(".jpeg") || n.endsWith(".bmp");
     }
 
     /** Expands folders; a path that does not exist is kept so that it gets its own error line. */
-    static List<Path> expand(List<Path> paths) throws IOException {
+    public static List<Path> expand(List<Path> paths) throws IOException {
         List<Path> out = new ArrayList<>();
         for (Path p : paths) {
             if (Files.isDirectory(p)) {
