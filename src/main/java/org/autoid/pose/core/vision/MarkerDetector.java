@@ -78,10 +78,11 @@ public final class MarkerDetector {
             if (!found.isEmpty()) break;
         }
         boolean usedLocal = false;
-        if (found.isEmpty() && cfg.localFallback()) {
+        // Global threshold found nothing: tile thresholds, first min/max (gradients), then mean (shadow edges).
+        for (int pass = 0; pass < 2 && found.isEmpty() && cfg.localFallback(); pass++) {
             usedLocal = true;
             t = System.nanoTime();
-            local.compute(g, LocalThreshold.tileFor(g.width, g.height), choice.value(), 40);
+            local.compute(g, LocalThreshold.tileFor(g.width, g.height), choice.value(), 40, pass == 1);
             nanos[1] += System.nanoTime() - t;
             for (Polarity p : order) {
                 scan(g, p, choice.value(), local, ThresholdSelector.Method.LOCAL, found, rej, candidates, nanos);
