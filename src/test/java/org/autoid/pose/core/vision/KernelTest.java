@@ -168,6 +168,29 @@ class KernelTest {
     }
 
     @Test
+    void meanTileThresholdKeepsBothSidesOfAHardShadowEdge() {
+        GrayU8 g = new GrayU8(96, 96);
+        // Stripes 230 on 40, and at x >= 50 the same in a 60 % shadow: 92 on 16.
+        for (int y = 0; y < 96; y++)
+            for (int x = 0; x < 96; x++) {
+                int v = (y / 4) % 2 == 0 ? 230 : 40;
+                g.set(x, y, x >= 50 ? v * 4 / 10 : v);
+            }
+        LocalThreshold lt = new LocalThreshold();
+        lt.compute(g, 16, 127, 30, true);
+        int wrong = 0;
+        for (int y = 0; y < 96; y++)
+            for (int x = 0; x < 96; x++) if ((g.get(x, y) > lt.threshold(x, y)) != ((y / 4) % 2 == 0)) wrong++;
+        assertThat(wrong).isZero();
+        // The min/max mid-level puts the shaded stripes next to the edge under the threshold.
+        lt.compute(g, 16, 127, 30, false);
+        int wrongMinMax = 0;
+        for (int y = 0; y < 96; y++)
+            for (int x = 0; x < 96; x++) if ((g.get(x, y) > lt.threshold(x, y)) != ((y / 4) % 2 == 0)) wrongMinMax++;
+        assertThat(wrongMinMax).isPositive();
+    }
+
+    @Test
     void homographyMapsTheFourCornersExactly() {
         double[] src = {-3.5, -1.5, 3.5, -1.5, 3.5, 1.5, -3.5, 1.5};
         double[] dst = {10, 20, 80, 25, 78, 50, 12, 48};
