@@ -1,0 +1,435 @@
+package org.autoid.pose.station;
+
+import org.autoid.pose.adapter.camera.Frame;
+import org.autoid.pose.adapter.camera.FrameSource;
+import org.autoid.pose.adapter.camera.FrameSourceException;
+import org.autoid.pose.adapter.reader.ConnectionStatus;
+import org.autoid.pose.adapter.reader.ReaderException;
+import org.autoid.pose.adapter.reader.TagPoller;
+import org.autoid.pose.adapter.reader.TagRead;
+import org.autoid.pose.core.autoid.Epc;
+import org.autoid.pose.core.autoid.ObjectInfo;
+import org.autoid.pose.core.geometry.BoxDimensions;
+import org.autoid.pose.core.geometry.CameraModel;
+import org.autoid.pose.core.geometry.CameraParams;
+import org.autoid.pose.core.geometry.ExactCamera;
+import org.autoid.pose.core.geometry.PaperCamera;
+import org.autoid.pose.core.geometry.PoseSolver;
+import org.autoid.pose.core.pose.BoxMatcher;
+import org.autoid.pose.core.pose.FramePose;
+import org.autoid.pose.core.pose.PoseFinder;
+import org.autoid.pose.core.vision.DetectionResult;
+import org.autoid.pose.core.vision.MarkerDetector;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.ArrayBlockingQueue;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicLong;
+
+/**
+ * The paper's §5.2 loop, continuously: query the reader, fetch the object's data through ONS/PML,
+ * capture a frame, process it, determine the pose — and publish each outcome as an immutable
+ * {@link StationEvent}.
+ *
+ * <p>Threads: the reader's poller ({@link TagPoller}) keeps the field of EPCs and starts lookups
+ * on arrivals; lookups run on lookup threads and are cached per EPC class; the capture thread
+ * grabs frames into a single slot (the newest wins, capture never waits for detection); the
+ * detection thread takes the newest frame, detects markers and matches them to the boxes in
+ * the field; one event thread delivers all events to the listeners in order. Nothing on the
+ * frame path waits for the reader or for a lookup.
+ *
+ * <pre>
+ * Station st = new Station(StationConfig.builder(source, reader, cameraParams).build());
+ * st.addListener(e -> { if (e instanceof PoseEvent p) ... });
+ * st.start();  ...  st.stop();
+ * </pre>
+ */
+public final class Station implements AutoCloseable {
+    private static final Logger log = LoggerFactory.getLogger(Station.class);
+    private static final StationEvent END = new CameraEvent(Instant.EPOCH, CameraEvent.State.ENDED, "", "");
+
+    /** Counters since start. {@code captured = processed + dropped (+ one in the slot)}. */
+    public record Stats(long captured, long processed, long dropped, long frameErrors, long events) {}
+
+    private final StationConfig cfg;
+    private final FrameSource source;
+    private final String sourceName;
+    private final List<StationListener> listeners = new CopyOnWriteArrayList<>();
+    private final BlockingQueue<StationEvent> queue = new ArrayBlockingQueue<>(1024);
+    private final LatestFrameSlot slot = new LatestFrameSlot();
+    private final Map<String, TagRead> field = new LinkedHashMap<>();
+    private final Map<String, Optional<Epc>> decoded = new ConcurrentHashMap<>();
+    private final Map<String, ObjectInfoEvent> objects = new ConcurrentHashMap<>();
+    private final ObjectLookup lookup;
+    private final BoxMatcher matcher;
+    private final CountDownLatch sourceEnded = new CountDownLatch(1);
+    private final AtomicLong captured = new AtomicLong(), processed = new AtomicLong(), frameErrors = new AtomicLong(),
+            delivered = new AtomicLong();
+    private volatile FrameEvent latest;
+    private volatile CameraEvent cameraState;
+    private volatile ConnectionStatus readerStatus;
+    private volatile boolean running, stopped, readFailing;
+    private Thread captureThread, detectThread, eventThread;
+    private TagPoller poller;
+
+    public Station(StationConfig cfg) {
+        this.cfg = cfg;
+        this.source = cfg.source();
+        this.sourceName = source.describe();
+        CameraParams p = cfg.camera();
+        CameraModel cm = cfg.paperModel() ? new PaperCamera(p) : new ExactCamera(p);
+        this.matcher = new BoxMatcher(new PoseFinder(new PoseSolver(cm, cfg.moduleTolerance())));
+        this.lookup = new ObjectLookup(cfg.ons(), cfg.pml(), cfg.lookupTimeout(), cfg.lookupRetry(), e -> {
+            objects.put(e.epcHex(), e);
+            publish(e);
+        });
+        this.readerStatus = cfg.reader().status();
+    }
+
+    public StationConfig config() {
+        return cfg;
+    }
+
+    /** Listeners added before {@link #start()} see every event. */
+    public void addListener(StationListener l) {
+        listeners.add(l);
+    }
+
+    public void removeListener(StationListener l) {
+        listeners.remove(l);
+    }
+
+    public synchronized void start() {
+        if (running || stopped) throw new IllegalStateException("station already started or stopped");
+        running = true;
+        eventThread = thread("station-events", this::deliverLoop);
+        cfg.reader().addConnectionListener(s -> {
+            readerStatus = s;
+            if (s.state() == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED) readFailing = false;
+            publish(new ReaderEvent(Instant.now(), s, ""));
+        });
+        poller = new TagPoller(cfg.reader(), cfg.pollPeriod(), cfg.misses(), new TagPoller.Listener() {
+            @Override
+            public void onArrival(TagRead tag) {
+                arrived(tag);
+            }
+
+            @Override
+            public void onDeparture(TagRead lastSeen) {
+                synchronized (field) {
+                    field.remove(lastSeen.epcHex());
+                }
+                publish(new TagDepartedEvent(Instant.now(), lastSeen));
+            }
+
+            @Override
+            public void onReadFailed(ReaderException e) {
+                if (!readFailing) {
+                    readFailing = true;
+                    publish(new ReaderEvent(Instant.now(), cfg.reader().status(), e.getMessage()));
+                }
+            }
+        });
+        detectThread = thread("station-detect", this::detectLoop);
+        captureThread = thread("station-capture", this::captureLoop);
+        poller.start();
+    }
+
+    private static Thread thread(String name, Runnable r) {
+        Thread t = new Thread(r, name);
+        t.setDaemon(true);
+        t.start();
+        return t;
+    }
+
+    /**
+     * Stops everything and closes the source and the reader; the frame in the slot is still
+     * processed and every event made so far is delivered before this returns. Idempotent.
+     */
+    public void stop() {
+        synchronized (this) {
+            if (stopped) return;
+            stopped = true;
+            if (!running) return;
+            running = false;
+        }
+        source.close();
+        join(captureThread);
+        slot.close();
+        join(detectThread);
+        poller.stop();
+        cfg.reader().close();
+        lookup.close();
+        try {
+            queue.put(END);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        join(eventThread);
+    }
+
+    @Override
+    public void close() {
+        stop();
+    }
+
+    private static void join(Thread t) {
+        if (t == null || t == Thread.currentThread()) return;
+        try {
+            t.join(5000);
+            if (t.isAlive()) {
+                log.warn("{} did not stop in 5 s; interrupting", t.getName());
+                t.interrupt();
+                t.join(2000);
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** Waits until the source has no more frames (a folder played once) or the timeout passes. */
+    public boolean awaitSourceEnd(long timeout, TimeUnit unit) throws InterruptedException {
+        return sourceEnded.await(timeout, unit);
+    }
+
+    // ---- what a GUI reads at any time ----
+
+    /** The last processed frame's event: its image, detection (markers to overlay) and results; null before the first. */
+    public FrameEvent latestFrame() {
+        return latest;
+    }
+
+    /** The EPCs in the reader's field now, in arrival order. */
+    public List<TagRead> field() {
+        synchronized (field) {
+            return List.copyOf(field.values());
+        }
+    }
+
+    /** The box found for this EPC (hex), if its lookup has succeeded. */
+    public Optional<ObjectInfo> objectInfo(String epcHex) {
+        ObjectInfoEvent e = objects.get(TagRead.normalize(epcHex));
+        return e == null ? Optional.empty() : e.info();
+    }
+
+    /** The last lookup outcome per EPC (hex). */
+    public Map<String, ObjectInfoEvent> lookups() {
+        return Map.copyOf(objects);
+    }
+
+    public ConnectionStatus readerStatus() {
+        return readerStatus;
+    }
+
+    /** The camera's last state event, null before the first frame or error. */
+    public CameraEvent cameraStatus() {
+        return cameraState;
+    }
+
+    public String sourceName() {
+        return sourceName;
+    }
+
+    public Stats stats() {
+        return new Stats(captured.get(), processed.get(), slot.droppedTotal(), frameErrors.get(), delivered.get());
+    }
+
+    // ---- threads ----
+
+    private void arrived(TagRead tag) {
+        synchronized (field) {
+            field.put(tag.epcHex(), tag);
+        }
+        Optional<Epc> epc = decode(tag.epcHex());
+        readFailing = false;
+        publish(new TagArrivedEvent(Instant.now(), tag, epc));
+        epc.ifPresent(e -> lookup.state(e, tag.epcHex()));
+    }
+
+    private Optional<Epc> decode(String hex) {
+        return decoded.computeIfAbsent(hex, h -> {
+            try {
+                return Optional.of(Epc.fromHex(h));
+            } catch (RuntimeException e) {
+                return Optional.empty();
+            }
+        });
+    }
+
+    private void captureLoop() {
+        while (running) {
+            Frame f;
+            try {
+                f = source.grab();
+            } catch (InterruptedException e) {
+                break;
+            } catch (FrameSourceException e) {
+                if (!running) break;
+                switch (e.kind()) {
+                    case CORRUPT_FRAME -> {
+                        frameErrors.incrementAndGet();
+                        camera(CameraEvent.State.FRAME_ERROR, e.getMessage());
+                    }
+                    case LOST -> {
+                        frameErrors.incrementAndGet();
+                        camera(CameraEvent.State.LOST, e.getMessage());
+                        pause(50);
+                    }
+                    case UNAVAILABLE, CLOSED -> {
+                        camera(CameraEvent.State.ENDED, e.getMessage());
+                        sourceEnded.countDown();
+                        slot.close();
+                        return;
+                    }
+                }
+                continue;
+            } catch (RuntimeException e) {
+                if (!running) break;
+                frameErrors.incrementAndGet();
+                log.warn("frame source failed", e);
+                camera(CameraEvent.State.FRAME_ERROR, sourceName + ": " + e);
+                pause(100);
+                continue;
+            }
+            captured.incrementAndGet();
+            CameraEvent c = cameraState;
+            if (c == null || c.state() != CameraEvent.State.STREAMING) camera(CameraEvent.State.STREAMING, "");
+            slot.put(f);
+        }
+        slot.close();
+    }
+
+    private void camera(CameraEvent.State s, String msg) {
+        CameraEvent e = new CameraEvent(Instant.now(), s, sourceName, msg);
+        cameraState = e;
+        publish(e);
+    }
+
+    private static void pause(long ms) {
+        try {
+            Thread.sleep(ms);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    private void detectLoop() {
+        MarkerDetector detector = new MarkerDetector(cfg.detector());
+        while (true) {
+            LatestFrameSlot.Taken t;
+            try {
+                t = slot.take();
+            } catch (InterruptedException e) {
+                return;
+            }
+            if (t == null) return;
+            try {
+                FrameEvent e = process(detector, t);
+                latest = e;
+                processed.incrementAndGet();
+                publish(e);
+            } catch (RuntimeException | OutOfMemoryError e) {
+                log.error("processing frame {} failed", t.frame().seq(), e);
+            }
+        }
+    }
+
+    FrameEvent process(MarkerDetector detector, LatestFrameSlot.Taken t) {
+        Frame f = t.frame();
+        long tTake = System.nanoTime();
+        List<TagRead> tags = field();
+        CameraParams cam = cfg.camera();
+        boolean sizeOk = f.image().width == cam.width() && f.image().height == cam.height();
+        DetectionResult det = sizeOk ? detector.detect(f.image()) : null;
+        long tDet = System.nanoTime();
+        TagResult[] out = new TagResult[tags.size()];
+        List<Integer> resolvedIdx = new ArrayList<>();
+        List<BoxDimensions> boxes = new ArrayList<>();
+        List<ObjectInfo> infos = new ArrayList<>();
+        for (int i = 0; i < tags.size(); i++) {
+            String hex = tags.get(i).epcHex();
+            Optional<Epc> epc = decode(hex);
+            if (!sizeOk) {
+                out[i] = new TagResult(hex, epc, Optional.empty(), TagResult.Status.ERROR, null, "frame is " + f.image().width + "x"
+                        + f.image().height + " but the camera file says " + cam.width() + "x" + cam.height());
+                continue;
+            }
+            if (epc.isEmpty()) {
+                out[i] = new TagResult(hex, epc, Optional.empty(), TagResult.Status.LOOKUP_FAILED, null,
+                        hex + " is not an EPC this station decodes (GID-96, SGTIN-96, SSCC-96)");
+                continue;
+            }
+            ObjectLookup.State s = lookup.state(epc.get(), hex);
+            if (s instanceof ObjectLookup.Pending) {
+                out[i] = new TagResult(hex, epc, Optional.empty(), TagResult.Status.LOOKUP_PENDING, null,
+                        "looking up " + epc.get().toPureUri() + " (ONS, PML)");
+            } else if (s instanceof ObjectLookup.Failed fl) {
+                out[i] = new TagResult(hex, epc, Optional.empty(), TagResult.Status.LOOKUP_FAILED, null, fl.error());
+            } else if (s instanceof ObjectLookup.Found fd) {
+                ObjectInfo info = fd.info().withEpc(epc.get());
+                resolvedIdx.add(i);
+                boxes.add(info.dimensions());
+                infos.add(info);
+            }
+        }
+        if (!boxes.isEmpty()) {
+            List<FramePose> poses = matcher.match(det, boxes);
+            for (int k = 0; k < poses.size(); k++) {
+                int i = resolvedIdx.get(k);
+                FramePose fp = poses.get(k);
+                TagResult.Status st = switch (fp.status()) {
+                    case OK -> TagResult.Status.OK;
+                    case NO_MARKER -> TagResult.Status.NO_MARKER;
+                    case AMBIGUOUS -> TagResult.Status.AMBIGUOUS;
+                    case ERROR -> TagResult.Status.ERROR;
+                };
+                String hex = tags.get(i).epcHex();
+                out[i] = new TagResult(hex, decode(hex), Optional.of(infos.get(k)), st, fp, fp.message());
+            }
+        }
+        long tPose = System.nanoTime();
+        FrameInfo.Timings tm = new FrameInfo.Timings(f.captureMs(), (tTake - f.captureNanos()) / 1e6, (tDet - tTake) / 1e6,
+                (tPose - tDet) / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6);
+        return FrameEvent.of(FrameInfo.of(f, det, tm, t.droppedBefore(), sourceName), List.of(out));
+    }
+
+    private void publish(StationEvent e) {
+        if (eventThread == null) return;
+        try {
+            queue.put(e);
+        } catch (InterruptedException ex) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    private void deliverLoop() {
+        while (true) {
+            StationEvent e;
+            try {
+                e = queue.take();
+            } catch (InterruptedException ex) {
+                return;
+            }
+            if (e == END) return;
+            for (StationListener l : listeners) {
+                try {
+                    l.onEvent(e);
+                } catch (RuntimeException ex) {
+                    log.error("station listener failed on {}", e.getClass().getSimpleName(), ex);
+                }
+            }
+            delivered.incrementAndGet();
+        }
+    }
+}
