@@ -8,7 +8,9 @@ import java.io.ByteArrayOutputStream;
 import java.io.EOFException;
 import java.io.IOException;
 import java.io.InputStream;
-import java.net.HttpURLConnection;
+import java.io.OutputStream;
+import java.net.InetSocketAddress;
+import java.net.Socket;
 import java.net.SocketTimeoutException;
 import java.net.URI;
 import java.nio.charset.StandardCharsets;
@@ -19,8 +21,10 @@ import java.util.Locale;
 /**
  * An MJPEG camera over HTTP: a {@code multipart/x-mixed-replace} response whose parts are JPEG
  * images (what IP cameras, {@code mjpg-streamer}, {@code ffmpeg -f mpjpeg} and most phone camera
- * apps serve). A direct reader over {@link HttpURLConnection} rather than webcam-capture's ipcam
- * driver: it needs no driver registry, has real connect/read timeouts, and each failure is
+ * apps serve). A direct HTTP/1.1 reader (plain or chunked bodies) rather than webcam-capture's ipcam
+ * driver, and over a plain socket rather than {@code HttpURLConnection} (whose {@code disconnect()}
+ * does not unblock a reading thread): it needs no driver registry, has real connect/read timeouts,
+ * {@link #close()} ends a blocked grab at once, and each failure is
  * classified — a part that does not decode is {@link FrameSourceException.Kind#CORRUPT_FRAME}
  * and the stream goes on; an ended, cut or silent stream is {@link FrameSourceException.Kind#LOST}
  * and the next grab reconnects, after a back-off that doubles from {@code backoffInitial} to
@@ -35,7 +39,7 @@ public final class MjpegFrameSource implements FrameSource {
 
     private final URI uri;
     private final Duration connectTimeout, readTimeout, backoffInitial, backoffMax;
-    private volatile HttpURLConnection connection;
+    private volatile Socket connection;
     private InputStream in;
     private byte[] boundary; // "--" + boundary
     private boolean boundaryConsumed;
@@ -105,24 +109,47 @@ public final class MjpegFrameSource implements FrameSource {
             Thread.sleep(Math.min(50, wait / 1_000_000 + 1));
             wait = retryAtNanos - System.nanoTime();
         }
-        HttpURLConnection c = null;
+        Socket c = null;
         try {
-            c = (HttpURLConnection) uri.toURL().openConnection();
-            c.setConnectTimeout((int) connectTimeout.toMillis());
-            c.setReadTimeout((int) readTimeout.toMillis());
-            c.setUseCaches(false);
+            boolean tls = uri.getScheme().equalsIgnoreCase("https");
+            String host = uri.getHost();
+            if (host == null) throw new IOException("no host in " + uri);
+            int port = uri.getPort() > 0 ? uri.getPort() : tls ? 443 : 80;
+            c = tls ? javax.net.ssl.SSLSocketFactory.getDefault().createSocket() : new Socket();
             connection = c;
-            int status = c.getResponseCode();
-            if (status != 200) throw new IOException("HTTP status " + status);
-            String type = c.getContentType();
+            if (closed) throw new IOException("closed");
+            c.connect(new InetSocketAddress(host, port), (int) connectTimeout.toMillis());
+            c.setSoTimeout((int) readTimeout.toMillis());
+            String path = uri.getRawPath() == null || uri.getRawPath().isEmpty() ? "/" : uri.getRawPath();
+            if (uri.getRawQuery() != null) path += "?" + uri.getRawQuery();
+            OutputStream o = c.getOutputStream();
+            o.write(("GET " + path + " HTTP/1.1\r\nHost: " + host + (uri.getPort() > 0 ? ":" + port : "")
+                    + "\r\nAccept: multipart/x-mixed-replace, */*\r\nUser-Agent: pose-station\r\nConnection: close\r\n\r\n")
+                    .getBytes(StandardCharsets.ISO_8859_1));
+            o.flush();
+            in = new BufferedInputStream(c.getInputStream(), 1 << 16);
+            String status = readLine();
+            String[] st = status.split(" ", 3);
+            if (st.length < 2 || !st[0].startsWith("HTTP/")) throw new IOException("not an HTTP response: " + status);
+            String type = null;
+            boolean chunked = false;
+            for (String h = readLine(); !h.isEmpty(); h = readLine()) {
+                int colon = h.indexOf(':');
+                if (colon <= 0) continue;
+                String name = h.substring(0, colon).trim(), value = h.substring(colon + 1).trim();
+                if (name.equalsIgnoreCase("Content-Type")) type = value;
+                if (name.equalsIgnoreCase("Transfer-Encoding") && value.toLowerCase(Locale.ROOT).contains("chunked")) chunked = true;
+            }
+            if (!st[1].equals("200")) throw new IOException("HTTP status " + st[1]);
             String b = boundaryOf(type);
             if (b == null) throw new IOException("not an MJPEG stream (Content-Type " + type + ")");
             boundary = ("--" + (b.startsWith("--") ? b.substring(2) : b)).getBytes(StandardCharsets.ISO_8859_1);
             boundaryConsumed = false;
-            in = new BufferedInputStream(c.getInputStream(), 1 << 16);
+            if (chunked) in = new BufferedInputStream(new ChunkedInputStream(in), 1 << 16);
         } catch (IOException | RuntimeException e) {
-            if (c != null) c.disconnect();
+            closeQuietly(c);
             connection = null;
+            in = null;
             backoff = backoff.isZero() ? backoffInitial : min(backoff.multipliedBy(2), backoffMax);
             retryAtNanos = System.nanoTime() + backoff.toNanos();
             if (closed) throw new FrameSourceException(FrameSourceException.Kind.CLOSED, describe() + " is closed");
@@ -225,10 +252,10 @@ public final class MjpegFrameSource implements FrameSource {
     }
 
     private void drop() {
-        HttpURLConnection c = connection;
+        Socket c = connection;
         connection = null;
         in = null;
-        if (c != null) c.disconnect(); // closes the socket; never drain a stream that may not end
+        closeQuietly(c);
         if (backoff.isZero()) backoff = backoffInitial;
         retryAtNanos = System.nanoTime() + Math.min(backoff.toNanos(), backoffInitial.toNanos());
     }
@@ -236,7 +263,15 @@ public final class MjpegFrameSource implements FrameSource {
     @Override
     public void close() {
         closed = true;
-        HttpURLConnection c = connection;
-        if (c != null) c.disconnect();
+        closeQuietly(connection); // a grab blocked in a read fails at once
+    }
+
+    private static void closeQuietly(Socket s) {
+        if (s == null) return;
+        try {
+            s.close();
+        } catch (IOException ignored) {
+            // gone already
+        }
     }
 }

@@ -23,6 +23,12 @@ import java.util.List;
 public final class WebcamFrameSource implements FrameSource {
     public static final Duration DISCOVERY_TIMEOUT = Duration.ofSeconds(5);
 
+    static {
+        // BridJ (under webcam-capture's default driver) prints its native-loading trouble to stderr
+        // unless told to be quiet; the failure still reaches us as a Throwable and one clear line.
+        if (System.getProperty("bridj.quiet") == null) System.setProperty("bridj.quiet", "true");
+    }
+
     private final Webcam webcam;
     private final String description;
     private long seq;
@@ -78,7 +84,31 @@ public final class WebcamFrameSource implements FrameSource {
         }
     }
 
+    /**
+     * On Linux the default driver's native grabber links against {@code libv4l2.so.0} (Debian's
+     * {@code libv4l-0}); without it the library prints native errors and stack traces on its own.
+     * Looking for the file first gives one clear message instead.
+     */
+    static boolean v4lMissing() {
+        String os = System.getProperty("os.name", "").toLowerCase(java.util.Locale.ROOT);
+        if (!os.contains("linux")) return false;
+        for (String dir : new String[] {"/usr/lib", "/lib", "/usr/lib64", "/lib64", "/usr/local/lib"}) {
+            java.nio.file.Path d = java.nio.file.Path.of(dir);
+            if (java.nio.file.Files.exists(d.resolve("libv4l2.so.0"))) return false;
+            try (var s = java.nio.file.Files.list(d)) {
+                if (s.anyMatch(sub -> java.nio.file.Files.exists(sub.resolve("libv4l2.so.0")))) return false;
+            } catch (java.io.IOException | RuntimeException ignored) {
+                // not there
+            }
+        }
+        return true;
+    }
+
     private static List<Webcam> webcams() throws FrameSourceException {
+        if (v4lMissing()) {
+            throw new FrameSourceException(FrameSourceException.Kind.UNAVAILABLE,
+                    "webcam-capture needs libv4l2.so.0 (Debian package libv4l-0), which is not installed" + hint());
+        }
         try {
             return Webcam.getWebcams(DISCOVERY_TIMEOUT.toMillis());
         } catch (Throwable t) { // UnsatisfiedLinkError, NoClassDefFoundError, ExceptionInInitializerError, WebcamException, TimeoutException
@@ -91,8 +121,9 @@ public final class WebcamFrameSource implements FrameSource {
 
     private static String hint() {
         String os = System.getProperty("os.name", "").toLowerCase(java.util.Locale.ROOT);
-        return os.contains("linux") ? " (on Debian/Ubuntu install libv4l-0: sudo apt-get install libv4l-0; and check /dev/video*"
-                + " exists and you are in the 'video' group)" : "";
+        if (!os.contains("linux")) return "";
+        return v4lMissing() ? " (on Debian/Ubuntu: sudo apt-get install libv4l-0)"
+                : " (check that /dev/video* exists and that you are in the 'video' group)";
     }
 
     @Override

@@ -205,8 +205,8 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
                 return PoseCommand.EXIT_USAGE;
             }
             ew = new EpcisWriter(epcisOut, readPoint, bizStep);
-            st.addListener(ew);
         }
+        final EpcisWriter epcisWriter = ew; // fed below, so the file holds exactly the printed frames' poses
         PrintWriter out = spec.commandLine().getOut();
         CountDownLatch done = new CountDownLatch(1);
         AtomicLong frames = new AtomicLong();
@@ -217,6 +217,7 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
                 if (count != null && frames.get() >= count) return;
                 for (ObjectNode line : StationJson.lines(f, tol)) out.println(StationJson.toLine(line));
                 out.flush();
+                if (epcisWriter != null) epcisWriter.onEvent(f);
                 if (count != null && frames.incrementAndGet() >= count) done.countDown();
             } else {
                 if (e instanceof CameraEvent c && c.state() == CameraEvent.State.ENDED) {

@@ -1,0 +1,115 @@
+package org.autoid.pose.app.cli;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import org.autoid.pose.adapter.image.ImageFiles;
+import org.autoid.pose.core.geometry.Side;
+import org.autoid.pose.core.sim.SceneRenderer;
+import org.autoid.pose.core.sim.SceneSpec;
+import org.autoid.pose.station.SimulatedStation;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import picocli.CommandLine;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Iterator;
+import java.util.List;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+class StationCliTest {
+    @TempDir
+    Path dir;
+
+    record Run(int code, String out, String err) {}
+
+    static Run run(String... args) {
+        CommandLine cl = PoseCommand.commandLine();
+        StringWriter out = new StringWriter(), err = new StringWriter();
+        cl.setOut(new PrintWriter(out));
+        cl.setErr(new PrintWriter(err));
+        int code = cl.execute(PoseCommand.rewriteModeFlags(args));
+        return new Run(code, out.toString(), err.toString());
+    }
+
+    static List<JsonNode> lines(String out) throws Exception {
+        ObjectMapper m = new ObjectMapper();
+        List<JsonNode> l = new ArrayList<>();
+        for (String s : out.split("\n")) if (!s.isBlank()) l.add(m.readTree(s));
+        return l;
+    }
+
+    static final List<String> KEYS = List.of("image", "status", "message", "epc", "side_up", "side_down", "x_m", "y_m", "z_m",
+            "yaw_deg", "qw", "qx", "qy", "qz", "u_px", "v_px", "angle_img_deg", "quality", "frame_seq", "time", "t_capture_ms",
+            "t_wait_ms", "t_detect_ms", "t_pose_ms", "latency_ms", "dropped", "tags");
+
+    @Test
+    void simulatedStationPrintsJsonLinesWithTheBatchKeysFirstAndWritesEpcis() throws Exception {
+        Path epcis = dir.resolve("events.jsonl");
+        Run r = run("--station", "--sim", "--count", "12", "--fps", "30", "--epcis", epcis.toString(), "--biz-step", "inspecting");
+        assertThat(r.code()).as(r.err()).isZero();
+        List<JsonNode> l = lines(r.out());
+        assertThat(l).hasSize(12);
+        for (JsonNode n : l) {
+            List<String> keys = new ArrayList<>();
+            for (Iterator<String> it = n.fieldNames(); it.hasNext(); ) keys.add(it.next());
+            assertThat(keys).containsExactlyElementsOf(KEYS);
+        }
+        List<JsonNode> ok = l.stream().filter(n -> n.get("status").asText().equals("ok")).toList();
+        assertThat(ok).isNotEmpty();
+        assertThat(ok.get(0).get("epc").asText()).isEqualTo("urn:epc:id:gid:95100000.12345.1");
+        assertThat(ok.get(0).get("z_m").asDouble()).isEqualTo(0.025);
+        assertThat(r.err()).contains("tag arrived").contains("frames captured");
+        List<JsonNode> ev = lines(Files.readString(epcis));
+        assertThat(ev).hasSize(ok.size());
+        JsonNode e = ev.get(0);
+        assertThat(e.get("type").asText()).isEqualTo("ObjectEvent");
+        assertThat(e.get("action").asText()).isEqualTo("OBSERVE");
+        assertThat(e.get("bizStep").asText()).isEqualTo("inspecting");
+        assertThat(e.get("epcList").get(0).asText()).isEqualTo("urn:epc:id:gid:95100000.12345.1");
+        assertThat(e.get("eventTime").asText()).endsWith("Z");
+        assertThat(e.get("eventTimeZoneOffset").asText()).isEqualTo("+00:00");
+        assertThat(e.get("readPoint").get("id").asText()).startsWith("urn:epc:id:sgln:");
+        assertThat(e.get("@context").get(1).get("pose").asText()).isEqualTo("https://example.org/pose-station/");
+        assertThat(e.get("pose:position").get("x").asDouble()).isEqualTo(ok.get(0).get("x_m").asDouble(), org.assertj.core.data.Offset.offset(1e-6));
+        assertThat(e.get("pose:sideUp").asInt()).isEqualTo(ok.get(0).get("side_up").asInt());
+        assertThat(e.get("pose:quaternion").get("w").isNumber()).isTrue();
+    }
+
+    @Test
+    void aFolderPlayedOnceStopsAtItsEnd() throws Exception {
+        SceneSpec s = SimulatedStation.scene(320, 240, 1).toBuilder().resting(Side.TOP, 0.05, 0.02, 75).build();
+        Path frames = Files.createDirectory(dir.resolve("frames"));
+        for (int i = 0; i < 4; i++) ImageFiles.write(SceneRenderer.render(s).image(), frames.resolve("f" + i + ".png"));
+        Run r = run("--station", "--frames", frames.toString(), "--once", "--fps", "4", "--quiet");
+        assertThat(r.code()).as(r.err()).isZero();
+        List<JsonNode> l = lines(r.out());
+        assertThat(l.size()).isBetween(1, 4);
+        assertThat(l.get(l.size() - 1).get("status").asText()).as(r.out()).isEqualTo("ok");
+        assertThat(l.get(l.size() - 1).get("yaw_deg").asDouble()).isEqualTo(75, org.assertj.core.data.Offset.offset(0.5));
+    }
+
+    @Test
+    void badArgumentsExit2WithOneLine() {
+        Run r = run("--station", "--sim", "--size", "big");
+        assertThat(r.code()).isEqualTo(2);
+        assertThat(r.err().strip()).contains("--size must be WxH").doesNotContain("\n");
+        assertThat(run("--station", "--frames", dir.resolve("nothing").toString()).code()).isEqualTo(2);
+        assertThat(run("--station", "--sim", "--frames", "x").code()).isEqualTo(2);
+        assertThat(run("--station", "--epc", "nonsense").code()).isEqualTo(2);
+    }
+
+    @Test
+    void benchPrintsLatencyAndFps() throws Exception {
+        Run r = run("station", "--bench", "--size", "320x240", "--duration", "2s", "--json");
+        assertThat(r.code()).as(r.err()).isZero();
+        JsonNode n = lines(r.out()).get(0);
+        assertThat(n.get("processed_fps").asDouble()).isGreaterThan(10);
+        assertThat(n.get("latency_median_ms").asDouble()).isGreaterThan(0).isLessThan(1000);
+        assertThat(n.get("ok_fraction").asDouble()).isGreaterThan(0.9);
+    }
+}
