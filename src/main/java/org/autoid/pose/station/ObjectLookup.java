@@ -70,6 +70,11 @@ final class ObjectLookup implements AutoCloseable {
         return s;
     }
 
+    /** The cached state, without starting anything; null when never asked. */
+    State peek(Epc epc) {
+        return cache.get(epc.epcClass());
+    }
+
     /** The ObjectInfo per EPC class known so far. */
     java.util.Map<EpcClass, State> snapshot() {
         return java.util.Map.copyOf(cache);

@@ -268,6 +268,7 @@ public final class Station implements AutoCloseable {
     }
 
     private void captureLoop() {
+        awaitStartup();
         while (running) {
             Frame f;
             try {
@@ -308,6 +309,18 @@ public final class Station implements AutoCloseable {
             slot.put(f);
         }
         slot.close();
+    }
+
+    private void awaitStartup() {
+        long deadline = System.nanoTime() + cfg.startupWait().toNanos();
+        while (running && System.nanoTime() < deadline) {
+            List<TagRead> tags = field();
+            if (!tags.isEmpty() && tags.stream().allMatch(t -> decode(t.epcHex()).map(e -> {
+                ObjectLookup.State s = lookup.peek(e);
+                return s != null && !(s instanceof ObjectLookup.Pending);
+            }).orElse(true))) return;
+            pause(10);
+        }
     }
 
     private void camera(CameraEvent.State s, String msg) {

@@ -27,10 +27,14 @@ import java.util.Objects;
  * @param lookupTimeout   an ONS + PML lookup that takes longer fails (and is retried later)
  * @param lookupRetry     a failed lookup is tried again after this long (while its tag is in the field)
  * @param moduleTolerance relative module fit accepted (PoseSolver)
+ * @param startupWait     capture starts only once a tag is in the field and its lookup has finished, or after
+ *                        this long (zero: at once, for live cameras; a folder played once wants its first
+ *                        frames to count)
  */
 public record StationConfig(FrameSource source, TagReader reader, CameraParams camera, boolean paperModel,
                             DetectorConfig detector, OnsResolver ons, PmlClient pml, Duration pollPeriod, int misses,
-                            Duration lookupTimeout, Duration lookupRetry, double moduleTolerance) {
+                            Duration lookupTimeout, Duration lookupRetry, double moduleTolerance,
+                            Duration startupWait) {
     public StationConfig {
         Objects.requireNonNull(source, "source");
         Objects.requireNonNull(reader, "reader");
@@ -41,6 +45,7 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         Objects.requireNonNull(pollPeriod, "pollPeriod");
         Objects.requireNonNull(lookupTimeout, "lookupTimeout");
         Objects.requireNonNull(lookupRetry, "lookupRetry");
+        Objects.requireNonNull(startupWait, "startupWait");
     }
 
     /** Defaults: exact model, auto polarity, the embedded ONS table, 250 ms polls, 3 misses, 5 s lookup timeout, 2 s retry, 12 % module tolerance. */
@@ -61,6 +66,7 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         private Duration lookupTimeout = Duration.ofSeconds(5);
         private Duration lookupRetry = Duration.ofSeconds(2);
         private double moduleTolerance = 0.12;
+        private Duration startupWait = Duration.ZERO;
 
         private Builder(FrameSource source, TagReader reader, CameraParams camera) {
             this.source = source;
@@ -77,11 +83,12 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         public Builder lookupTimeout(Duration v) { lookupTimeout = v; return this; }
         public Builder lookupRetry(Duration v) { lookupRetry = v; return this; }
         public Builder moduleTolerance(double v) { moduleTolerance = v; return this; }
+        public Builder startupWait(Duration v) { startupWait = v; return this; }
 
         public StationConfig build() {
             return new StationConfig(source, reader, camera, paperModel, detector,
                     ons != null ? ons : StaticOnsTable.embedded(), pml != null ? pml : new PmlClient(),
-                    pollPeriod, misses, lookupTimeout, lookupRetry, moduleTolerance);
+                    pollPeriod, misses, lookupTimeout, lookupRetry, moduleTolerance, startupWait);
         }
     }
 }

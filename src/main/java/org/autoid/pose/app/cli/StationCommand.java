@@ -176,7 +176,8 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
             OnsResolver ons = onsServer != null ? OnsResolver.dns(OnsResolver.parseServer(onsServer), Duration.ofSeconds(2), onsRoot)
                     : onsTable != null ? StaticOnsTable.load(onsTable) : StaticOnsTable.embedded();
             cfg = StationConfig.builder(src, tr, cam).paperModel(model.equals("paper")).ons(ons)
-                    .lookupTimeout(lookupTimeout).pollPeriod(period).build();
+                    .lookupTimeout(lookupTimeout).pollPeriod(period)
+                    .startupWait(source.frames != null && once ? lookupTimeout.plusSeconds(1) : Duration.ZERO).build();
         } catch (FrameSourceException e) {
             err.println("pose station: " + e.getMessage());
             closeAll(owned);
