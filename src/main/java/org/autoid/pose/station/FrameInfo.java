@@ -19,9 +19,10 @@ import java.util.Objects;
  * @param dropped     frames captured since the previous processed frame that were replaced in the
  *                    single slot before detection took them (latest frame wins)
  * @param source      the frame source's description
+ * @param name        the frame's own name (a file), or null
  */
 public record FrameInfo(long seq, Instant time, RgbU8 image, DetectionResult detection, Timings timings,
-                        long dropped, String source) {
+                        long dropped, String source, String name) {
     public FrameInfo {
         Objects.requireNonNull(time, "time");
         Objects.requireNonNull(image, "image");
@@ -29,7 +30,7 @@ public record FrameInfo(long seq, Instant time, RgbU8 image, DetectionResult det
     }
 
     static FrameInfo of(Frame f, DetectionResult d, Timings t, long dropped, String source) {
-        return new FrameInfo(f.seq(), f.time(), f.image(), d, t, dropped, source);
+        return new FrameInfo(f.seq(), f.time(), f.image(), d, t, dropped, source, f.name());
     }
 
     /**

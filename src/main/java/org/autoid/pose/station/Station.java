@@ -418,7 +418,8 @@ public final class Station implements AutoCloseable {
     }
 
     private void publish(StationEvent e) {
-        if (eventThread == null) return;
+        Thread t = eventThread;
+        if (t == null || !t.isAlive()) return; // before start, or after the last delivery
         try {
             queue.put(e);
         } catch (InterruptedException ex) {

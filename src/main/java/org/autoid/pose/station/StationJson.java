@@ -12,9 +12,9 @@ import java.util.List;
  * Frame events as the station's JSON lines: the batch's keys in the batch's order
  * ({@link PoseRecord}), then {@code frame_seq}, {@code time}, {@code t_capture_ms},
  * {@code t_wait_ms}, {@code t_detect_ms}, {@code t_pose_ms}, {@code latency_ms},
- * {@code dropped}, {@code tags}. One line per tag in the field (so a frame with two boxes gives
+ * {@code dropped}, {@code tags}. {@code image} is the frame's file when it has one, else the source and the frame number. One line per tag in the field (so a frame with two boxes gives
  * two lines with the same {@code frame_seq}); a frame with no tag gives one line with status
- * {@code no-tag}. {@code image} is the source and the frame number.
+ * {@code no-tag}.
  */
 public final class StationJson {
     private static final ObjectMapper MAPPER = new ObjectMapper();
@@ -23,7 +23,7 @@ public final class StationJson {
 
     public static List<ObjectNode> lines(FrameEvent e, double moduleTolerance) {
         FrameInfo f = e.frame();
-        String image = f.source() + "#" + f.seq();
+        String image = f.name() != null ? f.name() : f.source() + "#" + f.seq();
         List<ObjectNode> out = new ArrayList<>();
         if (e.results().isEmpty()) {
             PoseRecord r = new PoseRecord(image, "no-tag", "no tag in the reader's field", null, null, null, null, null, null,

@@ -58,7 +58,7 @@ public final class FolderFrameSource implements FrameSource {
     public static FolderFrameSource ofImages(List<RgbU8> images, double fps, boolean loop) {
         List<RgbU8> copy = List.copyOf(images);
         List<String> names = new ArrayList<>();
-        for (int i = 0; i < copy.size(); i++) names.add("image " + i);
+        for (int i = 0; i < copy.size(); i++) names.add(null);
         return new FolderFrameSource(copy.size() + " images in memory", names, copy::get, fps, loop);
     }
 
@@ -78,11 +78,6 @@ public final class FolderFrameSource implements FrameSource {
         return description;
     }
 
-    /** The name of the image the next grab returns. */
-    public synchronized String nextName() {
-        return names.get(index % count);
-    }
-
     @Override
     public Frame grab() throws FrameSourceException, InterruptedException {
         if (closed) throw new FrameSourceException(FrameSourceException.Kind.CLOSED, description + " is closed");
@@ -98,10 +93,10 @@ public final class FolderFrameSource implements FrameSource {
         } catch (RuntimeException e) {
             Throwable c = e instanceof java.io.UncheckedIOException u ? u.getCause() : e;
             throw new FrameSourceException(FrameSourceException.Kind.CORRUPT_FRAME,
-                    "frame " + s + " (" + names.get(i) + "): " + c.getMessage(), c);
+                    "frame " + s + (names.get(i) != null ? " (" + names.get(i) + ")" : "") + ": " + c.getMessage(), c);
         }
         long t1 = System.nanoTime();
-        return new Frame(img, s, Instant.now(), t1, (t1 - t0) / 1e6);
+        return new Frame(img, s, Instant.now(), t1, (t1 - t0) / 1e6, names.get(i));
     }
 
     @Override

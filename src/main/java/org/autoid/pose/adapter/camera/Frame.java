@@ -16,10 +16,16 @@ import java.util.Objects;
  * @param time         wall-clock capture time
  * @param captureNanos {@link System#nanoTime()} at capture, for latencies
  * @param captureMs    how long the source took to produce it (decode, render, driver call)
+ * @param name         what the frame is called where it came from (a file name), or null
  */
-public record Frame(RgbU8 image, long seq, Instant time, long captureNanos, double captureMs) {
+public record Frame(RgbU8 image, long seq, Instant time, long captureNanos, double captureMs, String name) {
     public Frame {
         Objects.requireNonNull(image, "image");
         Objects.requireNonNull(time, "time");
+    }
+
+    /** A frame without a name. */
+    public Frame(RgbU8 image, long seq, Instant time, long captureNanos, double captureMs) {
+        this(image, seq, time, captureNanos, captureMs, null);
     }
 }

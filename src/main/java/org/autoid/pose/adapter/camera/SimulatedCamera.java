@@ -56,7 +56,6 @@ public final class SimulatedCamera implements FrameSource {
     };
     private volatile Placement placement;
     private volatile DoubleFunction<Placement> animation;
-    private volatile Placement lastPlaced;
     private Placement cachedFor;
     private RgbU8 cachedImage;
     private long seq;
@@ -110,7 +109,6 @@ public final class SimulatedCamera implements FrameSource {
     }
 
     private void notifyPlaced(Placement p) {
-        lastPlaced = p;
         for (Consumer<Placement> l : listeners) l.accept(p);
     }
 

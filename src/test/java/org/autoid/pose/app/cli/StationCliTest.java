@@ -91,6 +91,7 @@ class StationCliTest {
         assertThat(l.size()).isBetween(1, 4);
         assertThat(l.get(l.size() - 1).get("status").asText()).as(r.out()).isEqualTo("ok");
         assertThat(l.get(l.size() - 1).get("yaw_deg").asDouble()).isEqualTo(75, org.assertj.core.data.Offset.offset(0.5));
+        assertThat(l.get(l.size() - 1).get("image").asText()).startsWith(frames.toString()).endsWith(".png");
     }
 
     @Test
