@@ -95,6 +95,27 @@ class StationCliTest {
     }
 
     @Test
+    void mjpegCameraAndATcpReader() throws Exception {
+        SceneSpec s = SimulatedStation.scene(320, 240, 1).toBuilder().resting(Side.BOTTOM, 0.04, -0.01, 300).build();
+        Path cam = dir.resolve("camera.json");
+        org.autoid.pose.adapter.files.CameraFile.write(s.camera(), cam);
+        byte[] jpeg = org.autoid.pose.adapter.image.Jpeg.encode(SceneRenderer.render(s).image(), 95);
+        try (var server = new org.autoid.pose.adapter.camera.MjpegTestServer(List.of(jpeg), 30);
+             var sim = new org.autoid.pose.adapter.reader.sim.BriSimulator()) {
+            sim.setTags(List.of(org.autoid.pose.adapter.reader.sim.SimTag.of(SimulatedStation.SAMPLE_EPC_HEX, 1)));
+            var tcp = sim.listenTcp(0);
+            Run r = run("--station", "--mjpeg", server.uri().toString(), "--reader-tcp", "127.0.0.1:" + tcp.port(),
+                    "--camera", cam.toString(), "--period", "50ms", "--duration", "20s", "--count", "25");
+            assertThat(r.code()).as(r.err()).isZero();
+            List<JsonNode> ok = lines(r.out()).stream().filter(n -> n.get("status").asText().equals("ok")).toList();
+            assertThat(ok).as(r.out()).isNotEmpty();
+            assertThat(ok.get(0).get("side_up").asInt()).isEqualTo(2);
+            assertThat(ok.get(0).get("yaw_deg").asDouble()).isEqualTo(300, org.assertj.core.data.Offset.offset(0.5));
+            assertThat(r.err()).contains("camera streaming (mjpeg http://127.0.0.1:");
+        }
+    }
+
+    @Test
     void badArgumentsExit2WithOneLine() {
         Run r = run("--station", "--sim", "--size", "big");
         assertThat(r.code()).isEqualTo(2);
