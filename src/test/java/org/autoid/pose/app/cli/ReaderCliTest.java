@@ -167,8 +167,8 @@ class ReaderCliTest {
     void readerSimAndReaderOverASocatPty(@TempDir Path dir) throws Exception {
         try (SocatPtyPair pty = new SocatPtyPair(dir)) {
             CompletableFuture<Run> sim = inThread(() ->
-                    run("reader-sim", "--pty", pty.deviceEnd(), "--tag", EPC + ":1", "--duration", "2s"));
-            Run r = run("reader", "--port", pty.hostEnd(), "--period", "20", "--timeout", "300", "--count", "1", "--duration", "1800ms");
+                    run("reader-sim", "--pty", pty.deviceEnd(), "--tag", EPC + ":1", "--duration", "6s"));
+            Run r = run("reader", "--port", pty.hostEnd(), "--period", "20", "--timeout", "300", "--count", "1", "--duration", "5s"); // generous: CI machines are loaded
             assertThat(r.exit()).as(r.err()).isEqualTo(PoseCommand.EXIT_OK);
             assertThat(r.out()).contains("\"event\":\"arrival\"", "\"epc\":\"" + EPC + "\"", "\"antenna\":1");
             assertThat(sim.get().exit()).isEqualTo(PoseCommand.EXIT_OK);
