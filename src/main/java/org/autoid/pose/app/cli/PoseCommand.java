@@ -11,16 +11,18 @@ import java.util.concurrent.Callable;
  * issues spell out, so they are rewritten to the matching subcommand before parsing.
  */
 @Command(name = "pose", mixinStandardHelpOptions = true, version = "pose 0.1.0",
-        description = "Pose identification of boxes: RFID (BRI) + ONS/PML + one overhead camera.")
+        description = {"Pose identification of boxes: RFID (BRI) + ONS/PML + one overhead camera.",
+                "Without arguments: opens the operator's window (JavaFX GUI) on the simulated camera and reader.",
+                "With a subcommand (or --batch): runs that mode without any window."})
 public final class PoseCommand implements Callable<Integer> {
 
     /** Exit codes shared by all subcommands. */
     public static final int EXIT_OK = 0, EXIT_SOME_FAILED = 1, EXIT_USAGE = 2;
 
+    /** No subcommand and no option: the operator's window (the only path that loads JavaFX classes). */
     @Override
     public Integer call() {
-        CommandLine.usage(this, System.out);
-        return EXIT_OK;
+        return org.autoid.pose.app.gui.GuiLauncher.launch(new String[0]);
     }
 
     public static CommandLine commandLine() {

@@ -1,0 +1,231 @@
+package org.autoid.pose.app.gui;
+
+import javafx.fxml.FXML;
+import javafx.geometry.Point2D;
+import javafx.scene.canvas.Canvas;
+import javafx.scene.canvas.GraphicsContext;
+import javafx.scene.control.ChoiceBox;
+import javafx.scene.control.Label;
+import javafx.scene.input.MouseEvent;
+import javafx.scene.input.ScrollEvent;
+import javafx.scene.layout.Pane;
+import javafx.scene.paint.Color;
+import javafx.scene.text.Font;
+import org.autoid.pose.app.gui.feed.SimulatedFeed;
+import org.autoid.pose.app.gui.feed.SimulatedFeed.BoxPlacement;
+import org.autoid.pose.core.geometry.BoxDimensions;
+import org.autoid.pose.core.geometry.CameraParams;
+import org.autoid.pose.core.geometry.ExactCamera;
+import org.autoid.pose.core.geometry.Pose;
+import org.autoid.pose.core.geometry.Side;
+import org.autoid.pose.core.geometry.Vec3;
+import org.autoid.pose.core.pose.FramePose;
+import org.autoid.pose.core.pose.FrameStatus;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+
+/**
+ * Top-down plan of the table (x right, y up, metres): the camera's view on the table, the
+ * (simulated) antenna field, the box as the simulator places it (dashed) and as the camera found it
+ * (filled). With the simulator as source, dragging moves the box and the wheel turns it.
+ */
+public final class TablePlanController {
+    @FXML private Pane planPane;
+    @FXML private Canvas plan;
+    @FXML private ChoiceBox<Side> sideChoice;
+    @FXML private Label planHint;
+    private GuiContext ctx;
+    private boolean dark;
+    // plan transform: screen = (ox + s·x, oy − s·y)
+    private double s = 1, ox, oy;
+    private Point2D dragStart;
+    private BoxPlacement dragFrom;
+
+    void init(GuiContext ctx) {
+        this.ctx = ctx;
+        plan.widthProperty().bind(planPane.widthProperty());
+        plan.heightProperty().bind(planPane.heightProperty());
+        plan.widthProperty().addListener(o -> redraw());
+        plan.heightProperty().addListener(o -> redraw());
+        sideChoice.getItems().setAll(Side.values());
+        sideChoice.setValue(ctx.placementProperty().get().sideUp());
+        sideChoice.setConverter(new javafx.util.StringConverter<>() {
+            @Override public String toString(Side v) { return v == null ? "" : v.number + " " + v.name().toLowerCase(); }
+            @Override public Side fromString(String t) { return null; }
+        });
+        sideChoice.setOnAction(e -> {
+            BoxPlacement p = ctx.placementProperty().get();
+            if (sideChoice.getValue() != null && sideChoice.getValue() != p.sideUp())
+                ctx.moveBox(new BoxPlacement(sideChoice.getValue(), p.x(), p.y(), p.yawDeg()));
+        });
+        sideChoice.disableProperty().bind(ctx.simulatedProperty().not());
+        planHint.textProperty().bind(javafx.beans.binding.Bindings.when(ctx.simulatedProperty())
+                .then("drag the box to move it, scroll to turn it").otherwise("the box moves with the camera's pose"));
+        ctx.model().framePoseProperty().addListener(o -> redraw());
+        ctx.placementProperty().addListener(o -> redraw());
+        ctx.cameraProperty().addListener(o -> redraw());
+        ctx.simulatedProperty().addListener(o -> redraw());
+        plan.addEventHandler(MouseEvent.MOUSE_PRESSED, this::pressed);
+        plan.addEventHandler(MouseEvent.MOUSE_DRAGGED, this::dragged);
+        plan.addEventHandler(MouseEvent.MOUSE_RELEASED, e -> dragStart = null);
+        plan.addEventHandler(ScrollEvent.SCROLL, this::scrolled);
+        redraw();
+    }
+
+    void setDark(boolean d) { dark = d; redraw(); }
+
+    public Canvas canvas() { return plan; }
+
+    /** Table point (metres) → canvas point. */
+    public Point2D toCanvas(double x, double y) { return new Point2D(ox + s * x, oy - s * y); }
+
+    /** Canvas point → table point (metres). */
+    public Point2D toTable(double cx, double cy) { return new Point2D((cx - ox) / s, (oy - cy) / s); }
+
+    private void pressed(MouseEvent e) {
+        if (!ctx.simulatedProperty().get()) return;
+        dragStart = toTable(e.getX(), e.getY());
+        dragFrom = ctx.placementProperty().get();
+    }
+
+    private void dragged(MouseEvent e) {
+        if (dragStart == null || !ctx.simulatedProperty().get()) return;
+        Point2D now = toTable(e.getX(), e.getY());
+        ctx.moveBox(new BoxPlacement(dragFrom.sideUp(), dragFrom.x() + now.getX() - dragStart.getX(),
+                dragFrom.y() + now.getY() - dragStart.getY(), dragFrom.yawDeg()));
+    }
+
+    private void scrolled(ScrollEvent e) {
+        if (!ctx.simulatedProperty().get() || e.getDeltaY() == 0) return;
+        BoxPlacement p = ctx.placementProperty().get();
+        ctx.moveBox(new BoxPlacement(p.sideUp(), p.x(), p.y(), Pose.normalizeDeg(p.yawDeg() + Math.signum(e.getDeltaY()) * 5)));
+    }
+
+    /** The camera's field of view on the table plane, as a polygon of table points. */
+    static List<double[]> viewOnTable(CameraParams cam) {
+        ExactCamera ec = new ExactCamera(cam);
+        List<double[]> out = new ArrayList<>();
+        int w = cam.width(), h = cam.height(), n = 8;
+        for (int i = 0; i < n; i++) add(out, ec, w * i / (double) n, 0);
+        for (int i = 0; i < n; i++) add(out, ec, w, h * i / (double) n);
+        for (int i = n; i > 0; i--) add(out, ec, w * i / (double) n, h);
+        for (int i = n; i > 0; i--) add(out, ec, 0, h * i / (double) n);
+        return out;
+    }
+
+    private static void add(List<double[]> out, ExactCamera ec, double u, double v) {
+        Vec3 p = ec.pixelToPlane(u, v, 0);
+        if (p != null) out.add(new double[] {p.x(), p.y()});
+    }
+
+    /** The footprint (top face outline, seen from above) of the box at a pose: four table points in order. */
+    static List<double[]> footprint(BoxDimensions b, Pose pose) {
+        List<Vec3> top = new ArrayList<>();
+        for (int i = 0; i < 8; i++) {
+            top.add(pose.toWorld(new Vec3(((i & 1) == 0 ? -0.5 : 0.5) * b.length(), ((i & 2) == 0 ? -0.5 : 0.5) * b.width(),
+                    ((i & 4) == 0 ? -0.5 : 0.5) * b.height())));
+        }
+        top.sort(Comparator.comparingDouble(Vec3::z).reversed());
+        List<Vec3> four = new ArrayList<>(top.subList(0, 4));
+        double cx = pose.centre().x(), cy = pose.centre().y();
+        four.sort(Comparator.comparingDouble(p -> Math.atan2(p.y() - cy, p.x() - cx)));
+        List<double[]> out = new ArrayList<>();
+        for (Vec3 p : four) out.add(new double[] {p.x(), p.y()});
+        return out;
+    }
+
+    void redraw() {
+        if (ctx == null) return;
+        double w = plan.getWidth(), h = plan.getHeight();
+        GraphicsContext g = plan.getGraphicsContext2D();
+        g.setFill(dark ? Color.rgb(38, 39, 43) : Color.rgb(251, 251, 248));
+        g.fillRect(0, 0, w, h);
+        if (w < 10 || h < 10) return;
+        CameraParams cam = ctx.cameraProperty().get();
+        List<double[]> view = viewOnTable(cam);
+        double r = SimulatedFeed.FIELD_RADIUS_M;
+        double x0 = -r, x1 = r, y0 = -r, y1 = r;
+        for (double[] p : view) { x0 = Math.min(x0, p[0]); x1 = Math.max(x1, p[0]); y0 = Math.min(y0, p[1]); y1 = Math.max(y1, p[1]); }
+        double m = 0.02;
+        x0 -= m; x1 += m; y0 -= m; y1 += m;
+        s = Math.min(w / (x1 - x0), h / (y1 - y0));
+        ox = (w - s * (x1 + x0)) / 2;
+        oy = (h + s * (y1 + y0)) / 2;
+        Color fg = dark ? Color.rgb(220, 220, 225) : Color.rgb(40, 40, 45);
+        Color grid = dark ? Color.rgb(60, 62, 68) : Color.rgb(225, 225, 220);
+        g.setLineWidth(1);
+        g.setStroke(grid);
+        for (double gx = Math.ceil(x0 * 20) / 20; gx <= x1; gx += 0.05) { Point2D a = toCanvas(gx, y0), b = toCanvas(gx, y1); g.strokeLine(a.getX(), a.getY(), b.getX(), b.getY()); }
+        for (double gy = Math.ceil(y0 * 20) / 20; gy <= y1; gy += 0.05) { Point2D a = toCanvas(x0, gy), b = toCanvas(x1, gy); g.strokeLine(a.getX(), a.getY(), b.getX(), b.getY()); }
+        // axes at the origin
+        g.setStroke(fg);
+        Point2D o = toCanvas(0, 0), ax = toCanvas(0.05, 0), ay = toCanvas(0, 0.05);
+        g.strokeLine(o.getX(), o.getY(), ax.getX(), ax.getY());
+        g.strokeLine(o.getX(), o.getY(), ay.getX(), ay.getY());
+        g.setFont(Font.font(10));
+        g.setFill(fg);
+        g.fillText("x", ax.getX() + 2, ax.getY() + 4);
+        g.fillText("y", ay.getX() - 3, ay.getY() - 3);
+        // camera view
+        g.setStroke(Color.rgb(70, 130, 220));
+        g.setLineDashes(6, 4);
+        poly(g, view, true);
+        g.setLineDashes();
+        g.setFill(Color.rgb(70, 130, 220));
+        Point2D v0 = toCanvas(view.get(0)[0], view.get(0)[1]);
+        g.fillText("camera view", v0.getX() + 3, v0.getY() + 12);
+        // antenna field
+        g.setStroke(Color.rgb(230, 150, 30));
+        g.setFill(Color.rgb(230, 150, 30, 0.10));
+        g.fillOval(o.getX() - s * r, o.getY() - s * r, 2 * s * r, 2 * s * r);
+        g.strokeOval(o.getX() - s * r, o.getY() - s * r, 2 * s * r, 2 * s * r);
+        g.setFill(Color.rgb(200, 120, 20));
+        g.fillText("antenna field (simulated)", o.getX() - s * r * 0.7, o.getY() + s * r - 4);
+        BoxDimensions box = ctx.objectInfo().dimensions();
+        // the simulator's box
+        if (ctx.simulatedProperty().get()) {
+            BoxPlacement p = ctx.placementProperty().get();
+            g.setStroke(fg);
+            g.setLineDashes(4, 3);
+            g.setLineWidth(1.5);
+            poly(g, footprint(box, Pose.resting(box, p.sideUp(), p.x(), p.y(), p.yawDeg())), true);
+            g.setLineDashes();
+        }
+        // the pose the camera found
+        FramePose fp = ctx.model().getFramePose();
+        if (fp != null && fp.status() == FrameStatus.OK) {
+            Pose pose = fp.estimate().pose();
+            List<double[]> fpnt = footprint(box, pose);
+            g.setFill(Color.rgb(255, 0, 255, 0.35));
+            polyFill(g, fpnt);
+            g.setStroke(Color.rgb(200, 0, 200));
+            g.setLineWidth(2);
+            poly(g, fpnt, true);
+            Vec3 c = pose.centre();
+            double yaw = Math.toRadians(pose.yawDeg());
+            Point2D a = toCanvas(c.x(), c.y()), b = toCanvas(c.x() + 0.04 * Math.cos(yaw), c.y() + 0.04 * Math.sin(yaw));
+            g.setStroke(Color.rgb(0, 170, 230));
+            g.strokeLine(a.getX(), a.getY(), b.getX(), b.getY());
+            g.setFill(fg);
+            g.setFont(Font.font(12));
+            g.fillText(Integer.toString(pose.sideUp().number), a.getX() - 3, a.getY() + 4);
+        }
+    }
+
+    private void poly(GraphicsContext g, List<double[]> pts, boolean closed) {
+        int n = pts.size();
+        double[] xs = new double[n], ys = new double[n];
+        for (int i = 0; i < n; i++) { Point2D p = toCanvas(pts.get(i)[0], pts.get(i)[1]); xs[i] = p.getX(); ys[i] = p.getY(); }
+        if (closed) g.strokePolygon(xs, ys, n);
+        else g.strokePolyline(xs, ys, n);
+    }
+
+    private void polyFill(GraphicsContext g, List<double[]> pts) {
+        int n = pts.size();
+        double[] xs = new double[n], ys = new double[n];
+        for (int i = 0; i < n; i++) { Point2D p = toCanvas(pts.get(i)[0], pts.get(i)[1]); xs[i] = p.getX(); ys[i] = p.getY(); }
+        g.fillPolygon(xs, ys, n);
+    }
+}

@@ -1,0 +1,104 @@
+package org.autoid.pose.app.gui.feed;
+
+import org.autoid.pose.adapter.image.ImageFiles;
+import org.autoid.pose.app.gui.model.FrameSink;
+import org.autoid.pose.core.autoid.ObjectInfo;
+import org.autoid.pose.core.geometry.CameraParams;
+import org.autoid.pose.core.vision.image.RgbU8;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import java.util.stream.Stream;
+
+/**
+ * Camera source "folder of frames": plays the folder's PNG files in name order, in a loop, at most
+ * {@code fps} a second, through the same detector and pose finder as the simulator. A folder that
+ * is missing, unreadable or holds no PNG, and a frame that cannot be read, are reported through
+ * {@link FrameSink#error} and the camera state; the thread never throws.
+ */
+public final class FolderFeed implements Feed {
+    private final FrameSink sink;
+    private final ObjectInfo info;
+    private final Path folder;
+    private final double fps;
+    private volatile CameraParams camera;
+    private volatile boolean running;
+    private Thread thread;
+
+    public FolderFeed(FrameSink sink, ObjectInfo info, CameraParams camera, Path folder, double fps) {
+        this.sink = sink; this.info = info; this.camera = camera; this.folder = folder; this.fps = fps;
+    }
+
+    @Override public void setCamera(CameraParams cam) { camera = cam; }
+
+    /** The folder's PNG frames in name order, or an exception whose message says what is wrong. */
+    public static List<Path> frames(Path folder) throws IOException {
+        if (!Files.exists(folder)) throw new IOException("folder " + folder + " does not exist");
+        if (!Files.isDirectory(folder)) throw new IOException(folder + " is not a folder");
+        List<Path> pngs;
+        try (Stream<Path> s = Files.list(folder)) {
+            pngs = s.filter(p -> p.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png") && Files.isRegularFile(p))
+                    .sorted().toList();
+        }
+        if (pngs.isEmpty()) throw new IOException("folder " + folder + " holds no .png frames");
+        return pngs;
+    }
+
+    @Override
+    public synchronized void start() {
+        if (thread != null) return;
+        running = true;
+        thread = new Thread(this::loop, "gui-folder-feed");
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    private void loop() {
+        List<Path> files;
+        try {
+            files = frames(folder);
+        } catch (IOException | RuntimeException e) {
+            sink.error("camera source: " + e.getMessage());
+            sink.cameraState("camera: folder error");
+            return;
+        }
+        sink.objectInfo(info);
+        sink.readerState("reader: none (folder source)");
+        sink.readerField(List.of());
+        sink.error(null);
+        FrameProcessor proc = new FrameProcessor(camera);
+        long period = (long) (1e9 / fps);
+        int i = 0;
+        while (running) {
+            long t0 = System.nanoTime();
+            Path f = files.get(i);
+            try {
+                RgbU8 img = ImageFiles.read(f);
+                long read = System.nanoTime();
+                proc.setCamera(camera);
+                sink.accept(proc.process(img, info, "read", read - t0, f.getFileName().toString(), null));
+                sink.cameraState("camera: folder " + folder + " — " + f.getFileName() + " (" + (i + 1) + "/" + files.size() + ")");
+            } catch (Exception e) {
+                sink.error("camera source: cannot read " + f.getFileName() + ": " + e.getMessage());
+            }
+            i = (i + 1) % files.size();
+            long sleep = period - (System.nanoTime() - t0);
+            if (sleep > 0) {
+                try { Thread.sleep(sleep / 1_000_000, (int) (sleep % 1_000_000)); } catch (InterruptedException e) { break; }
+            }
+        }
+    }
+
+    @Override
+    public synchronized void close() {
+        running = false;
+        if (thread != null) {
+            thread.interrupt();
+            try { thread.join(2000); } catch (InterruptedException e) { Thread.currentThread().interrupt(); }
+            thread = null;
+        }
+    }
+}

@@ -1,0 +1,101 @@
+package org.autoid.pose.app.gui.feed;
+
+import org.autoid.pose.app.gui.model.FrameResult;
+import org.autoid.pose.app.gui.model.FrameSink;
+import org.autoid.pose.core.autoid.Epc;
+import org.autoid.pose.core.autoid.ObjectInfo;
+import org.autoid.pose.core.geometry.CameraParams;
+import org.autoid.pose.core.geometry.Side;
+import org.autoid.pose.core.sim.RenderedScene;
+import org.autoid.pose.core.sim.SceneRenderer;
+import org.autoid.pose.core.sim.SceneSpec;
+
+import java.util.List;
+
+/**
+ * The simulator: one background thread that renders the box at its current pose
+ * ({@link #setBoxPose}, set by the table view), detects, solves and posts each frame to the sink,
+ * at most {@code maxFps} frames a second. Also plays a simulated reader: the box's EPC is in the
+ * field while its centre is within {@link #FIELD_RADIUS_M} of the origin.
+ */
+public final class SimulatedFeed implements Feed {
+    /** Radius of the simulated antenna field around the table origin. */
+    public static final double FIELD_RADIUS_M = 0.15;
+
+    /** A box pose on the table: side up, centre (x, y) in metres, yaw in degrees. */
+    public record BoxPlacement(Side sideUp, double x, double y, double yawDeg) {}
+
+    private final FrameSink sink;
+    private final ObjectInfo info;
+    private final double maxFps;
+    private volatile CameraParams camera;
+    private volatile BoxPlacement placement;
+    private volatile boolean running;
+    private Thread thread;
+
+    public SimulatedFeed(FrameSink sink, ObjectInfo info, CameraParams camera, BoxPlacement start, double maxFps) {
+        this.sink = sink; this.info = info; this.camera = camera; this.placement = start; this.maxFps = maxFps;
+    }
+
+    @Override public boolean simulated() { return true; }
+    @Override public void setCamera(CameraParams cam) { camera = cam; }
+
+    /** Any thread: the box pose the next frame renders (latest wins). */
+    public void setBoxPose(BoxPlacement p) { placement = p; }
+
+    public BoxPlacement boxPose() { return placement; }
+
+    @Override
+    public synchronized void start() {
+        if (thread != null) return;
+        running = true;
+        thread = new Thread(this::loop, "gui-simulated-feed");
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    private void loop() {
+        FrameProcessor proc = new FrameProcessor(camera);
+        sink.objectInfo(info);
+        sink.readerState("reader: simulated (field r = " + (int) Math.round(FIELD_RADIUS_M * 1000) + " mm at the origin)");
+        String epc = info.epc().map(Epc::toPureUri).orElse("(no EPC in the PML)");
+        long periodNanos = (long) (1e9 / maxFps);
+        boolean inField = false, first = true;
+        while (running) {
+            long t0 = System.nanoTime();
+            try {
+                CameraParams cam = camera;
+                BoxPlacement p = placement;
+                proc.setCamera(cam);
+                SceneSpec spec = SceneSpec.builder().camera(cam).box(info.dimensions())
+                        .resting(p.sideUp(), p.x(), p.y(), p.yawDeg()).noiseSigma(2).seed(7).build();
+                RenderedScene scene = SceneRenderer.render(spec);
+                long rendered = System.nanoTime();
+                FrameResult r = proc.process(scene.image(), info, "render", rendered - t0, "simulator", scene.truth());
+                sink.accept(r);
+                sink.cameraState("camera: simulator " + cam.width() + "x" + cam.height());
+                boolean in = Math.hypot(p.x(), p.y()) <= FIELD_RADIUS_M;
+                if (first || in != inField) sink.readerField(in ? List.of(epc) : List.of());
+                inField = in;
+                first = false;
+            } catch (RuntimeException e) {
+                sink.error("simulator: " + e.getMessage());
+                sink.cameraState("camera: simulator error");
+            }
+            long sleep = periodNanos - (System.nanoTime() - t0);
+            if (sleep > 0) {
+                try { Thread.sleep(sleep / 1_000_000, (int) (sleep % 1_000_000)); } catch (InterruptedException e) { break; }
+            }
+        }
+    }
+
+    @Override
+    public synchronized void close() {
+        running = false;
+        if (thread != null) {
+            thread.interrupt();
+            try { thread.join(2000); } catch (InterruptedException e) { Thread.currentThread().interrupt(); }
+            thread = null;
+        }
+    }
+}

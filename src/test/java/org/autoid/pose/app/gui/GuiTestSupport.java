@@ -1,0 +1,61 @@
+package org.autoid.pose.app.gui;
+
+import javafx.stage.Stage;
+import org.autoid.pose.app.gui.model.FrameResult;
+import org.autoid.pose.core.pose.FrameStatus;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.extension.ExtendWith;
+import org.testfx.framework.junit5.ApplicationExtension;
+import org.testfx.util.WaitForAsyncUtils;
+
+import java.util.concurrent.Callable;
+import java.util.concurrent.TimeUnit;
+import java.util.function.Predicate;
+
+/** Opens the main window on the simulator under Monocle for each test; helpers to wait and read on the FX thread. */
+@ExtendWith(ApplicationExtension.class)
+abstract class GuiTestSupport {
+    protected MainWindow window;
+    protected Stage stage;
+
+    protected GuiOptions options() { return GuiOptions.defaults().withFps(15); }
+
+    /** Subclasses call this from their own {@code @Start} method (TestFX only looks at the test class's declared methods). */
+    void open(Stage stage) {
+        this.stage = stage;
+        window = MainWindow.open(stage, options());
+    }
+
+    @AfterEach
+    void closeWindow() throws Exception {
+        WaitForAsyncUtils.asyncFx(() -> { window.close(); stage.close(); }).get(5, TimeUnit.SECONDS);
+    }
+
+    static <T> T fx(Callable<T> c) {
+        try {
+            return WaitForAsyncUtils.asyncFx(c).get(10, TimeUnit.SECONDS);
+        } catch (Exception e) {
+            throw new AssertionError("FX call failed: " + e, e);
+        }
+    }
+
+    static void fxRun(Runnable r) { fx(() -> { r.run(); return null; }); }
+
+    static void waitUntil(String what, double seconds, Callable<Boolean> cond) {
+        try {
+            WaitForAsyncUtils.waitFor((long) (seconds * 1000), TimeUnit.MILLISECONDS, () -> fx(cond));
+        } catch (java.util.concurrent.TimeoutException e) {
+            throw new AssertionError("timed out after " + seconds + " s waiting for " + what);
+        }
+    }
+
+    /** Waits for a frame that satisfies {@code p} and returns it. */
+    FrameResult waitForFrame(String what, double seconds, Predicate<FrameResult> p) {
+        waitUntil(what, seconds, () -> { FrameResult f = window.context().model().getFrameResult(); return f != null && p.test(f); });
+        return fx(() -> window.context().model().getFrameResult());
+    }
+
+    FrameResult waitForPose(double seconds) {
+        return waitForFrame("a frame with a pose", seconds, f -> f.pose().status() == FrameStatus.OK);
+    }
+}
