@@ -47,6 +47,7 @@ public final class PipelineController {
     private volatile PipelineTrace.Trace trace;
     private long lastStart;
     private int traces;
+    private boolean closed;
 
     void init(GuiContext ctx, ObservableBooleanValue active) {
         this.ctx = ctx;
@@ -58,14 +59,15 @@ public final class PipelineController {
         binaryPane.setPainter((g, f) -> { });
     }
 
-    void close() { worker.shutdownNow(); }
+    /** The window is closing: no more traces (frames already queued for the FX thread may still arrive). */
+    void close() { closed = true; worker.shutdownNow(); }
 
     public TabPane stages() { return stages; }
     public int tracesShown() { return traces; }
     public PipelineTrace.Trace trace() { return trace; }
 
     private void maybeTrace(FrameResult fr) {
-        if (fr == null || !active.get()) return;
+        if (closed || fr == null || !active.get()) return;
         long now = System.nanoTime();
         if (now - lastStart < 200_000_000L || !busy.compareAndSet(false, true)) return;
         lastStart = now;
