@@ -33,6 +33,7 @@ public final class MainWindow {
         options.theme().apply(scene);
         stage.setTitle("Pose station — box pose from RFID + one camera");
         stage.setScene(scene);
+        stage.sizeToScene(); // a reused stage keeps no size from an earlier scene
         mc.init(ctx, stage);
         stage.setOnHidden(e -> { ctx.close(); mc.close(); });
         stage.show();

@@ -87,7 +87,8 @@ class GuiSimulatorTest extends GuiTestSupport {
             var surface = window.controller().live().surface();
             waitUntil("layout at " + size[0], 5, () -> Math.abs(stage.getWidth() - size[0]) < 1
                     && Math.abs(surface.imageView().getBoundsInParent().getWidth() - surface.fit().width()) < 0.5
-                    && Math.abs(surface.canvas().getWidth() - surface.getWidth()) < 0.5);
+                    && Math.abs(surface.canvas().getWidth() - surface.getWidth()) < 0.5
+                    && Math.min(Math.abs(surface.fit().width() - surface.getWidth()), Math.abs(surface.fit().height() - surface.getHeight())) < 0.5);
             // the image view occupies exactly the fitted rectangle, with the image's ratio
             ImageFit fit = fx(surface::fit);
             var b = fx(() -> surface.imageView().getBoundsInParent());

@@ -18,7 +18,7 @@ abstract class GuiTestSupport {
     protected MainWindow window;
     protected Stage stage;
 
-    protected GuiOptions options() { return GuiOptions.defaults().withFps(15); }
+    protected GuiOptions options() { return GuiOptions.defaults().withFps(8); }
 
     /** Subclasses call this from their own {@code @Start} method (TestFX only looks at the test class's declared methods). */
     void open(Stage stage) {

@@ -68,7 +68,7 @@ public final class SimulatedFeed implements Feed {
                 BoxPlacement p = placement;
                 proc.setCamera(cam);
                 SceneSpec spec = SceneSpec.builder().camera(cam).box(info.dimensions())
-                        .resting(p.sideUp(), p.x(), p.y(), p.yawDeg()).noiseSigma(2).seed(7).build();
+                        .resting(p.sideUp(), p.x(), p.y(), p.yawDeg()).supersampling(2).noiseSigma(2).seed(7).build();
                 RenderedScene scene = SceneRenderer.render(spec);
                 long rendered = System.nanoTime();
                 FrameResult r = proc.process(scene.image(), info, "render", rendered - t0, "simulator", scene.truth());
