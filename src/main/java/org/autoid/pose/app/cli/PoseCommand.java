@@ -36,6 +36,8 @@ public final class PoseCommand implements Callable<Integer> {
         cl.addSubcommand(new PmlCommand());      // (issue 4) pml show
         cl.addSubcommand(new ReaderCommand());    // (issue 5) reader
         cl.addSubcommand(new ReaderSimCommand()); // (issue 5) reader-sim
+        cl.addSubcommand(new MarkersCommand());   // (issue 8) markers
+        cl.addSubcommand(new CalibrateCommand()); // (issue 8) calibrate
         cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
             cmd.getErr().println("pose: " + ex.getMessage());
             return EXIT_SOME_FAILED;
