@@ -6,7 +6,7 @@ import org.apache.commons.math3.fitting.leastsquares.LevenbergMarquardtOptimizer
 import org.apache.commons.math3.fitting.leastsquares.MultivariateJacobianFunction;
 import org.apache.commons.math3.linear.Array2DRowRealMatrix;
 import org.apache.commons.math3.linear.ArrayRealVector;
-import org.apache.commons.math3.linear.LUDecomposition;
+import org.apache.commons.math3.linear.SingularValueDecomposition;
 import org.apache.commons.math3.linear.RealMatrix;
 import org.apache.commons.math3.linear.RealVector;
 import org.apache.commons.math3.util.Pair;
@@ -43,6 +43,8 @@ import java.util.Map;
  */
 public final class CameraCalibrator {
     public static final int MIN_MARKERS_PER_VIEW = 4, MIN_MARKERS = 12;
+    /** Corner noise (px, per coordinate) assumed at least when estimating uncertainties: about the detector's sub-pixel accuracy. */
+    public static final double NOISE_FLOOR_PX = 0.1;
 
     /** One image's identified markers: sheet marker and its detected corners (8 numbers, reading order). */
     public record View(String name, List<Corners> markers, double sheetZ) {
@@ -96,12 +98,14 @@ public final class CameraCalibrator {
             throw new CalibrationException("one view cannot fix the lens k: it trades off against the sheet's place and the field of view;"
                     + " take at least two views with the sheet in different places (better: one near each corner of the image), or keep k fixed with --lens-k");
         Model m = new Model(width, height, views, o);
-        // Multi-start over the field of view: the fit of fov is the least well conditioned.
+        // Start at a 50° field of view; only if that fit is poor, also from 30° and 70° (the fov is
+        // the least well conditioned parameter), keeping the best.
         Fit best = null;
-        double[] starts = o.fixedFovDeg() != null ? new double[] {o.fixedFovDeg()} : new double[] {30, 50, 70};
+        double[] starts = o.fixedFovDeg() != null ? new double[] {o.fixedFovDeg()} : new double[] {50, 30, 70};
         for (double fov0 : starts) {
             Fit f = m.fit(fov0);
             if (f != null && (best == null || f.cost < best.cost)) best = f;
+            if (best != null && m.rms(best) <= o.maxRmsPx()) break;
         }
         if (best == null) throw new CalibrationException("the fit did not converge: are these views of the calibration sheet for this --sheet?");
         return m.result(best);
@@ -254,6 +258,9 @@ public final class CameraCalibrator {
             }
         }
 
+        /** Reprojection RMS (px per corner) of a fit. */
+        double rms(Fit f) { return Math.sqrt(2 * f.cost * f.cost / nObs); }
+
         double[] predictOrFar(double[] p) {
             double[] y = predict(p);
             if (y != null) return y;
@@ -284,16 +291,12 @@ public final class CameraCalibrator {
                 throw new CalibrationException(String.format(Locale.ROOT,
                         "reprojection RMS %.2f px exceeds %.2f px (worst corner %.2f px in %s): the sheet is not flat (lay it on a flat surface, weigh the corners down) or markers were misread",
                         rms, o.maxRmsPx(), maxE, worst));
-            // Covariance: σ² (JᵀJ)⁻¹ with σ² = Σr² / (m − n).
+            // Covariance: σ² (JᵀJ)⁻¹ with σ² = Σr² / (m − n), but at least the detector's corner noise
+            // (NOISE_FLOOR_PX per coordinate): near-perfect residuals must not hide a degenerate geometry.
             RealMatrix j = f.jacobian;
             int dof = nObs - free.size();
-            double s2 = ss / Math.max(1, dof);
-            RealMatrix cov;
-            try {
-                cov = new LUDecomposition(j.transpose().multiply(j), 1e-30).getSolver().getInverse().scalarMultiply(s2);
-            } catch (RuntimeException e) {
-                throw new CalibrationException("the views do not constrain the model (singular normal equations): add views with the sheet in other places, or fix the height or field of view");
-            }
+            double s2 = Math.max(ss / Math.max(1, dof), NOISE_FLOOR_PX * NOISE_FLOOR_PX);
+            RealMatrix cov = covariance(j).scalarMultiply(s2);
             Map<String, Double> sigma = new LinkedHashMap<>();
             for (int q = 0; q < free.size(); q++) if (free.get(q) < NG) sigma.put(NAMES[free.get(q)], Math.sqrt(Math.max(0, cov.getEntry(q, q))));
             List<String> loose = new ArrayList<>();
@@ -304,6 +307,7 @@ public final class CameraCalibrator {
             check(sigma, "lens_k", o.maxSigmaK(), 1, "", loose);
             if (!loose.isEmpty())
                 throw new CalibrationException("the views do not constrain the model: " + String.join(", ", loose)
+                        + (rms > 2 * NOISE_FLOOR_PX ? String.format(Locale.ROOT, " (with a reprojection RMS of %.2f px, high for a flat sheet: is it flat?)", rms) : "")
                         + ". A camera looking almost straight down sees the same image for a wider lens higher up:"
                         + " fix the height (--height-m, measured) or the field of view (--fov), or add views with the sheet raised by a known height (--sheet-z);"
                         + " spread the views over the whole image for k");
@@ -315,10 +319,40 @@ public final class CameraCalibrator {
             return new Result(camera(f.p), rms, maxE, sigma, poses, viewRms, markers, f.iterations);
         }
 
+        /**
+         * (JᵀJ)⁻¹ through the SVD of J with its columns scaled to unit length, so that a rank-deficient
+         * geometry (e.g. height against field of view for an untilted camera) shows as an unbounded
+         * variance instead of a numerically meaningless inverse.
+         */
+        static RealMatrix covariance(RealMatrix j) {
+            int n = j.getColumnDimension();
+            double[] scale = new double[n];
+            RealMatrix js = j.copy();
+            for (int c = 0; c < n; c++) {
+                double norm = j.getColumnVector(c).getNorm();
+                scale[c] = norm > 0 ? 1 / norm : 1;
+                for (int r = 0; r < j.getRowDimension(); r++) js.multiplyEntry(r, c, scale[c]);
+            }
+            SingularValueDecomposition svd = new SingularValueDecomposition(js);
+            double[] sv = svd.getSingularValues();
+            RealMatrix v = svd.getV();
+            RealMatrix cov = new Array2DRowRealMatrix(n, n);
+            for (int a = 0; a < n; a++)
+                for (int b = 0; b < n; b++) {
+                    double sum = 0;
+                    for (int k = 0; k < sv.length; k++) {
+                        double inv = sv[k] > 1e-9 * sv[0] ? 1 / (sv[k] * sv[k]) : 1e30;
+                        sum += v.getEntry(a, k) * v.getEntry(b, k) * inv;
+                    }
+                    cov.setEntry(a, b, sum * scale[a] * scale[b]);
+                }
+            return cov;
+        }
+
         static void check(Map<String, Double> sigma, String key, double limit, double scale, String unit, List<String> loose) {
             Double s = sigma.get(key);
             if (s != null && !(s <= limit))
-                loose.add(String.format(Locale.ROOT, "%s ±%.3g%s (limit %.3g%s)", key, s * scale, unit, limit * scale, unit));
+                loose.add(s > 1e6 * limit ? key + " unconstrained" : String.format(Locale.ROOT, "%s ±%.3g%s (limit %.3g%s)", key, s * scale, unit, limit * scale, unit));
         }
     }
 
