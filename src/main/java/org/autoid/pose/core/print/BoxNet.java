@@ -85,9 +85,9 @@ public final class BoxNet {
         if (sz[0] <= availW + 1e-9 && sz[1] <= availH + 1e-9) turned = false;
         else if (sz[1] <= availW + 1e-9 && sz[0] <= availH + 1e-9) turned = true;
         else throw new IllegalArgumentException(String.format(Locale.ROOT,
-                "the net of a %.1f × %.1f × %.1f mm box is %.1f × %.1f mm; a %s page has %.1f × %.1f mm inside its %.0f mm margins"
+                "the net of a %.1f × %.1f × %.1f mm box does not fit a %s page: it is %.1f × %.1f mm, the page has %.1f × %.1f mm inside its %.0f mm margins"
                         + " (less %.0f mm for the legend), in either orientation: print the sides one by one with --side N, or use a larger page",
-                l, w, h, sz[0], sz[1], page.label(), availW, page.heightMm - 2 * PageSize.MARGIN_MM, PageSize.MARGIN_MM, FOOTER_MM));
+                l, w, h, page.label(), sz[0], sz[1], availW, page.heightMm - 2 * PageSize.MARGIN_MM, PageSize.MARGIN_MM, FOOTER_MM));
         double netW = turned ? sz[1] : sz[0], netH = turned ? sz[0] : sz[1];
         // Page position of the net's bounding box: centred across, at the top margin.
         double left = (page.widthMm - netW) / 2, top = PageSize.MARGIN_MM;
@@ -162,24 +162,24 @@ public final class BoxNet {
 
     static final String[] NAMES = {"", "top", "bottom", "front", "back", "left", "right"};
 
-    /** "side N name" in a band of the face outside the marker's 1u quiet zone, when one is wide enough. */
+    /** "side N name" (or "side N", or "N" where that is too long) in a band of the face outside the marker's 1u quiet zone, when one is wide enough. */
     static void label(Drawing d, Side s, double px, double py, double pw, double ph, double u, MarkerArt.Dir dir, boolean lightPrint) {
-        String text = "side " + s.number + " " + NAMES[s.number];
         boolean horiz = dir.dx != 0;
         double zoneW = horiz ? 9 * u : 5 * u, zoneH = horiz ? 5 * u : 9 * u;
         double bandV = (ph - zoneH) / 2, bandH = (pw - zoneW) / 2; // free bands above/below, left/right
         double grey = lightPrint ? 0.6 : 0.4;
-        for (double size = 3.5; size >= 2.0; size -= 0.5) {
-            double tw = 0.56 * size * text.length(); // Helvetica's mean advance is about 0.56 em
-            if (bandV >= size * 1.6 && tw <= pw - 2) { // below the marker's zone, centred in the band
-                d.text(px + (pw - tw) / 2, py + ph - (bandV - size * 0.7) / 2, size, grey, text);
-                return;
+        for (String text : new String[] {"side " + s.number + " " + NAMES[s.number], "side " + s.number, String.valueOf(s.number)})
+            for (double size = 3.5; size >= 2.0; size -= 0.5) {
+                double tw = 0.56 * size * text.length(); // Helvetica's mean advance is about 0.56 em
+                if (bandV >= size * 1.6 && tw <= pw - 2) { // below the marker's zone, centred in the band
+                    d.text(px + (pw - tw) / 2, py + ph - (bandV - size * 0.7) / 2, size, grey, text);
+                    return;
+                }
+                if (bandH >= tw + 2 && ph >= size * 2) { // in the left band, at the bottom
+                    d.text(px + (bandH - tw) / 2, py + ph - size, size, grey, text);
+                    return;
+                }
             }
-            if (bandH >= tw + 2 && ph >= size * 2) {
-                d.text(px + 1, py + ph - size, size, grey, text);
-                return;
-            }
-        }
     }
 
     static void footer(Drawing d, String line1, String line2, double y) {

@@ -10,15 +10,15 @@ import java.util.ArrayList;
 import java.util.List;
 
 /** Renders views of the calibration sheet lying on the table through a known camera, for the calibration tests. */
-final class CalibrationViews {
+public final class CalibrationViews {
     private CalibrationViews() {}
 
-    static final CalibrationSheet SHEET = CalibrationSheet.of(PageSize.LETTER);
+    public static final CalibrationSheet SHEET = CalibrationSheet.of(PageSize.LETTER);
 
     /** Sheet poses (x m, y m, yaw deg) as fractions of the camera's footprint half-size: spread over the image. */
-    static final double[][] SPREAD = {{0, 0, 90}, {-0.45, 0.45, 3}, {0.45, 0.45, 177}, {0.45, -0.45, 92}, {-0.45, -0.45, 268}, {0.0, 0.5, 45}};
+    public static final double[][] SPREAD = {{0, 0, 90}, {-0.45, 0.45, 3}, {0.45, 0.45, 177}, {0.45, -0.45, 92}, {-0.45, -0.45, 268}, {0.0, 0.5, 45}};
 
-    static SheetRenderer.Spec spec(CameraParams cam, double x, double y, double yawDeg, double z, long seed) {
+    public static SheetRenderer.Spec spec(CameraParams cam, double x, double y, double yawDeg, double z, long seed) {
         List<SheetRenderer.SheetMarker> ms = new ArrayList<>();
         for (CalibrationSheet.Placed p : SHEET.markers()) ms.add(new SheetRenderer.SheetMarker(p.side(), p.x(), p.y()));
         double gh = CalibrationSheet.gridSize()[1] * 1000;
@@ -28,7 +28,7 @@ final class CalibrationViews {
     }
 
     /** Where the image centre's ray meets the table, and the footprint's half-sizes there (approximately). */
-    static double[] footprint(CameraParams cam) {
+    public static double[] footprint(CameraParams cam) {
         var ex = new org.autoid.pose.core.geometry.ExactCamera(cam);
         var c = ex.pixelToPlane(cam.width() / 2.0, cam.height() / 2.0, 0);
         double hx = cam.heightM() * Math.tan(Math.toRadians(cam.fovXDeg() / 2)), hy = cam.heightM() * Math.tan(Math.toRadians(cam.fovYDeg() / 2));
