@@ -18,6 +18,10 @@ import java.util.SplittableRandom;
  * samples (inverting the lens per sample); then the renderer's {@link Effects} (blur, noise,
  * quantization). The ground truth is each marker's four outer corners through
  * {@link ExactCamera#project}.
+ *
+ * <p>Simplification: the background around the paper is a uniform table at the sheet's own height,
+ * so a view "on a block" shows no block edges; the geometry of the sheet, which is all the
+ * calibration uses, is exact.
  */
 public final class SheetRenderer {
     private SheetRenderer() {}
