@@ -77,7 +77,14 @@ public final class PdfSheet {
     /** Renders page 1 of a PDF at {@code dpi} (for previews and the scale tests). */
     public static BufferedImage render(Path pdf, float dpi) throws IOException {
         try (PDDocument doc = org.apache.pdfbox.Loader.loadPDF(pdf.toFile())) {
-            return new PDFRenderer(doc).renderImageWithDPI(0, dpi, ImageType.RGB);
+            PDFRenderer r = new PDFRenderer(doc);
+            // Antialiased, unsnapped geometry: edges land where the page puts them, to a fraction of a pixel.
+            java.awt.RenderingHints hints = new java.awt.RenderingHints(java.awt.RenderingHints.KEY_ANTIALIASING, java.awt.RenderingHints.VALUE_ANTIALIAS_ON);
+            hints.put(java.awt.RenderingHints.KEY_STROKE_CONTROL, java.awt.RenderingHints.VALUE_STROKE_PURE);
+            hints.put(java.awt.RenderingHints.KEY_RENDERING, java.awt.RenderingHints.VALUE_RENDER_QUALITY);
+            hints.put(java.awt.RenderingHints.KEY_TEXT_ANTIALIASING, java.awt.RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            r.setRenderingHints(hints);
+            return r.renderImageWithDPI(0, dpi, ImageType.RGB);
         }
     }
 }

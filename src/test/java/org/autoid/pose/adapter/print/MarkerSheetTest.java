@@ -319,6 +319,30 @@ class MarkerSheetTest {
         BoxNet.draw(new BoxDimensions(0.08, 0.04, 0.05, 0.0044), PageSize.LETTER, true);
     }
 
+    /** The printed calibration sheet, rendered from its PDF, is detected and identified marker by marker where the layout says. */
+    @Test
+    void renderedCalibrationPdfIsIdentifiedByTheCalibrator() throws Exception {
+        for (PageSize p : PageSize.values()) {
+            CalibrationSheet sheet = CalibrationSheet.of(p);
+            Path pdf = dir.resolve("cal-" + p.label() + ".pdf");
+            PdfSheet.write(sheet.draw(false), pdf);
+            float dpi = 100;
+            BufferedImage img = PdfSheet.render(pdf, dpi);
+            List<MarkerObservation> seen = new MarkerDetector().detect(AwtImages.toRgb(img)).markers();
+            List<org.autoid.pose.core.calib.SheetMatcher.Match> ms = org.autoid.pose.core.calib.SheetMatcher.match(sheet, seen);
+            assertThat(ms).hasSize(sheet.markers().size());
+            double pxPerMm = dpi / 25.4;
+            double gy = PageSize.MARGIN_MM + CalibrationSheet.gridSize()[1] * 1000 / 2; // grid centre, mm from the top
+            for (var m : ms) {
+                double u = (p.widthMm / 2 + m.marker().x() * 1000) * pxPerMm, v = (gy - m.marker().y() * 1000) * pxPerMm;
+                // PDFBox's rasterizer puts these edges on whole pixels: up to half a pixel (0.13 mm) off.
+                assertThat(m.seen().u()).as("marker %d", m.marker().index()).isCloseTo(u, within(0.6));
+                assertThat(m.seen().v()).as("marker %d", m.marker().index()).isCloseTo(v, within(0.6));
+                assertThat(m.seen().modulePx()).isCloseTo(6 * pxPerMm, within(0.02 * 6 * pxPerMm));
+            }
+        }
+    }
+
     @Test
     void calibrationSheetPrintsTheLayoutTheCalibratorAssumes() throws Exception {
         for (PageSize p : PageSize.values()) {
