@@ -270,7 +270,7 @@ class MarkerSheetTest {
     void renderedPdfIsReadByTheDetectorAtTheModuleTheScaleImplies() throws Exception {
         Path pdf = dir.resolve("box.pdf");
         PdfSheet.write(BoxNet.draw(PAPER_BOX, PageSize.LETTER, true), pdf);
-        float dpi = 100;
+        float dpi = 60;
         BufferedImage img = PdfSheet.render(pdf, dpi);
         assertThat(img.getWidth()).isCloseTo((int) Math.round(215.9 / 25.4 * dpi), within(1));
         DetectionResult r = new MarkerDetector().detect(AwtImages.toRgb(img));
@@ -326,7 +326,7 @@ class MarkerSheetTest {
             CalibrationSheet sheet = CalibrationSheet.of(p);
             Path pdf = dir.resolve("cal-" + p.label() + ".pdf");
             PdfSheet.write(sheet.draw(false), pdf);
-            float dpi = 100;
+            float dpi = 60;
             BufferedImage img = PdfSheet.render(pdf, dpi);
             List<MarkerObservation> seen = new MarkerDetector().detect(AwtImages.toRgb(img)).markers();
             List<org.autoid.pose.core.calib.SheetMatcher.Match> ms = org.autoid.pose.core.calib.SheetMatcher.match(sheet, seen);
@@ -335,7 +335,7 @@ class MarkerSheetTest {
             double gy = PageSize.MARGIN_MM + CalibrationSheet.gridSize()[1] * 1000 / 2; // grid centre, mm from the top
             for (var m : ms) {
                 double u = (p.widthMm / 2 + m.marker().x() * 1000) * pxPerMm, v = (gy - m.marker().y() * 1000) * pxPerMm;
-                // PDFBox's rasterizer puts these edges on whole pixels: up to half a pixel (0.13 mm) off.
+                // PDFBox's rasterizer puts these edges on whole pixels: up to half a pixel (0.21 mm at 60 dpi) off.
                 assertThat(m.seen().u()).as("marker %d", m.marker().index()).isCloseTo(u, within(0.6));
                 assertThat(m.seen().v()).as("marker %d", m.marker().index()).isCloseTo(v, within(0.6));
                 assertThat(m.seen().modulePx()).isCloseTo(6 * pxPerMm, within(0.02 * 6 * pxPerMm));
