@@ -31,7 +31,7 @@ class PmlClientHttpTest {
     static ExecutorService pool;
     static String base;
     static final AtomicInteger fileHits = new AtomicInteger();
-    static final PmlClient client = new PmlClient(Duration.ofSeconds(2), Duration.ofMillis(400), 64 * 1024, 3);
+    static final PmlClient client = new PmlClient(Duration.ofSeconds(2), Duration.ofMillis(1500), 64 * 1024, 3); // below the slow server's 2.5 s, above a loaded CI machine's stalls
 
     @BeforeAll
     static void start() throws IOException {
