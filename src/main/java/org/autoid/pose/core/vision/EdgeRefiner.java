@@ -16,7 +16,8 @@ public final class EdgeRefiner {
     /** Refined outer rectangle; corners in the tentative frame (axis = bar's θ). */
     public record Result(double[] corners, double fgLevel, double bgLevel, double rmsPx, int points) {}
 
-    private final double[] px = new double[256], py = new double[256], res = new double[256];
+    private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[3];
+    private double[] profile = new double[64];
 
     /**
      * @param light true when the marker is lighter than its surround
@@ -58,7 +59,7 @@ public final class EdgeRefiner {
                 for (int i = 0; i < n; i++) {
                     double t = -span + 2 * span * (i + 0.5) / n;
                     double bx = ox + t * tx, by = oy + t * ty;
-                    double[] e = edgeAlong(g, bx, by, nx, ny, module, light, (i * 0.6180339887) % 1.0);
+                    double[] e = edgeAlong(g, bx, by, nx, ny, module, light, (i * 0.6180339887) % 1.0, edge);
                     if (e == null) continue;
                     px[got] = bx + e[0] * nx; py[got] = by + e[0] * ny; got++;
                     fgSum += e[1]; bgSum += e[2]; levelN++;
@@ -87,12 +88,13 @@ public final class EdgeRefiner {
      * inside (marker) and outside (quiet zone) levels at its ends and integrates the normalised
      * profile. Returns {offset, fgLevel, bgLevel} or null when the contrast is too low.
      */
-    private static double[] edgeAlong(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase) {
+    private double[] edgeAlong(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase, double[] out) {
         double reach = 0.6 * module, step = Math.max(0.1, Math.min(0.25, module / 20));
         int m = (int) Math.ceil(2 * reach / step);
         // Sample positions -reach + (j + phase)·step: the phase differs from profile to profile, so the
         // discretisation error of the integral averages out along the edge instead of biasing it.
-        double[] s = new double[m];
+        if (profile.length < m) profile = new double[m];
+        double[] s = profile;
         double inside = 0, outside = 0;
         int ni = 0, no = 0;
         for (int j = 0; j < m; j++) {
@@ -112,7 +114,8 @@ public final class EdgeRefiner {
         // The inside fraction of the window places the edge.
         // Sample j is inside when -reach + (j + phase)·step < edge, so the count of inside samples is
         // (edge + reach)/step - phase + ½ on average.
-        return new double[] {-reach + (sum - 0.5 + phase) * step, inside, outside};
+        out[0] = -reach + (sum - 0.5 + phase) * step; out[1] = inside; out[2] = outside;
+        return out;
     }
 
     /** Total least squares line through px/py[0..n); returns {x0, y0, dx, dy, rms, count}. */

@@ -46,6 +46,44 @@ public final class GrayConverter {
         if (hist != null) for (int i = 0; i < 256; i++) hist[i] = h0[i] + h1[i];
     }
 
+    /**
+     * Every second pixel of every second row, to gray, with the histogram: the coarse image the
+     * detector searches first on large frames ({@code dst} is {@code ⌊w/2⌋ × ⌊h/2⌋}). Reads a
+     * quarter of the frame.
+     */
+    public static void convertSubsampled(RgbU8 src, GrayU8 dst, int[] hist) {
+        if (dst.width != src.width / 2 || dst.height != src.height / 2) throw new IllegalArgumentException("coarse gray must be half the colour size");
+        int[] h = new int[512]; // two interleaved histograms, as in convert()
+        byte[] s = src.data, d = dst.data;
+        for (int y = 0; y < dst.height; y++) {
+            int si = src.offset + 2 * y * src.stride, di = dst.offset + y * dst.stride, end = di + dst.width;
+            for (; di + 1 < end; di += 2, si += 12) {
+                int g0 = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
+                int g1 = (WR * (s[si + 6] & 0xFF) + WG * (s[si + 7] & 0xFF) + WB * (s[si + 8] & 0xFF) + 32768) >>> 16;
+                d[di] = (byte) g0;
+                d[di + 1] = (byte) g1;
+                h[g0]++;
+                h[256 + g1]++;
+            }
+            if (di < end) {
+                int g = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
+                d[di] = (byte) g;
+                h[g]++;
+            }
+        }
+        for (int i = 0; i < 256; i++) hist[i] = h[i] + h[256 + i];
+    }
+
+    /** Converts only the rectangle [x0, x1) × [y0, y1) of {@code src} into the same place of {@code dst}. */
+    public static void convertRegion(RgbU8 src, GrayU8 dst, int x0, int y0, int x1, int y1) {
+        byte[] s = src.data, d = dst.data;
+        for (int y = y0; y < y1; y++) {
+            int si = src.offset + y * src.stride + 3 * x0, di = dst.offset + y * dst.stride + x0, end = di + (x1 - x0);
+            for (; di < end; di++, si += 3)
+                d[di] = (byte) ((WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16);
+        }
+    }
+
     /** Histogram of a gray image (for frames that arrive gray). */
     public static void histogram(GrayU8 img, int[] hist) {
         java.util.Arrays.fill(hist, 0);

@@ -31,7 +31,10 @@ public final class MarkerDetector {
     private final SideReader reader = new SideReader();
     private final LocalThreshold local = new LocalThreshold();
     private final int[] hist = new int[256];
-    private GrayU8 gray;
+    private GrayU8 gray, coarse;
+    /** Set while scanning the coarse image: candidates are refined on this frame's full-resolution gray. */
+    private RgbU8 fineFrame;
+    private static final int COARSE_MIN_WIDTH = 640;
 
     public MarkerDetector() { this(DetectorConfig.defaults()); }
 
@@ -46,11 +49,51 @@ public final class MarkerDetector {
     public int[] lastHistogram() { return hist; }
 
     public DetectionResult detect(RgbU8 frame) {
-        long t0 = System.nanoTime();
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
+        long[] coarseNanos = null;
+        if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
+            DetectionResult r = detectCoarse(frame);
+            if (r.found()) return r;
+            coarseNanos = r.stageNanos();
+        }
+        long t0 = System.nanoTime();
         GrayConverter.convert(frame, gray, hist);
         long t1 = System.nanoTime();
-        return detectGray(gray, t1 - t0);
+        DetectionResult r = detectGray(gray, t1 - t0);
+        if (coarseNanos == null) return r;
+        long[] n = r.stageNanos();
+        for (int i = 0; i < n.length; i++) n[i] += coarseNanos[i];
+        return new DetectionResult(r.markers(), r.threshold(), r.usedLocal(), r.candidates(), r.rejections(), n);
+    }
+
+    /**
+     * Coarse to fine, for frames of 640 px and more: search a half-resolution gray image (every
+     * second pixel of every second row, a quarter of the reading), then convert to full-resolution
+     * gray only around each candidate and refine and read it there as usual. Sub-pixel results come
+     * from the full-resolution pixels; the coarse image only says where to look. Nothing found →
+     * the caller runs the full-resolution pipeline, so small markers are not lost.
+     */
+    private DetectionResult detectCoarse(RgbU8 frame) {
+        long[] nanos = {0, 0, 0, 0};
+        long t = System.nanoTime();
+        if (coarse == null || coarse.width != frame.width / 2 || coarse.height != frame.height / 2) coarse = new GrayU8(frame.width / 2, frame.height / 2);
+        GrayConverter.convertSubsampled(frame, coarse, hist);
+        nanos[0] += System.nanoTime() - t;
+        t = System.nanoTime();
+        ThresholdSelector.Choice choice = ThresholdSelector.select(hist);
+        nanos[1] += System.nanoTime() - t;
+        List<Rejection> rej = new ArrayList<>();
+        List<MarkerObservation> found = new ArrayList<>();
+        int[] candidates = {0};
+        Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
+        for (Polarity p : order) {
+            fineFrame = frame;
+            scan(coarse, p, choice.value(), null, choice.method(), found, rej, candidates, nanos);
+            fineFrame = null;
+            if (!found.isEmpty()) break;
+        }
+        found.sort(Comparator.comparingDouble(MarkerObservation::quality).reversed());
+        return new DetectionResult(found, choice, false, candidates[0], rej, nanos);
     }
 
     /** Detection on a gray frame (the histogram is computed here). */
@@ -120,11 +163,20 @@ public final class MarkerDetector {
     private MarkerObservation examine(GrayU8 g, int c, boolean light, ThresholdSelector.Method method, List<Rejection> rej) {
         FilledBar bar = filler.fill(pcs, c);
         double tol = cfg.aspectTolerance();
+        double scale = fineFrame != null ? 2 : 1;
         // A marker has 1 or 2 holes; blur can close them, so 0 is allowed and the cells decide.
         if (bar.holes() > 3) return reject(rej, bar, bar.holes() + " holes (a marker has 1 or 2)");
         if (Math.abs(bar.aspect() / ASPECT - 1) > 1.6 * tol) return reject(rej, bar, String.format("filled aspect %.2f, not 7:3", bar.aspect()));
         if (bar.rectangularity() < 0.85 || bar.rectangularity() > 1.1) return reject(rej, bar, String.format("filled bar is not a rectangle (%.2f)", bar.rectangularity()));
-        if (bar.length() / 7 < cfg.minModulePx()) return reject(rej, bar, String.format("module %.1f px too small", bar.length() / 7));
+        if (scale * bar.length() / 7 < cfg.minModulePx()) return reject(rej, bar, String.format("module %.1f px too small", scale * bar.length() / 7));
+        if (fineFrame != null) {
+            // Coarse pixel centre i + 0.5 is full-resolution pixel 2i, centre 2i + 0.5.
+            bar = new FilledBar(bar.area() * 4, bar.holes(), 2 * bar.cx() - 0.5, 2 * bar.cy() - 0.5, bar.theta(), 2 * bar.length(), 2 * bar.width());
+            g = gray;
+            double r = Math.hypot(bar.length(), bar.width()) / 2 + 3 * bar.length() / 7 + 4;
+            GrayConverter.convertRegion(fineFrame, gray, Math.max(0, (int) (bar.cx() - r)), Math.max(0, (int) (bar.cy() - r)),
+                    Math.min(gray.width, (int) (bar.cx() + r) + 1), Math.min(gray.height, (int) (bar.cy() + r) + 1));
+        }
         EdgeRefiner.Result edges = refiner.refine(g, bar, light);
         if (edges == null) return reject(rej, bar, "outer edges not found");
         double[] k = edges.corners();
