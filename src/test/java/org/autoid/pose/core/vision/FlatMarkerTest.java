@@ -61,6 +61,23 @@ class FlatMarkerTest {
     }
 
     @Test
+    void largeFramesFindSmallMarkersThroughTheFullResolutionFallback() {
+        // 3 px modules are 1.5 px in the coarse image: too small there, found at full resolution.
+        RgbU8 small = draw(640, 480, 400.4, 300.6, 3.0, 77, 3, true);
+        DetectionResult r = new MarkerDetector().detect(small);
+        assertThat(r.markers()).hasSize(1);
+        assertThat(r.markers().get(0).side()).isEqualTo(3);
+        assertThat(r.markers().get(0).u()).isCloseTo(400.4, within(0.1));
+        // 9 px modules go through the coarse search and come out as exact as at full resolution.
+        RgbU8 big = draw(640, 480, 300.3, 200.2, 9.0, 200, 6, true);
+        MarkerObservation o = new MarkerDetector().detect(big).markers().get(0);
+        assertThat(o.side()).isEqualTo(6);
+        assertThat(o.u()).isCloseTo(300.3, within(0.07));
+        assertThat(o.v()).isCloseTo(200.2, within(0.07));
+        assertThat(Math.abs(o.angleImgDeg() - 200)).isLessThan(0.1);
+    }
+
+    @Test
     void darkMarkerOnLightLabel() {
         RgbU8 img = draw(320, 240, 100.2, 140.9, 4.0, 123, 5, false);
         DetectionResult r = new MarkerDetector().detect(img);
