@@ -52,17 +52,25 @@ public final class ExactCamera implements CameraModel {
      */
     public double[] pixelToNormalized(double u, double v) {
         double xd = (u - p.cx()) / fx, yd = (v - p.cy()) / fy;
-        double rd = Math.hypot(xd, yd);
-        if (rd < 1e-15 || k == 0) return new double[] {xd, yd};
+        double s = undistortScale(Math.hypot(xd, yd), k);
+        return new double[] {xd * s, yd * s};
+    }
+
+    /**
+     * The factor {@code r / r_d} that undoes the lens at distorted radius {@code r_d}: inverts
+     * {@code r_d = r (1 + k r²)} by Newton's method on the radius, which converges in a few steps
+     * for the small |k| of real lenses. Static and allocation-free for per-pixel callers.
+     */
+    public static double undistortScale(double rd, double k) {
+        if (rd < 1e-15 || k == 0) return 1;
         double rr = rd;
         for (int i = 0; i < 20; i++) {
-            double g = rr + k * rr * rr * rr - rd, dg = 1 + 3 * k * rr * rr;
-            double step = g / dg;
+            double r2 = rr * rr;
+            double step = (rr + k * r2 * rr - rd) / (1 + 3 * k * r2);
             rr -= step;
             if (Math.abs(step) < 1e-15) break;
         }
-        double s = rr / rd;
-        return new double[] {xd * s, yd * s};
+        return rr / rd;
     }
 
     /** Unit ray direction in the world for a distorted pixel. */

@@ -1,5 +1,7 @@
 package org.autoid.pose.core.sim;
 
+import org.autoid.pose.core.geometry.ExactCamera;
+
 import java.util.LinkedHashMap;
 import java.util.Map;
 
@@ -45,24 +47,14 @@ final class RayTable {
 
     /**
      * Distorted pixel → undistorted normalized, inverting geometry.md's {@code r_d = r (1 + k r²)} by
-     * Newton on the radius (the same method as {@code ExactCamera.pixelToNormalized}).
+     * {@link ExactCamera#undistortScale}.
      */
     static double[] undistort(double u, double v, double cx, double cy, double fx, double fy, double k) {
         double xn = (u - cx) / fx, yn = (v - cy) / fy;
         if (k != 0) {
-            double rd = Math.sqrt(xn * xn + yn * yn);
-            if (rd > 1e-15) {
-                double rr = rd;
-                for (int i = 0; i < 20; i++) {
-                    double r2 = rr * rr;
-                    double step = (rr + k * r2 * rr - rd) / (1 + 3 * k * r2);
-                    rr -= step;
-                    if (Math.abs(step) < 1e-15) break;
-                }
-                double s = rr / rd;
-                xn *= s;
-                yn *= s;
-            }
+            double s = ExactCamera.undistortScale(Math.sqrt(xn * xn + yn * yn), k);
+            xn *= s;
+            yn *= s;
         }
         return new double[] {xn, yn};
     }

@@ -208,19 +208,9 @@ public final class SceneRenderer {
         int sample(double u, double v) {
             double xn = (u - cx) / fx, yn = (v - cy) / fy;
             if (k != 0) {
-                // Invert r_d = r (1 + k r²) by Newton on the radius, as ExactCamera.pixelToNormalized does.
-                double rd = Math.sqrt(xn * xn + yn * yn);
-                if (rd > 1e-15) {
-                    double rr = rd;
-                    for (int i = 0; i < 20; i++) {
-                        double r2 = rr * rr;
-                        double step = (rr + k * r2 * rr - rd) / (1 + 3 * k * r2);
-                        rr -= step;
-                        if (Math.abs(step) < 1e-15) break;
-                    }
-                    double s = rr / rd;
-                    xn *= s; yn *= s;
-                }
+                double s = ExactCamera.undistortScale(Math.sqrt(xn * xn + yn * yn), k);
+                xn *= s;
+                yn *= s;
             }
             return sampleNormalized(xn, yn);
         }
