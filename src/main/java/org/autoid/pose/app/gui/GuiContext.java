@@ -13,8 +13,26 @@ import org.autoid.pose.app.gui.model.LiveModel;
 import org.autoid.pose.core.autoid.ObjectInfo;
 import org.autoid.pose.core.geometry.CameraParams;
 
+import javafx.application.Platform;
+import org.autoid.pose.adapter.camera.FrameSource;
+import org.autoid.pose.adapter.camera.MjpegFrameSource;
+import org.autoid.pose.adapter.camera.SimulatedCamera.Placement;
+import org.autoid.pose.adapter.camera.WebcamFrameSource;
+import org.autoid.pose.adapter.ons.OnsResolver;
+import org.autoid.pose.adapter.ons.StaticOnsTable;
+import org.autoid.pose.adapter.reader.BriReader;
+import org.autoid.pose.adapter.reader.BriReaderConfig;
+import org.autoid.pose.adapter.reader.TagReader;
+import org.autoid.pose.adapter.reader.sim.BriSimulator;
+import org.autoid.pose.adapter.reader.sim.SimTag;
+import org.autoid.pose.app.gui.feed.StationFeed;
+import org.autoid.pose.station.SimulatedStation;
+import org.autoid.pose.station.StationConfig;
+
 import java.net.URI;
 import java.nio.file.Path;
+import java.time.Duration;
+import java.util.List;
 
 /**
  * The controllers' shared application state (FX thread): the model, the active feed, the camera
@@ -32,6 +50,11 @@ public final class GuiContext implements AutoCloseable {
     private final ObjectProperty<BoxPlacement> placement = new SimpleObjectProperty<>(this, "placement");
     private final BooleanProperty simulated = new SimpleBooleanProperty(this, "simulated");
     private Feed feed;
+    private SimulatedStation simStation;
+    /** Reader choice for station sources: "simulator", "tcp", "serial"; its argument (host[:port], port name). */
+    private volatile String readerKind = "simulator", readerArg = "";
+    /** ONS: null for the embedded table, else a DNS server host:port. */
+    private volatile String onsServer;
 
     public GuiContext(GuiOptions options) {
         this.options = options;
@@ -59,8 +82,100 @@ public final class GuiContext implements AutoCloseable {
         switchTo(new FolderFeed(model, info, camera.get(), folder, Math.min(options.fps(), 8)), false);
     }
 
+    /** Reader for the station sources that follow: "simulator", "tcp" (host[:port]) or "serial" (port name). */
+    public void setReader(String kind, String arg) { readerKind = kind; readerArg = arg == null ? "" : arg.trim(); }
+
+    /** ONS for the station sources that follow: null or blank for the embedded table, else a DNS server host:port. */
+    public void setOnsServer(String hostPort) { onsServer = hostPort == null || hostPort.isBlank() ? null : hostPort.trim(); }
+
+    /** The live station on the simulated rig (simulated camera and reader, the box at the table view's placement). */
+    public void useStationSimulator() {
+        CameraParams cam = camera.get();
+        SimulatedStation ss = new SimulatedStation(SimulatedStation.scene(cam.width(), cam.height(), 2), options.fps(),
+                SimulatedFeed.FIELD, SimulatedStation.SAMPLE_EPC_HEX, toPlacement(placement.get()));
+        try {
+            TagReader reader = "simulator".equals(readerKind) ? ss.newInProcessReader() : realReader();
+            StationFeed f = new StationFeed(model, config(ss.camera(), reader, ss.cameraParams()), ss.camera()::truthOf, true, ss, "simulator");
+            switchTo(f, true);
+            simStation = ss;
+        } catch (RuntimeException e) {
+            ss.close();
+            model.error("station: " + e.getMessage());
+        }
+    }
+
+    /** The station on an MJPEG stream (the reader chosen in the devices panel). */
+    public void useMjpeg(String url) {
+        URI uri;
+        try {
+            uri = URI.create(url.trim());
+            if (uri.getScheme() == null || !uri.getScheme().startsWith("http") || uri.getHost() == null)
+                throw new IllegalArgumentException("not an http:// URL");
+        } catch (IllegalArgumentException e) {
+            model.error("camera source: '" + url + "' is not an MJPEG URL (" + e.getMessage() + ")");
+            return;
+        }
+        model.error(null);
+        model.cameraState("camera: connecting to " + uri);
+        useStationOn(new MjpegFrameSource(uri), "MJPEG " + uri);
+    }
+
+    /** The station on webcam {@code index}; opening it (and its driver's discovery) runs off the FX thread. */
+    public void useWebcam(int index) {
+        model.error(null);
+        model.cameraState("camera: opening webcam " + index);
+        CameraParams cam = camera.get();
+        Thread t = new Thread(() -> {
+            try {
+                FrameSource src = WebcamFrameSource.open(index, cam.width(), cam.height());
+                Platform.runLater(() -> useStationOn(src, "webcam " + index));
+            } catch (Throwable e) {
+                model.error("camera source: webcam " + index + ": " + e.getMessage());
+                model.cameraState("camera: no webcam");
+            }
+        }, "gui-webcam-open");
+        t.setDaemon(true);
+        t.start();
+    }
+
+    private void useStationOn(FrameSource src, String label) {
+        BriSimulator bs = null;
+        try {
+            TagReader reader;
+            if ("simulator".equals(readerKind)) {
+                // a real camera with the simulated reader: the sample tag is always in the field
+                bs = new BriSimulator();
+                bs.setTags(List.of(SimTag.of(SimulatedStation.SAMPLE_EPC_HEX, 1)));
+                reader = bs.newInProcessReader(BriReaderConfig.defaults());
+            } else {
+                reader = realReader();
+            }
+            switchTo(new StationFeed(model, config(src, reader, camera.get()), null, false, bs, null), false);
+        } catch (RuntimeException e) {
+            src.close();
+            if (bs != null) bs.close();
+            model.error("station: " + e.getMessage());
+        }
+    }
+
+    private TagReader realReader() {
+        if (readerArg.isEmpty()) throw new IllegalArgumentException("reader: give a " + ("tcp".equals(readerKind) ? "host[:port]" : "serial port"));
+        return "tcp".equals(readerKind) ? BriReader.tcp(readerArg, BriReaderConfig.defaults()) : BriReader.serial(readerArg);
+    }
+
+    private StationConfig config(FrameSource src, TagReader reader, CameraParams cam) {
+        OnsResolver ons = onsServer == null ? StaticOnsTable.embedded()
+                : OnsResolver.dns(OnsResolver.parseServer(onsServer), Duration.ofSeconds(2), "onsepc.com");
+        return StationConfig.builder(src, reader, cam).ons(ons).build();
+    }
+
+    private static Placement toPlacement(BoxPlacement p) {
+        return Placement.at(p.sideUp(), p.x(), p.y(), p.yawDeg());
+    }
+
     private void switchTo(Feed f, boolean sim) {
         if (feed != null) feed.close();
+        simStation = null;
         feed = f;
         simulated.set(sim);
         f.start();
@@ -76,6 +191,7 @@ public final class GuiContext implements AutoCloseable {
     public void moveBox(BoxPlacement p) {
         placement.set(p);
         if (feed instanceof SimulatedFeed s) s.setBoxPose(p);
+        if (simStation != null) simStation.place(toPlacement(p));
     }
 
     @Override

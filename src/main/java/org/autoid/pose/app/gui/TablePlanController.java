@@ -145,8 +145,9 @@ public final class TablePlanController {
         if (w < 10 || h < 10) return;
         CameraParams cam = ctx.cameraProperty().get();
         List<double[]> view = viewOnTable(cam);
-        double r = SimulatedFeed.FIELD_RADIUS_M;
-        double x0 = -r, x1 = r, y0 = -r, y1 = r;
+        org.autoid.pose.station.AntennaField af = SimulatedFeed.FIELD;
+        double r = af.radius();
+        double x0 = Math.min(0, af.x() - r), x1 = Math.max(0, af.x() + r), y0 = Math.min(0, af.y() - r), y1 = Math.max(0, af.y() + r);
         for (double[] p : view) { x0 = Math.min(x0, p[0]); x1 = Math.max(x1, p[0]); y0 = Math.min(y0, p[1]); y1 = Math.max(y1, p[1]); }
         double m = 0.02;
         x0 -= m; x1 += m; y0 -= m; y1 += m;
@@ -179,10 +180,11 @@ public final class TablePlanController {
         // antenna field
         g.setStroke(Color.rgb(230, 150, 30));
         g.setFill(Color.rgb(230, 150, 30, 0.10));
-        g.fillOval(o.getX() - s * r, o.getY() - s * r, 2 * s * r, 2 * s * r);
-        g.strokeOval(o.getX() - s * r, o.getY() - s * r, 2 * s * r, 2 * s * r);
+        Point2D fc = toCanvas(af.x(), af.y());
+        g.fillOval(fc.getX() - s * r, fc.getY() - s * r, 2 * s * r, 2 * s * r);
+        g.strokeOval(fc.getX() - s * r, fc.getY() - s * r, 2 * s * r, 2 * s * r);
         g.setFill(Color.rgb(200, 120, 20));
-        g.fillText("antenna field (simulated)", o.getX() - s * r * 0.7, o.getY() + s * r - 4);
+        g.fillText("antenna field (simulated)", fc.getX() - s * r * 0.7, fc.getY() + s * r - 4);
         BoxDimensions box = ctx.objectInfo().dimensions();
         // the simulator's box
         if (ctx.simulatedProperty().get()) {

@@ -9,6 +9,7 @@ import org.autoid.pose.core.geometry.Side;
 import org.autoid.pose.core.sim.RenderedScene;
 import org.autoid.pose.core.sim.SceneRenderer;
 import org.autoid.pose.core.sim.SceneSpec;
+import org.autoid.pose.station.AntennaField;
 
 import java.util.List;
 
@@ -16,11 +17,11 @@ import java.util.List;
  * The simulator: one background thread that renders the box at its current pose
  * ({@link #setBoxPose}, set by the table view), detects, solves and posts each frame to the sink,
  * at most {@code maxFps} frames a second. Also plays a simulated reader: the box's EPC is in the
- * field while its centre is within {@link #FIELD_RADIUS_M} of the origin.
+ * field while its centre is inside the station's antenna field ({@link #FIELD}).
  */
 public final class SimulatedFeed implements Feed {
-    /** Radius of the simulated antenna field around the table origin. */
-    public static final double FIELD_RADIUS_M = 0.15;
+    /** The simulated antenna field: the station's ({@link AntennaField#DEFAULT}), so both agree. */
+    public static final AntennaField FIELD = AntennaField.DEFAULT;
 
     /** A box pose on the table: side up, centre (x, y) in metres, yaw in degrees. */
     public record BoxPlacement(Side sideUp, double x, double y, double yawDeg) {}
@@ -57,7 +58,8 @@ public final class SimulatedFeed implements Feed {
     private void loop() {
         FrameProcessor proc = new FrameProcessor(camera);
         sink.objectInfo(info);
-        sink.readerState("reader: simulated (field r = " + (int) Math.round(FIELD_RADIUS_M * 1000) + " mm at the origin)");
+        sink.readerState("reader: simulated (field r = " + (int) Math.round(FIELD.radius() * 1000) + " mm at (" + (int) Math.round(FIELD.x() * 1000)
+                + ", " + (int) Math.round(FIELD.y() * 1000) + ") mm)");
         String epc = info.epc().map(Epc::toPureUri).orElse("(no EPC in the PML)");
         long periodNanos = (long) (1e9 / maxFps);
         boolean inField = false, first = true;
@@ -74,7 +76,7 @@ public final class SimulatedFeed implements Feed {
                 FrameResult r = proc.process(scene.image(), info, "render", rendered - t0, "simulator", scene.truth());
                 sink.accept(r);
                 sink.cameraState("camera: simulator " + cam.width() + "x" + cam.height());
-                boolean in = Math.hypot(p.x(), p.y()) <= FIELD_RADIUS_M;
+                boolean in = FIELD.contains(p.x(), p.y());
                 if (first || in != inField) sink.readerField(in ? List.of(epc) : List.of());
                 inField = in;
                 first = false;

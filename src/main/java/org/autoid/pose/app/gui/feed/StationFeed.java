@@ -1,0 +1,152 @@
+package org.autoid.pose.app.gui.feed;
+
+import org.autoid.pose.app.gui.model.FrameResult;
+import org.autoid.pose.app.gui.model.FrameSink;
+import org.autoid.pose.core.autoid.Epc;
+import org.autoid.pose.core.geometry.CameraParams;
+import org.autoid.pose.core.pose.FramePose;
+import org.autoid.pose.core.sim.GroundTruth;
+import org.autoid.pose.core.vision.DetectionResult;
+import org.autoid.pose.station.CameraEvent;
+import org.autoid.pose.station.FrameEvent;
+import org.autoid.pose.station.FrameInfo;
+import org.autoid.pose.station.NoTagEvent;
+import org.autoid.pose.station.ObjectInfoEvent;
+import org.autoid.pose.station.ReaderEvent;
+import org.autoid.pose.station.Station;
+import org.autoid.pose.station.StationConfig;
+import org.autoid.pose.station.StationEvent;
+import org.autoid.pose.station.TagArrivedEvent;
+import org.autoid.pose.station.TagDepartedEvent;
+import org.autoid.pose.station.TagResult;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.LongFunction;
+
+/**
+ * The live {@link Station} as a feed: owns the station, maps its events to the model's
+ * {@link FrameSink} on the station's event thread (the sink only stores the latest value and
+ * coalesces onto the FX thread, so the event thread never blocks). Frame events become
+ * {@link FrameResult}s (the first tag's pose, or why there is none), arrivals/departures the reader
+ * field, lookups the object's PML data or an error, camera/reader events the state texts.
+ * {@link #close()} stops the station (which closes its source and reader) and then {@code owned}.
+ */
+public final class StationFeed implements Feed {
+    private final FrameSink sink;
+    private final Station station;
+    private final LongFunction<GroundTruth> truth;
+    private final boolean simulated;
+    private final AutoCloseable owned;
+    private final String label;
+    /** epc hex → shown text, in arrival order; only touched on the station's event thread. */
+    private final Map<String, String> fieldEpcs = new LinkedHashMap<>();
+    private boolean started;
+
+    /**
+     * @param truth     the simulator's ground truth of a frame seq, or null for real sources
+     * @param simulated whether the table view may move the box (the simulated station)
+     * @param owned     closed after the station (a simulated reader, the simulated station), or null
+     * @param label     the source shown in {@link FrameResult#source()} ("simulator" for the simulated station)
+     */
+    public StationFeed(FrameSink sink, StationConfig config, LongFunction<GroundTruth> truth, boolean simulated,
+                       AutoCloseable owned, String label) {
+        this.sink = sink;
+        this.truth = truth;
+        this.simulated = simulated;
+        this.owned = owned;
+        this.label = label;
+        this.station = new Station(config);
+        station.addListener(this::onEvent);
+    }
+
+    public Station station() { return station; }
+
+    @Override public boolean simulated() { return simulated; }
+
+    /** The station's camera is fixed when it is built; new parameters take effect when the source is chosen again. */
+    @Override public void setCamera(CameraParams camera) { }
+
+    @Override
+    public synchronized void start() {
+        if (started) return;
+        started = true;
+        sink.error(null);
+        sink.cameraState("camera: starting " + station.sourceName());
+        sink.readerState("reader: connecting");
+        sink.readerField(List.of());
+        station.start();
+    }
+
+    private void onEvent(StationEvent e) {
+        try {
+            if (e instanceof FrameEvent fe) {
+                sink.accept(result(fe));
+            } else if (e instanceof TagArrivedEvent a) {
+                    fieldEpcs.put(a.tag().epcHex(), a.epc().map(Epc::toPureUri).orElse(a.tag().epcHex()));
+                    sink.readerField(List.copyOf(fieldEpcs.values()));
+            } else if (e instanceof TagDepartedEvent d) {
+                    fieldEpcs.remove(d.lastSeen().epcHex());
+                    sink.readerField(List.copyOf(fieldEpcs.values()));
+            } else if (e instanceof ObjectInfoEvent o) {
+                    if (o.ok()) {
+                        sink.objectInfo(o.info().get());
+                    } else {
+                        sink.error("ONS/PML lookup for " + o.epcHex() + ": " + o.error());
+                    }
+            } else if (e instanceof CameraEvent c) {
+                    String msg = c.message() == null || c.message().isBlank() ? "" : ": " + c.message();
+                    sink.cameraState("camera: " + c.state().name().toLowerCase(java.util.Locale.ROOT).replace('_', ' ')
+                            + " — " + c.source() + msg);
+                    if (c.state() == CameraEvent.State.STREAMING) sink.error(null);
+                    else sink.error("camera source: " + (msg.isEmpty() ? c.state().name().toLowerCase(java.util.Locale.ROOT) : c.message()));
+            } else if (e instanceof ReaderEvent r) {
+                    sink.readerState("reader: " + r.status());
+                    if (r.readError() != null && !r.readError().isBlank()) sink.error("reader: " + r.readError());
+            }
+        } catch (RuntimeException ex) {
+            sink.error("station: " + ex.getMessage());
+        }
+    }
+
+    private FrameResult result(FrameEvent fe) {
+        FrameInfo f = fe.frame();
+        List<TagResult> results = fe.results();
+        FramePose pose = null;
+        if (!results.isEmpty()) {
+            TagResult r = results.get(0);
+            pose = r.pose() != null ? r.pose()
+                    : FramePose.error(r.status().word + (r.message().isEmpty() ? "" : ": " + r.message()));
+        }
+        if (pose == null) pose = FramePose.error(fe instanceof NoTagEvent ? "no tag in the reader's field" : "no pose");
+        List<FrameResult.StageTime> t = new ArrayList<>();
+        FrameInfo.Timings tm = f.timings();
+        t.add(stage(simulated ? "render" : "capture", tm.captureMs()));
+        t.add(stage("wait", tm.waitMs()));
+        DetectionResult det = f.detection();
+        if (det != null) {
+            long[] st = det.stageNanos();
+            for (int i = 0; i < st.length && i < DetectionResult.STAGES.length; i++) t.add(new FrameResult.StageTime(DetectionResult.STAGES[i], st[i]));
+        } else {
+            t.add(stage("detect", tm.detectMs()));
+        }
+        t.add(stage("pose", tm.poseMs()));
+        String src = label != null ? label : f.name() != null ? f.name() : f.source() + "#" + f.seq();
+        return new FrameResult(f.image(), station.config().camera(), det, pose, t, src,
+                truth == null ? null : truth.apply(f.seq()));
+    }
+
+    private static FrameResult.StageTime stage(String name, double ms) {
+        return new FrameResult.StageTime(name, Math.round(ms * 1e6));
+    }
+
+    @Override
+    public void close() {
+        station.stop();
+        if (owned != null) {
+            try { owned.close(); } catch (Exception ignored) { }
+        }
+    }
+}

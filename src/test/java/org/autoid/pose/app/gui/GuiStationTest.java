@@ -1,0 +1,93 @@
+package org.autoid.pose.app.gui;
+
+import javafx.stage.Stage;
+import org.autoid.pose.app.gui.feed.SimulatedFeed;
+import org.autoid.pose.app.gui.feed.SimulatedFeed.BoxPlacement;
+import org.autoid.pose.app.gui.feed.StationFeed;
+import org.autoid.pose.app.gui.model.FrameResult;
+import org.autoid.pose.core.geometry.Pose;
+import org.autoid.pose.core.geometry.Side;
+import org.autoid.pose.core.pose.FrameStatus;
+import org.junit.jupiter.api.Test;
+import org.testfx.api.FxRobot;
+import org.testfx.framework.junit5.Start;
+
+import java.net.ServerSocket;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+/** The window on the live station (simulated rig): pose and side against the placement; a bad MJPEG URL. */
+class GuiStationTest extends GuiTestSupport {
+    @Start void start(Stage s) { open(s); }
+
+    @Override protected GuiOptions options() {
+        return super.options().withStart(new BoxPlacement(Side.FRONT, 0.06, 0.01, 40));
+    }
+
+    private void use(FxRobot robot, Runnable select) {
+        fxRun(select);
+        robot.clickOn(window.controller().devices().useButton());
+    }
+
+    /** Waits for a station frame with a pose of side {@code side} up and returns that frame (not a later one). */
+    private FrameResult waitForStationPose(String what, int side) {
+        java.util.concurrent.atomic.AtomicReference<FrameResult> seen = new java.util.concurrent.atomic.AtomicReference<>();
+        waitForFrame(what, 15, f -> { if (fromStation(f, side)) { seen.set(f); return true; } return false; });
+        return seen.get();
+    }
+
+    private static boolean fromStation(FrameResult f, int side) {
+        return f.source().equals("simulator") && f.truth() != null && f.pose().status() == FrameStatus.OK
+                && f.pose().estimate().pose().sideUp().number == side;
+    }
+
+    @Test
+    void theStationOnTheSimulatedRigShowsThePoseWithTheRightSide(FxRobot robot) {
+        DevicesController d = window.controller().devices();
+        use(robot, () -> d.stationRadio().setSelected(true));
+        assertThat(fx(() -> window.context().feed())).isInstanceOf(StationFeed.class);
+        assertThat(fx(() -> window.context().simulatedProperty().get())).isTrue();
+        FrameResult fr = waitForStationPose("a station pose with side 3 up", 3);
+        Pose p = fr.pose().estimate().pose();
+        assertThat(p.sideUp().number).isEqualTo(fr.truth().sideUp()).isEqualTo(Side.FRONT.number);
+        assertThat(p.centre().x()).isCloseTo(0.06, within(0.004));
+        assertThat(p.centre().y()).isCloseTo(0.01, within(0.004));
+        // the reader view shows the simulated reader's field, the PML came through the embedded ONS table
+        waitUntil("the tag in the reader view", 10, () -> window.context().model().readerField().contains("urn:epc:id:gid:95100000.12345.1"));
+        assertThat(fx(() -> window.context().model().objectInfoProperty().get())).isNotNull();
+        assertThat(fx(() -> window.controller().status().stagesLabel().getText())).contains("wait").contains("label").contains("pose");
+        // the table view's moves reach the station: another side up, outside the field → the tag departs
+        fxRun(() -> window.context().moveBox(new BoxPlacement(Side.TOP, 0.05, -0.01, 10)));
+        FrameResult top = waitForStationPose("a station pose with side 1 up", 1);
+        assertThat(top.pose().estimate().pose().centre().y()).isCloseTo(-0.01, within(0.004));
+        double far = SimulatedFeed.FIELD.x() + SimulatedFeed.FIELD.radius() + 0.02;
+        fxRun(() -> window.context().moveBox(new BoxPlacement(Side.TOP, far, 0, 0)));
+        waitUntil("the tag leaves the reader view", 10, () -> window.context().model().readerField().isEmpty());
+    }
+
+    @Test
+    void aBadMjpegUrlShowsAClearErrorAndTheWindowStaysResponsive(FxRobot robot) throws Exception {
+        waitForPose(15);
+        int port;
+        try (ServerSocket s = new ServerSocket(0)) { port = s.getLocalPort(); }
+        String url = "http://127.0.0.1:" + port + "/none";
+        DevicesController d = window.controller().devices();
+        use(robot, () -> { d.mjpegRadio().setSelected(true); d.mjpegField().setText(url); });
+        waitUntil("the MJPEG error in the devices panel", 10, () -> {
+            String e = d.sourceError().getText();
+            return e != null && e.startsWith("camera source: ") && e.contains("127.0.0.1:" + port);
+        });
+        String err = fx(() -> d.sourceError().getText());
+        assertThat(err).doesNotContain("Exception").doesNotContain("\tat ");
+        assertThat(fx(() -> window.controller().status().errorLabel().getText())).contains("127.0.0.1:" + port);
+        assertThat(fx(() -> window.context().simulatedProperty().get())).isFalse();
+        // not an http URL: refused at once
+        use(robot, () -> d.mjpegField().setText("ftp:/x"));
+        waitUntil("the bad-URL error", 5, () -> String.valueOf(window.context().model().getError()).contains("is not an MJPEG URL"));
+        // back to the simulator: frames flow again
+        use(robot, () -> d.simRadio().setSelected(true));
+        waitForFrame("simulator frames again", 15, f -> f.source().equals("simulator") && f.pose().status() == FrameStatus.OK);
+        assertThat(fx(() -> window.context().feed())).isInstanceOf(SimulatedFeed.class);
+    }
+}
