@@ -17,8 +17,8 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * The devices panel. Camera: the GUI's own simulator, the live station on the simulated rig, a
- * folder of PNG frames, an MJPEG URL or a webcam (the last two through the station). Reader for the
+ * The devices panel. Camera: the simulator (the live station on the simulated rig), the GUI's own
+ * renderer without the station, a folder of PNG frames, an MJPEG URL or a webcam (the last two through the station). Reader for the
  * station sources: the simulator, a BRI reader over TCP (host[:port]) or a serial port (the ports
  * jSerialComm finds are listed); ONS: the embedded table or a DNS server. Every failure is shown in
  * the error label (and the status bar), never as a stack trace; slow device discovery runs off the
@@ -28,7 +28,7 @@ public final class DevicesController {
     static final String READER_SIM = "simulator", READER_TCP = "TCP host[:port]", READER_SERIAL = "serial port";
     static final String ONS_EMBEDDED = "embedded table", ONS_DNS = "DNS server host:port";
 
-    @FXML private RadioButton simRadio, stationRadio, folderRadio, mjpegRadio, webcamRadio;
+    @FXML private RadioButton simRadio, rendererRadio, folderRadio, mjpegRadio, webcamRadio;
     @FXML private TextField folderField, mjpegField, webcamField, onsField;
     @FXML private ComboBox<String> readerChoice, readerField, onsChoice;
     @FXML private Button useButton, findWebcamsButton, browseButton;
@@ -62,7 +62,7 @@ public final class DevicesController {
     public TextField mjpegField() { return mjpegField; }
     public RadioButton folderRadio() { return folderRadio; }
     public RadioButton simRadio() { return simRadio; }
-    public RadioButton stationRadio() { return stationRadio; }
+    public RadioButton rendererRadio() { return rendererRadio; }
     public RadioButton mjpegRadio() { return mjpegRadio; }
     public RadioButton webcamRadio() { return webcamRadio; }
     public ComboBox<String> readerChoice() { return readerChoice; }
@@ -122,8 +122,8 @@ public final class DevicesController {
         ctx.setReader(READER_TCP.equals(rc) ? "tcp" : READER_SERIAL.equals(rc) ? "serial" : "simulator", arg);
         ctx.setOnsServer(ONS_DNS.equals(onsChoice.getValue()) ? text(onsField) : null);
         if (ONS_DNS.equals(onsChoice.getValue()) && text(onsField).isEmpty()) { ctx.model().error("ONS: give the DNS server as host:port"); return; }
-        if (simRadio.isSelected()) { ctx.useSimulator(); return; }
-        if (stationRadio.isSelected()) { ctx.model().error(null); ctx.useStationSimulator(); return; }
+        if (simRadio.isSelected()) { ctx.model().error(null); ctx.useSimulator(); return; }
+        if (rendererRadio.isSelected()) { ctx.model().error(null); ctx.useRendererOnly(); return; }
         if (mjpegRadio.isSelected()) {
             String url = text(mjpegField);
             if (url.isEmpty()) { ctx.model().error("camera source: type an MJPEG URL first"); return; }

@@ -71,7 +71,16 @@ public final class GuiContext implements AutoCloseable {
     public BooleanProperty simulatedProperty() { return simulated; }
     public Feed feed() { return feed; }
 
+    /**
+     * The default source: the live station on the simulated rig (simulated camera and BRI reader
+     * sharing one scene, ONS/PML through the embedded table), the box at the table view's placement.
+     */
     public void useSimulator() {
+        useStationSimulator();
+    }
+
+    /** The GUI's own renderer without the station (no reader, no ONS): frames rendered, detected and solved on one thread. */
+    public void useRendererOnly() {
         SimulatedFeed sim = new SimulatedFeed(model, info, camera.get(), placement.get(), options.fps());
         switchTo(sim, true);
     }
@@ -185,6 +194,8 @@ public final class GuiContext implements AutoCloseable {
     public void applyCamera(CameraParams p) {
         camera.set(p);
         if (feed != null) feed.setCamera(p);
+        // the station's camera is fixed when it is built: rebuild the simulated one with the new parameters
+        if (simStation != null) useStationSimulator();
     }
 
     /** Moves the simulated box (no effect unless the simulator is the source). */

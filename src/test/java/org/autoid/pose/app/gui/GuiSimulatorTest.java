@@ -83,15 +83,19 @@ class GuiSimulatorTest extends GuiTestSupport {
     void overlayGeometryMatchesTheImageAtTwoWindowSizes(@TempDir Path dir) throws Exception {
         waitForPose(15);
         for (double[] size : new double[][] {{900, 620}, {1260, 790}}) {
-            fxRun(() -> { stage.setWidth(size[0]); stage.setHeight(size[1]); });
             var surface = window.controller().live().surface();
-            waitUntil("layout at " + size[0], 5, () -> Math.abs(stage.getWidth() - size[0]) < 1
+            double before = fx(surface::getWidth);
+            fxRun(() -> { stage.setWidth(size[0]); stage.setHeight(size[1]); });
+            // the stage's new width is seen before the layout pass resizes the surface: wait for that pass too
+            waitUntil("layout at " + size[0], 5, () -> Math.abs(stage.getWidth() - size[0]) < 1 && Math.abs(surface.getWidth() - before) > 1
                     && Math.abs(surface.imageView().getBoundsInParent().getWidth() - surface.fit().width()) < 0.5
                     && Math.abs(surface.canvas().getWidth() - surface.getWidth()) < 0.5
                     && Math.min(Math.abs(surface.fit().width() - surface.getWidth()), Math.abs(surface.fit().height() - surface.getHeight())) < 0.5);
             // the image view occupies exactly the fitted rectangle, with the image's ratio
-            ImageFit fit = fx(surface::fit);
-            var b = fx(() -> surface.imageView().getBoundsInParent());
+            // read together on the FX thread (a layout pass may run between two separate reads)
+            Object[] fb = fx(() -> new Object[] {surface.fit(), surface.imageView().getBoundsInParent()});
+            ImageFit fit = (ImageFit) fb[0];
+            var b = (javafx.geometry.Bounds) fb[1];
             assertThat(b.getMinX()).isCloseTo(fit.offsetX(), within(0.5));
             assertThat(b.getMinY()).isCloseTo(fit.offsetY(), within(0.5));
             assertThat(b.getWidth()).isCloseTo(fit.width(), within(0.5));

@@ -44,8 +44,13 @@ class GuiStationTest extends GuiTestSupport {
 
     @Test
     void theStationOnTheSimulatedRigShowsThePoseWithTheRightSide(FxRobot robot) {
+        // the default window runs the station; choosing the simulator again rebuilds it
+        assertThat(fx(() -> window.context().feed())).isInstanceOf(StationFeed.class);
+        waitForStationPose("a first station pose", 3);
         DevicesController d = window.controller().devices();
-        use(robot, () -> d.stationRadio().setSelected(true));
+        Object first = fx(() -> window.context().feed());
+        use(robot, () -> d.simRadio().setSelected(true));
+        assertThat(fx(() -> window.context().feed())).isNotSameAs(first);
         assertThat(fx(() -> window.context().feed())).isInstanceOf(StationFeed.class);
         assertThat(fx(() -> window.context().simulatedProperty().get())).isTrue();
         FrameResult fr = waitForStationPose("a station pose with side 3 up", 3);
@@ -88,6 +93,10 @@ class GuiStationTest extends GuiTestSupport {
         // back to the simulator: frames flow again
         use(robot, () -> d.simRadio().setSelected(true));
         waitForFrame("simulator frames again", 15, f -> f.source().equals("simulator") && f.pose().status() == FrameStatus.OK);
+        assertThat(fx(() -> window.context().feed())).isInstanceOf(StationFeed.class);
+        // the renderer without the station is still a choice
+        use(robot, () -> d.rendererRadio().setSelected(true));
         assertThat(fx(() -> window.context().feed())).isInstanceOf(SimulatedFeed.class);
+        waitForFrame("renderer frames", 15, f -> f.source().equals("simulator") && f.pose().status() == FrameStatus.OK);
     }
 }
