@@ -40,7 +40,7 @@ import java.util.List;
  * starts the new one; the model stays.
  */
 public final class GuiContext implements AutoCloseable {
-    /** The embedded PML of the paper's box (used until the station brings ONS → PML). */
+    /** The embedded PML of the paper's box (the GUI's own feeds; station sources get it through ONS → PML). */
     public static final String EMBEDDED_PML = "classpath:/autoid/box.pml";
 
     private final LiveModel model = new LiveModel();

@@ -4,7 +4,7 @@ import org.autoid.pose.core.geometry.CameraParams;
 
 /**
  * A source of processed frames running on its own thread and posting to a
- * {@link org.autoid.pose.app.gui.model.FrameSink}. The station (issue 6) will be one more.
+ * {@link org.autoid.pose.app.gui.model.FrameSink}: the station ({@link StationFeed}), the renderer, a folder.
  */
 public interface Feed extends AutoCloseable {
     /** Starts the feed's thread; returns at once. */

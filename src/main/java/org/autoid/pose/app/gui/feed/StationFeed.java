@@ -85,26 +85,26 @@ public final class StationFeed implements Feed {
             if (e instanceof FrameEvent fe) {
                 sink.accept(result(fe));
             } else if (e instanceof TagArrivedEvent a) {
-                    fieldEpcs.put(a.tag().epcHex(), a.epc().map(Epc::toPureUri).orElse(a.tag().epcHex()));
-                    sink.readerField(List.copyOf(fieldEpcs.values()));
+                fieldEpcs.put(a.tag().epcHex(), a.epc().map(Epc::toPureUri).orElse(a.tag().epcHex()));
+                sink.readerField(List.copyOf(fieldEpcs.values()));
             } else if (e instanceof TagDepartedEvent d) {
-                    fieldEpcs.remove(d.lastSeen().epcHex());
-                    sink.readerField(List.copyOf(fieldEpcs.values()));
+                fieldEpcs.remove(d.lastSeen().epcHex());
+                sink.readerField(List.copyOf(fieldEpcs.values()));
             } else if (e instanceof ObjectInfoEvent o) {
-                    if (o.ok()) {
-                        sink.objectInfo(o.info().get());
-                    } else {
-                        sink.error("ONS/PML lookup for " + o.epcHex() + ": " + o.error());
-                    }
+                if (o.ok()) {
+                    sink.objectInfo(o.info().get());
+                } else {
+                    sink.error("ONS/PML lookup for " + o.epcHex() + ": " + o.error());
+                }
             } else if (e instanceof CameraEvent c) {
-                    String msg = c.message() == null || c.message().isBlank() ? "" : ": " + c.message();
-                    sink.cameraState("camera: " + c.state().name().toLowerCase(java.util.Locale.ROOT).replace('_', ' ')
-                            + " — " + c.source() + msg);
-                    if (c.state() == CameraEvent.State.STREAMING) sink.error(null);
-                    else sink.error("camera source: " + (msg.isEmpty() ? c.state().name().toLowerCase(java.util.Locale.ROOT) : c.message()));
+                String msg = c.message() == null || c.message().isBlank() ? "" : ": " + c.message();
+                sink.cameraState("camera: " + c.state().name().toLowerCase(java.util.Locale.ROOT).replace('_', ' ')
+                        + " — " + c.source() + msg);
+                if (c.state() == CameraEvent.State.STREAMING) sink.error(null);
+                else sink.error("camera source: " + (msg.isEmpty() ? c.state().name().toLowerCase(java.util.Locale.ROOT) : c.message()));
             } else if (e instanceof ReaderEvent r) {
-                    sink.readerState("reader: " + r.status());
-                    if (r.readError() != null && !r.readError().isBlank()) sink.error("reader: " + r.readError());
+                sink.readerState("reader: " + r.status());
+                if (r.readError() != null && !r.readError().isBlank()) sink.error("reader: " + r.readError());
             }
         } catch (RuntimeException ex) {
             sink.error("station: " + ex.getMessage());
