@@ -23,13 +23,15 @@ public final class FolderFeed implements Feed {
     private final FrameSink sink;
     private final ObjectInfo info;
     private final Path folder;
-    private final double fps;
     private volatile CameraParams camera;
-    private volatile boolean running;
-    private Thread thread;
+    private final PacedThread thread;
+    private List<Path> files;
+    private FrameProcessor proc;
+    private int next;
 
     public FolderFeed(FrameSink sink, ObjectInfo info, CameraParams camera, Path folder, double fps) {
-        this.sink = sink; this.info = info; this.camera = camera; this.folder = folder; this.fps = fps;
+        this.sink = sink; this.info = info; this.camera = camera; this.folder = folder;
+        this.thread = new PacedThread("gui-folder-feed", fps);
     }
 
     @Override public void setCamera(CameraParams cam) { camera = cam; }
@@ -48,57 +50,39 @@ public final class FolderFeed implements Feed {
     }
 
     @Override
-    public synchronized void start() {
-        if (thread != null) return;
-        running = true;
-        thread = new Thread(this::loop, "gui-folder-feed");
-        thread.setDaemon(true);
-        thread.start();
-    }
+    public void start() { thread.start(this::open, this::step); }
 
-    private void loop() {
-        List<Path> files;
+    private boolean open() {
         try {
             files = frames(folder);
         } catch (IOException | RuntimeException e) {
             sink.error("camera source: " + e.getMessage());
             sink.cameraState("camera: folder error");
-            return;
+            return false;
         }
         sink.objectInfo(info);
         sink.readerState("reader: none (folder source)");
         sink.readerField(List.of());
         sink.error(null);
-        FrameProcessor proc = new FrameProcessor(camera);
-        long period = (long) (1e9 / fps);
-        int i = 0;
-        while (running) {
-            long t0 = System.nanoTime();
-            Path f = files.get(i);
-            try {
-                RgbU8 img = ImageFiles.read(f);
-                long read = System.nanoTime();
-                proc.setCamera(camera);
-                sink.accept(proc.process(img, info, "read", read - t0, f.getFileName().toString(), null));
-                sink.cameraState("camera: folder " + folder + " — " + f.getFileName() + " (" + (i + 1) + "/" + files.size() + ")");
-            } catch (Exception e) {
-                sink.error("camera source: cannot read " + f.getFileName() + ": " + e.getMessage());
-            }
-            i = (i + 1) % files.size();
-            long sleep = period - (System.nanoTime() - t0);
-            if (sleep > 0) {
-                try { Thread.sleep(sleep / 1_000_000, (int) (sleep % 1_000_000)); } catch (InterruptedException e) { break; }
-            }
+        proc = new FrameProcessor(camera);
+        return true;
+    }
+
+    private void step() {
+        long t0 = System.nanoTime();
+        Path f = files.get(next);
+        try {
+            RgbU8 img = ImageFiles.read(f);
+            long read = System.nanoTime();
+            proc.setCamera(camera);
+            sink.accept(proc.process(img, info, "read", read - t0, f.getFileName().toString(), null));
+            sink.cameraState("camera: folder " + folder + " — " + f.getFileName() + " (" + (next + 1) + "/" + files.size() + ")");
+        } catch (Exception e) {
+            sink.error("camera source: cannot read " + f.getFileName() + ": " + e.getMessage());
         }
+        next = (next + 1) % files.size();
     }
 
     @Override
-    public synchronized void close() {
-        running = false;
-        if (thread != null) {
-            thread.interrupt();
-            try { thread.join(2000); } catch (InterruptedException e) { Thread.currentThread().interrupt(); }
-            thread = null;
-        }
-    }
+    public void close() { thread.close(); }
 }

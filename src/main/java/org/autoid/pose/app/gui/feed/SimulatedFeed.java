@@ -28,14 +28,16 @@ public final class SimulatedFeed implements Feed {
 
     private final FrameSink sink;
     private final ObjectInfo info;
-    private final double maxFps;
     private volatile CameraParams camera;
     private volatile BoxPlacement placement;
-    private volatile boolean running;
-    private Thread thread;
+    private final PacedThread thread;
+    private FrameProcessor proc;
+    private String epc;
+    private boolean inField, first = true;
 
     public SimulatedFeed(FrameSink sink, ObjectInfo info, CameraParams camera, BoxPlacement start, double maxFps) {
-        this.sink = sink; this.info = info; this.camera = camera; this.placement = start; this.maxFps = maxFps;
+        this.sink = sink; this.info = info; this.camera = camera; this.placement = start;
+        this.thread = new PacedThread("gui-simulated-feed", maxFps);
     }
 
     @Override public boolean simulated() { return true; }
@@ -47,57 +49,40 @@ public final class SimulatedFeed implements Feed {
     public BoxPlacement boxPose() { return placement; }
 
     @Override
-    public synchronized void start() {
-        if (thread != null) return;
-        running = true;
-        thread = new Thread(this::loop, "gui-simulated-feed");
-        thread.setDaemon(true);
-        thread.start();
-    }
+    public void start() { thread.start(this::open, this::step); }
 
-    private void loop() {
-        FrameProcessor proc = new FrameProcessor(camera);
+    private boolean open() {
+        proc = new FrameProcessor(camera);
         sink.objectInfo(info);
         sink.readerState("reader: simulated (field r = " + (int) Math.round(FIELD.radius() * 1000) + " mm at (" + (int) Math.round(FIELD.x() * 1000)
                 + ", " + (int) Math.round(FIELD.y() * 1000) + ") mm)");
-        String epc = info.epc().map(Epc::toPureUri).orElse("(no EPC in the PML)");
-        long periodNanos = (long) (1e9 / maxFps);
-        boolean inField = false, first = true;
-        while (running) {
-            long t0 = System.nanoTime();
-            try {
-                CameraParams cam = camera;
-                BoxPlacement p = placement;
-                proc.setCamera(cam);
-                SceneSpec spec = SceneSpec.builder().camera(cam).box(info.dimensions())
-                        .resting(p.sideUp(), p.x(), p.y(), p.yawDeg()).supersampling(2).noiseSigma(2).seed(7).build();
-                RenderedScene scene = SceneRenderer.render(spec);
-                long rendered = System.nanoTime();
-                FrameResult r = proc.process(scene.image(), info, "render", rendered - t0, "simulator", scene.truth());
-                sink.accept(r);
-                sink.cameraState("camera: simulator " + cam.width() + "x" + cam.height());
-                boolean in = FIELD.contains(p.x(), p.y());
-                if (first || in != inField) sink.readerField(in ? List.of(epc) : List.of());
-                inField = in;
-                first = false;
-            } catch (RuntimeException e) {
-                sink.error("simulator: " + e.getMessage());
-                sink.cameraState("camera: simulator error");
-            }
-            long sleep = periodNanos - (System.nanoTime() - t0);
-            if (sleep > 0) {
-                try { Thread.sleep(sleep / 1_000_000, (int) (sleep % 1_000_000)); } catch (InterruptedException e) { break; }
-            }
+        epc = info.epc().map(Epc::toPureUri).orElse("(no EPC in the PML)");
+        return true;
+    }
+
+    private void step() {
+        long t0 = System.nanoTime();
+        try {
+            CameraParams cam = camera;
+            BoxPlacement p = placement;
+            proc.setCamera(cam);
+            SceneSpec spec = SceneSpec.builder().camera(cam).box(info.dimensions())
+                    .resting(p.sideUp(), p.x(), p.y(), p.yawDeg()).supersampling(2).noiseSigma(2).seed(7).build();
+            RenderedScene scene = SceneRenderer.render(spec);
+            long rendered = System.nanoTime();
+            FrameResult r = proc.process(scene.image(), info, "render", rendered - t0, "simulator", scene.truth());
+            sink.accept(r);
+            sink.cameraState("camera: simulator " + cam.width() + "x" + cam.height());
+            boolean in = FIELD.contains(p.x(), p.y());
+            if (first || in != inField) sink.readerField(in ? List.of(epc) : List.of());
+            inField = in;
+            first = false;
+        } catch (RuntimeException e) {
+            sink.error("simulator: " + e.getMessage());
+            sink.cameraState("camera: simulator error");
         }
     }
 
     @Override
-    public synchronized void close() {
-        running = false;
-        if (thread != null) {
-            thread.interrupt();
-            try { thread.join(2000); } catch (InterruptedException e) { Thread.currentThread().interrupt(); }
-            thread = null;
-        }
-    }
+    public void close() { thread.close(); }
 }
