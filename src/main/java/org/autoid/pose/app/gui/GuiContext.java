@@ -121,6 +121,13 @@ public final class GuiContext implements AutoCloseable {
             if (uri.getScheme() == null || !uri.getScheme().startsWith("http") || uri.getHost() == null)
                 throw new IllegalArgumentException("not an http:// URL");
         } catch (IllegalArgumentException e) {
+            // The choice replaces a running stream even when it is refused: a failing stream left
+            // running would keep overwriting this message with its own reconnect errors.
+            if (feed != null && !simulated.get()) {
+                feed.close();
+                feed = null;
+                model.cameraState("camera: none");
+            }
             model.error("camera source: '" + url + "' is not an MJPEG URL (" + e.getMessage() + ")");
             return;
         }
