@@ -117,7 +117,7 @@ public final class MarkerDetector {
         int[] candidates = {0};
         List<MarkerObservation> found = new ArrayList<>();
         for (Polarity p : order) {
-            scan(g, p, choice.value(), null, ThresholdSelector.Method.valueOf(choice.method().name()), found, rej, candidates, nanos);
+            scan(g, p, choice.value(), null, choice.method(), found, rej, candidates, nanos);
             if (!found.isEmpty()) break;
         }
         boolean usedLocal = false;
@@ -163,15 +163,18 @@ public final class MarkerDetector {
     private MarkerObservation examine(GrayU8 g, int c, boolean light, ThresholdSelector.Method method, List<Rejection> rej) {
         FilledBar bar = filler.fill(pcs, c);
         double tol = cfg.aspectTolerance();
-        double scale = fineFrame != null ? 2 : 1;
+        // On the coarse image the shape checks use the coarse bar; the refinement and every
+        // reported position use the same bar in full-resolution pixels (coarse pixel centre
+        // i + 0.5 is full-resolution pixel 2i, centre 2i + 0.5).
+        FilledBar fine = fineFrame == null ? bar
+                : new FilledBar(bar.area() * 4, bar.holes(), 2 * bar.cx() - 0.5, 2 * bar.cy() - 0.5, bar.theta(), 2 * bar.length(), 2 * bar.width());
         // A marker has 1 or 2 holes; blur can close them, so 0 is allowed and the cells decide.
-        if (bar.holes() > 3) return reject(rej, bar, bar.holes() + " holes (a marker has 1 or 2)");
-        if (Math.abs(bar.aspect() / ASPECT - 1) > 1.6 * tol) return reject(rej, bar, String.format("filled aspect %.2f, not 7:3", bar.aspect()));
-        if (bar.rectangularity() < 0.85 || bar.rectangularity() > 1.1) return reject(rej, bar, String.format("filled bar is not a rectangle (%.2f)", bar.rectangularity()));
-        if (scale * bar.length() / 7 < cfg.minModulePx()) return reject(rej, bar, String.format("module %.1f px too small", scale * bar.length() / 7));
+        if (bar.holes() > 3) return reject(rej, fine, bar.holes() + " holes (a marker has 1 or 2)");
+        if (Math.abs(bar.aspect() / ASPECT - 1) > 1.6 * tol) return reject(rej, fine, String.format("filled aspect %.2f, not 7:3", bar.aspect()));
+        if (bar.rectangularity() < 0.85 || bar.rectangularity() > 1.1) return reject(rej, fine, String.format("filled bar is not a rectangle (%.2f)", bar.rectangularity()));
+        if (fine.length() / 7 < cfg.minModulePx()) return reject(rej, fine, String.format("module %.1f px too small", fine.length() / 7));
+        bar = fine;
         if (fineFrame != null) {
-            // Coarse pixel centre i + 0.5 is full-resolution pixel 2i, centre 2i + 0.5.
-            bar = new FilledBar(bar.area() * 4, bar.holes(), 2 * bar.cx() - 0.5, 2 * bar.cy() - 0.5, bar.theta(), 2 * bar.length(), 2 * bar.width());
             g = gray;
             double r = Math.hypot(bar.length(), bar.width()) / 2 + 3 * bar.length() / 7 + 4;
             GrayConverter.convertRegion(fineFrame, gray, Math.max(0, (int) (bar.cx() - r)), Math.max(0, (int) (bar.cy() - r)),
