@@ -3,10 +3,10 @@ package org.autoid.pose.app.cli;
 import org.autoid.pose.adapter.files.CameraFile;
 import org.autoid.pose.adapter.image.ImageFiles;
 import org.autoid.pose.core.calib.CalibrationException;
+import org.autoid.pose.core.calib.CalibrationReport;
 import org.autoid.pose.core.calib.CalibrationSheet;
 import org.autoid.pose.core.calib.CameraCalibrator;
-import org.autoid.pose.core.calib.SheetMatcher;
-import org.autoid.pose.core.geometry.CameraParams;
+import org.autoid.pose.core.calib.SheetView;
 import org.autoid.pose.core.print.PageSize;
 import org.autoid.pose.core.vision.DetectorConfig;
 import org.autoid.pose.core.vision.MarkerDetector;
@@ -22,7 +22,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import java.util.concurrent.Callable;
 
 /**
@@ -76,12 +75,9 @@ public final class CalibrateCommand implements Callable<Integer> {
                     throw new BadArgument(p + ": image is " + img.width + "×" + img.height + ", expected " + (width != null ? width : img.width) + "×" + (height != null ? height : img.height));
                 if (iw < 0) { iw = img.width; ih = img.height; }
                 else if (img.width != iw || img.height != ih) throw new BadArgument(p + ": image is " + img.width + "×" + img.height + ", the first was " + iw + "×" + ih);
-                var found = det.detect(img).markers();
-                List<SheetMatcher.Match> m = SheetMatcher.match(s, found);
-                List<CameraCalibrator.Corners> cs = new ArrayList<>();
-                for (SheetMatcher.Match x : m) cs.add(new CameraCalibrator.Corners(x.marker(), x.seen().corners()));
-                w.printf(Locale.ROOT, "%s: %d markers detected, %d identified on the sheet%n", p, found.size(), m.size());
-                views.add(new CameraCalibrator.View(p.toString(), cs, sheetZ == null ? 0 : sheetZ.get(i)));
+                SheetView v = SheetView.detect(det, s, img, sheetZ == null ? 0 : sheetZ.get(i));
+                w.println(p + ": " + v.summary());
+                views.add(v.toView(p.toString()));
             }
             CameraCalibrator.Options o = CameraCalibrator.Options.defaults().withFixedK(lensK).withFixedHeight(heightM).withFixedFov(fov)
                     .withPrincipalPoint(fitPrincipalPoint).withMaxRms(maxRms)
@@ -101,24 +97,6 @@ public final class CalibrateCommand implements Callable<Integer> {
     }
 
     static void report(PrintWriter w, CameraCalibrator.Result r) {
-        CameraParams c = r.camera();
-        Map<String, Double> s = r.sigma();
-        w.printf(Locale.ROOT, "reprojection RMS %.3f px, worst corner %.3f px, %d markers (%d corners), %d iterations%n",
-                r.rmsPx(), r.maxErrorPx(), r.markers(), 4 * r.markers(), r.iterations());
-        w.printf(Locale.ROOT, "height_m    %.5f  ± %s%n", c.heightM(), sig(s, "height_m", 1, "%.5f"));
-        w.printf(Locale.ROOT, "tilt_x_deg  %.4f  ± %s%n", c.tiltXDeg(), sig(s, "tilt_x_deg", 1, "%.4f"));
-        w.printf(Locale.ROOT, "tilt_y_deg  %.4f  ± %s%n", c.tiltYDeg(), sig(s, "tilt_y_deg", 1, "%.4f"));
-        w.printf(Locale.ROOT, "fov_x_deg   %.4f  ± %s  (fov_y_deg %.4f: square pixels)%n", c.fovXDeg(), sig(s, "fov_x_deg", 1, "%.4f"), c.fovYDeg());
-        w.printf(Locale.ROOT, "lens_k      %.5f  ± %s%n", c.lensK(), sig(s, "lens_k", 1, "%.5f"));
-        w.printf(Locale.ROOT, "cx, cy      %.2f, %.2f  ± %s, %s%n", c.cx(), c.cy(), sig(s, "cx", 1, "%.2f"), sig(s, "cy", 1, "%.2f"));
-        for (int i = 0; i < r.sheetPoses().size(); i++) {
-            double[] p = r.sheetPoses().get(i);
-            w.printf(Locale.ROOT, "view %d: sheet at x %.4f m, y %.4f m, yaw %.2f°, RMS %.3f px%n", i + 1, p[0], p[1], p[2], r.viewRmsPx().get(i));
-        }
-    }
-
-    private static String sig(Map<String, Double> s, String k, double scale, String fmt) {
-        Double v = s.get(k);
-        return v == null ? "(fixed)" : String.format(Locale.ROOT, fmt, v * scale);
+        for (String line : CalibrationReport.lines(r)) w.println(line);
     }
 }

@@ -74,9 +74,40 @@ public final class CameraCalibrator {
      * @param sigma      standard uncertainties of the fitted parameters (keys: height_m, tilt_x_deg, tilt_y_deg, fov_x_deg, lens_k, cx, cy)
      * @param sheetPoses per view: sheet x (m), y (m), yaw (deg) on the table
      * @param viewRmsPx  per view: reprojection RMS (px)
+     * @param residuals  per view, per identified marker in the view's order: detected and fitted corners
      */
     public record Result(CameraParams camera, double rmsPx, double maxErrorPx, Map<String, Double> sigma,
-                         List<double[]> sheetPoses, List<Double> viewRmsPx, int markers, int iterations) {}
+                         List<double[]> sheetPoses, List<Double> viewRmsPx, int markers, int iterations,
+                         List<List<MarkerResidual>> residuals) {
+        public Result {
+            List<List<MarkerResidual>> r = new ArrayList<>();
+            for (List<MarkerResidual> v : residuals) r.add(List.copyOf(v));
+            residuals = List.copyOf(r);
+        }
+    }
+
+    /**
+     * One identified marker after the fit: its detected corners and where the fitted camera puts them
+     * (8 numbers each, the four outer corners in reading order), so a view can draw the residuals.
+     */
+    public record MarkerResidual(CalibrationSheet.Placed marker, double[] observed, double[] predicted) {
+        public MarkerResidual {
+            observed = observed.clone();
+            predicted = predicted.clone();
+        }
+
+        @Override public double[] observed() { return observed.clone(); }
+        @Override public double[] predicted() { return predicted.clone(); }
+
+        /** Reprojection error of corner {@code k} (0..3), pixels. */
+        public double errorPx(int k) { return Math.hypot(predicted[2 * k] - observed[2 * k], predicted[2 * k + 1] - observed[2 * k + 1]); }
+
+        public double maxErrorPx() {
+            double m = 0;
+            for (int k = 0; k < 4; k++) m = Math.max(m, errorPx(k));
+            return m;
+        }
+    }
 
     // Global parameter slots.
     static final int H = 0, TX = 1, TY = 2, FOV = 3, K = 4, CX = 5, CY = 6, NG = 7;
@@ -273,17 +304,22 @@ public final class CameraCalibrator {
             double[] pred = predict(f.p), obs = observed();
             double ss = 0, maxE = 0;
             List<Double> viewRms = new ArrayList<>();
+            List<List<MarkerResidual>> residuals = new ArrayList<>();
             int i = 0;
             String worst = "";
             for (View v : views) {
                 double vs = 0;
-                for (Corners c : v.markers())
+                List<MarkerResidual> vr = new ArrayList<>();
+                for (Corners c : v.markers()) {
+                    vr.add(new MarkerResidual(c.marker(), java.util.Arrays.copyOfRange(obs, i, i + 8), java.util.Arrays.copyOfRange(pred, i, i + 8)));
                     for (int k = 0; k < 4; k++, i += 2) {
                         double e2 = sq(pred[i] - obs[i]) + sq(pred[i + 1] - obs[i + 1]);
                         vs += e2;
                         if (Math.sqrt(e2) > maxE) { maxE = Math.sqrt(e2); worst = String.format(Locale.ROOT, "%s, sheet marker %d (side %d)", v.name(), c.marker().index(), c.marker().side()); }
                     }
+                }
                 viewRms.add(Math.sqrt(vs / (4 * v.markers().size())));
+                residuals.add(vr);
                 ss += vs;
             }
             double rms = Math.sqrt(ss / (nObs / 2.0));
@@ -316,7 +352,7 @@ public final class CameraCalibrator {
                 poses.add(new double[] {f.p[NG + 3 * v], f.p[NG + 3 * v + 1], org.autoid.pose.core.geometry.Pose.normalizeDeg(Math.toDegrees(f.p[NG + 3 * v + 2]))});
             int markers = 0;
             for (View v : views) markers += v.markers().size();
-            return new Result(camera(f.p), rms, maxE, sigma, poses, viewRms, markers, f.iterations);
+            return new Result(camera(f.p), rms, maxE, sigma, poses, viewRms, markers, f.iterations, residuals);
         }
 
         /**

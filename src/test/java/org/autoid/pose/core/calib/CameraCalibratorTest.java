@@ -241,4 +241,40 @@ class CameraCalibratorTest {
                 .isInstanceOf(CalibrationException.class);
         assertThat(Arrays.stream(r.sheetPoses().get(1)).allMatch(Double::isFinite)).isTrue();
     }
+
+    /** The per-marker residuals are the fit's own: they give its RMS, per-view RMS and worst corner, and point at a misplaced corner. */
+    @Test
+    void residualsLocateAMisplacedCorner() {
+        List<CameraCalibrator.View> views = new ArrayList<>(synthetic(VGA_A, 4, 0));
+        CameraCalibrator.View v1 = views.get(1);
+        List<CameraCalibrator.Corners> ms = new ArrayList<>(v1.markers());
+        double[] k = ms.get(2).corners().clone();
+        k[2] += 3.0; // corner 1 of the view's third marker, 3 px to the right
+        ms.set(2, new CameraCalibrator.Corners(ms.get(2).marker(), k));
+        views.set(1, new CameraCalibrator.View(v1.name(), ms, 0));
+        CameraCalibrator.Result r = CameraCalibrator.calibrate(640, 480, views, CameraCalibrator.Options.defaults().withMaxRms(5));
+        assertThat(r.residuals()).hasSize(4);
+        double all = 0;
+        int corners = 0;
+        for (int v = 0; v < 4; v++) {
+            List<CameraCalibrator.MarkerResidual> rv = r.residuals().get(v);
+            assertThat(rv).hasSize(views.get(v).markers().size());
+            double vs = 0;
+            for (int m = 0; m < rv.size(); m++) {
+                assertThat(rv.get(m).marker()).isEqualTo(views.get(v).markers().get(m).marker());
+                assertThat(rv.get(m).observed()).containsExactly(views.get(v).markers().get(m).corners());
+                for (int c = 0; c < 4; c++) vs += rv.get(m).errorPx(c) * rv.get(m).errorPx(c);
+            }
+            assertThat(Math.sqrt(vs / (4 * rv.size()))).isCloseTo(r.viewRmsPx().get(v), within(1e-9));
+            all += vs;
+            corners += 4 * rv.size();
+        }
+        assertThat(Math.sqrt(all / corners)).isCloseTo(r.rmsPx(), within(1e-9));
+        CameraCalibrator.MarkerResidual bad = r.residuals().get(1).get(2);
+        assertThat(bad.maxErrorPx()).isEqualTo(r.maxErrorPx()).isGreaterThan(2.0);
+        assertThat(bad.errorPx(1)).isEqualTo(bad.maxErrorPx());
+        // the model puts the corner back to the left of where it was "detected"
+        assertThat(bad.predicted()[2] - bad.observed()[2]).isLessThan(-2.0);
+        assertThat(r.residuals().get(0).get(0).maxErrorPx()).isLessThan(0.5);
+    }
 }
