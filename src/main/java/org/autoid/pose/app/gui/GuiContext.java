@@ -72,6 +72,16 @@ public final class GuiContext implements AutoCloseable {
     public Feed feed() { return feed; }
 
     /**
+     * The camera the simulated scenes are rendered through: the simulated station's own (the paper's
+     * rig at the settings' image size: the station fixes its camera when it is built), else the
+     * camera settings (the renderer-only feed renders through them; for real sources they are all
+     * there is). The calibration wizard's simulated sheet uses it, so a fit can recover it.
+     */
+    public CameraParams simulatedCamera() {
+        return simStation != null ? simStation.cameraParams() : camera.get();
+    }
+
+    /**
      * The default source: the live station on the simulated rig (simulated camera and BRI reader
      * sharing one scene, ONS/PML through the embedded table), the box at the table view's placement.
      */

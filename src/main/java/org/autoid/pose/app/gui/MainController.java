@@ -1,6 +1,7 @@
 package org.autoid.pose.app.gui;
 
 import javafx.fxml.FXML;
+import javafx.scene.control.MenuItem;
 import javafx.scene.control.RadioMenuItem;
 import javafx.scene.control.Tab;
 import javafx.scene.control.TabPane;
@@ -28,6 +29,7 @@ public final class MainController {
     @FXML private TabPane tabs;
     @FXML private Tab liveTab, pipelineTab;
     @FXML private RadioMenuItem lightTheme, darkTheme;
+    @FXML private MenuItem calibrateItem;
     @FXML private LiveViewController liveController;
     @FXML private PipelineController pipelineController;
     @FXML private TablePlanController tableController;
@@ -38,6 +40,7 @@ public final class MainController {
 
     private GuiContext ctx;
     private Stage stage;
+    private CalibrationWizard wizard;
 
     void init(GuiContext ctx, Stage stage) {
         this.ctx = ctx;
@@ -54,8 +57,25 @@ public final class MainController {
         tableController.setDark(dark);
     }
 
-    /** Stops the controllers' workers (the window is closing). */
-    void close() { pipelineController.close(); }
+    /** Stops the controllers' workers and closes the wizard (the window is closing). */
+    void close() {
+        pipelineController.close();
+        if (wizard != null) wizard.close();
+    }
+
+    /** Opens the calibration wizard in its own stage, or brings the open one to the front. FX thread. */
+    public CalibrationWizard openCalibration() {
+        if (wizard != null && wizard.showing()) {
+            wizard.stage().toFront();
+        } else {
+            wizard = CalibrationWizard.open(ctx, stage);
+        }
+        return wizard;
+    }
+
+    /** The wizard last opened (null if never). */
+    public CalibrationWizard calibration() { return wizard; }
+    public MenuItem calibrateItem() { return calibrateItem; }
 
     public LiveViewController live() { return liveController; }
     public PipelineController pipeline() { return pipelineController; }
@@ -69,6 +89,7 @@ public final class MainController {
 
     public void setTheme(Themes t) {
         t.apply(stage.getScene());
+        if (wizard != null && wizard.showing()) t.apply(wizard.stage().getScene());
         (t == Themes.DARK ? darkTheme : lightTheme).setSelected(true);
         tableController.setDark(t == Themes.DARK);
     }
@@ -76,6 +97,7 @@ public final class MainController {
     @FXML private void onLightTheme() { setTheme(Themes.LIGHT); }
     @FXML private void onDarkTheme() { setTheme(Themes.DARK); }
     @FXML private void onQuit() { stage.close(); }
+    @FXML private void onCalibrate() { openCalibration(); }
     @FXML private void onLoadCamera() { cameraController.chooseAndLoad(); }
     @FXML private void onSaveCamera() { cameraController.chooseAndSave(); }
     @FXML private void onSaveFrame() { choose("frame.png", "PNG image", "*.png").ifPresent(this::reportingSaveFrame); }

@@ -1,14 +1,8 @@
 package org.autoid.pose.app.gui;
 
-import javafx.scene.image.WritableImage;
 import javafx.stage.Stage;
-import org.autoid.pose.adapter.image.ImageFiles;
-import org.autoid.pose.app.gui.view.FxImages;
 import org.junit.jupiter.api.Test;
 import org.testfx.framework.junit5.Start;
-
-import java.nio.file.Files;
-import java.nio.file.Path;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -21,17 +15,7 @@ class GuiScreenshotsTest extends GuiTestSupport {
 
     @Override protected GuiOptions options() { return super.options(); }
 
-    private void shoot(String name) throws Exception {
-        WritableImage img = fx(() -> stage.getScene().snapshot(null));
-        Path out = Path.of("target/gui-screenshots");
-        Files.createDirectories(out);
-        ImageFiles.write(FxImages.toRgb(img), out.resolve(name));
-        String docs = System.getProperty("gui.screenshots");
-        if (docs != null && !docs.isBlank()) {
-            Files.createDirectories(Path.of(docs));
-            ImageFiles.write(FxImages.toRgb(img), Path.of(docs).resolve(name));
-        }
-    }
+    private void shoot(String name) throws Exception { shoot(stage.getScene(), name); }
 
     @Test
     void themesPipelineAndScreenshots() throws Exception {

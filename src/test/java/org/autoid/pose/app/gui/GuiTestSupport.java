@@ -1,6 +1,10 @@
 package org.autoid.pose.app.gui;
 
+import javafx.scene.Scene;
 import javafx.stage.Stage;
+import org.autoid.pose.adapter.image.ImageFiles;
+import org.autoid.pose.app.gui.view.FxImages;
+import org.autoid.pose.core.vision.image.RgbU8;
 import org.autoid.pose.app.gui.model.FrameResult;
 import org.autoid.pose.core.pose.FrameStatus;
 import org.junit.jupiter.api.AfterEach;
@@ -8,6 +12,9 @@ import org.junit.jupiter.api.extension.ExtendWith;
 import org.testfx.framework.junit5.ApplicationExtension;
 import org.testfx.util.WaitForAsyncUtils;
 
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Predicate;
@@ -40,6 +47,30 @@ abstract class GuiTestSupport {
     }
 
     static void fxRun(Runnable r) { fx(() -> { r.run(); return null; }); }
+
+    /** Writes an image file (PNG). */
+    interface PngWriter { void write(RgbU8 img, Path file) throws IOException; }
+
+    /**
+     * Writes a snapshot of {@code scene} to target/gui-screenshots/{@code name}; with
+     * {@code -Dgui.screenshots=docs/img} also there (how docs/img's window pictures were made).
+     */
+    static void shoot(Scene scene, String name) throws IOException { shoot(scene, name, ImageFiles::write); }
+
+    /** As {@link #shoot}, in 256 colours: a few times smaller (the camera images' noise does not survive). */
+    static void shootSmall(Scene scene, String name) throws IOException { shoot(scene, name, PalettePng::write); }
+
+    private static void shoot(Scene scene, String name, PngWriter writer) throws IOException {
+        RgbU8 rgb = FxImages.toRgb(fx(() -> scene.snapshot(null)));
+        Path out = Path.of("target/gui-screenshots");
+        Files.createDirectories(out);
+        writer.write(rgb, out.resolve(name));
+        String docs = System.getProperty("gui.screenshots");
+        if (docs != null && !docs.isBlank()) {
+            Files.createDirectories(Path.of(docs));
+            writer.write(rgb, Path.of(docs).resolve(name));
+        }
+    }
 
     static void waitUntil(String what, double seconds, Callable<Boolean> cond) {
         try {
