@@ -36,6 +36,7 @@ public final class BenchCommand implements Callable<Integer> {
     @Option(names = "--rounds", defaultValue = "5", description = "Timed passes over all frames (default ${DEFAULT-VALUE}).") int rounds;
     @Option(names = "--warmup", defaultValue = "2", description = "Untimed passes first, for the JIT (default ${DEFAULT-VALUE}).") int warmup;
     @Option(names = "--seed", defaultValue = "7") long seed;
+    @Option(names = "--motion-px", paramLabel = "L", description = "Render every frame with L px of motion blur in a random direction (the blur model's cost).") Double motionPx;
     @Option(names = "--json", description = "One machine-readable JSON line instead of the table.") boolean json;
 
     @Override
@@ -59,9 +60,11 @@ public final class BenchCommand implements Callable<Integer> {
             for (SceneSpec s : SceneSuites.suite(SceneSuites.NOMINAL, frames, seed)) {
                 var side = s.pose().sideUp();
                 double[] xy = SceneSuites.placeMarkerInFrame(cam, s.box(), side, s.pose().yawDeg(), rng);
-                imgs.add(SceneRenderer.render(s.toBuilder().camera(cam).resting(side, xy[0], xy[1], s.pose().yawDeg()).build()).image());
+                SceneSpec.Builder b = s.toBuilder().camera(cam).resting(side, xy[0], xy[1], s.pose().yawDeg());
+                if (motionPx != null) b.motion(motionPx, rng.nextDouble(0, 180));
+                imgs.add(SceneRenderer.render(b.build()).image());
             }
-            source = "rendered " + w + "x" + h;
+            source = "rendered " + w + "x" + h + (motionPx == null ? "" : String.format(Locale.ROOT, ", %.1f px motion blur", motionPx));
         }
         MarkerDetector det = new MarkerDetector();
         for (int r = 0; r < warmup; r++) for (RgbU8 f : imgs) det.detect(f);

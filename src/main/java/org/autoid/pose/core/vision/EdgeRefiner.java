@@ -14,9 +14,12 @@ import java.util.Arrays;
  */
 public final class EdgeRefiner {
     /** Refined outer rectangle; corners in the tentative frame (axis = bar's θ). */
-    public record Result(double[] corners, double fgLevel, double bgLevel, double rmsPx, int points) {}
+    public record Result(double[] corners, double fgLevel, double bgLevel, double rmsPx, int points, double[] edgeWidthPx) {
+        /** The widest of the four edges' mean transition widths (pixels): how far blur spreads an edge. */
+        public double maxEdgeWidthPx() { return Math.max(Math.max(edgeWidthPx[0], edgeWidthPx[1]), Math.max(edgeWidthPx[2], edgeWidthPx[3])); }
+    }
 
-    private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[3];
+    private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[4];
     private double[] profile = new double[64];
 
     /**
@@ -30,6 +33,7 @@ public final class EdgeRefiner {
         // Edge k: centre offset along its normal, normal (nx, ny), tangent (tx, ty), half extent.
         double[][] lines = new double[4][];
         double fgSum = 0, bgSum = 0, rmsSum = 0;
+        double[] widths = new double[4];
         int levelN = 0, pts = 0;
         for (int pass = 0; pass < 2; pass++) {
             fgSum = 0; bgSum = 0; rmsSum = 0; levelN = 0; pts = 0;
@@ -54,6 +58,7 @@ public final class EdgeRefiner {
                 // About three profiles per module along the edge: more adds time, not accuracy.
                 int n = (int) Math.max(6, Math.min(px.length, Math.round(2 * half * 0.8 * 3 / module)));
                 int got = 0;
+                double widthSum = 0;
                 double span = 0.8 * half - 0.5 * module;
                 if (span <= 0) span = 0.5 * half;
                 for (int i = 0; i < n; i++) {
@@ -63,8 +68,10 @@ public final class EdgeRefiner {
                     if (e == null) continue;
                     px[got] = bx + e[0] * nx; py[got] = by + e[0] * ny; got++;
                     fgSum += e[1]; bgSum += e[2]; levelN++;
+                    widthSum += e[3];
                 }
                 if (got < 3) return null;
+                widths[k] = widthSum / got;
                 double[] line = fitLine(got);
                 if (line == null) return null;
                 lines[k] = line;
@@ -80,13 +87,13 @@ public final class EdgeRefiner {
             if (p == null) return null;
             corners[2 * i] = p[0]; corners[2 * i + 1] = p[1];
         }
-        return new Result(corners, fgSum / levelN, bgSum / levelN, Math.sqrt(rmsSum / Math.max(1, pts)), pts);
+        return new Result(corners, fgSum / levelN, bgSum / levelN, Math.sqrt(rmsSum / Math.max(1, pts)), pts, widths);
     }
 
     /**
      * Edge offset along the normal from (bx, by): samples the profile over ±0.6 module, takes the
      * inside (marker) and outside (quiet zone) levels at its ends and integrates the normalised
-     * profile. Returns {offset, fgLevel, bgLevel} or null when the contrast is too low.
+     * profile. Returns {offset, fgLevel, bgLevel, width} or null when the contrast is too low.
      */
     private double[] edgeAlong(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase, double[] out) {
         double reach = 0.6 * module, step = Math.max(0.1, Math.min(0.25, module / 20));
@@ -109,12 +116,18 @@ public final class EdgeRefiner {
         inside /= ni; outside /= no;
         double contrast = light ? inside - outside : outside - inside;
         if (contrast < 12) return null;
-        double sum = 0;
-        for (int j = 0; j < m; j++) sum += Math.max(0, Math.min(1, (s[j] - outside) / (inside - outside)));
+        double sum = 0, spread = 0;
+        for (int j = 0; j < m; j++) {
+            double f = Math.max(0, Math.min(1, (s[j] - outside) / (inside - outside)));
+            sum += f;
+            spread += f * (1 - f);
+        }
         // The inside fraction of the window places the edge.
         // Sample j is inside when -reach + (j + phase)·step < edge, so the count of inside samples is
         // (edge + reach)/step - phase + ½ on average.
         out[0] = -reach + (sum - 0.5 + phase) * step; out[1] = inside; out[2] = outside;
+        // ∫ f(1 − f) over a linear ramp of width w is w/6: the ramp-equivalent transition width.
+        out[3] = 6 * spread * step;
         return out;
     }
 

@@ -12,7 +12,8 @@ import java.util.List;
 /**
  * Finds side markers (marker.md) in a frame with the paper's pipeline (§4): gray + histogram,
  * threshold, pattern isolation, pattern localization, angle, side identification — plus a
- * sub-pixel edge fit of the outer rectangle. Returns every marker that passes all checks, ranked
+ * sub-pixel edge fit of the outer rectangle, and, for markers whose edges are blurred, side and
+ * corners from a blur model ({@link BlurModelReader}). Returns every marker that passes all checks, ranked
  * by quality; the caller (the pose solver) decides which is the box's up side.
  *
  * <p>Lens distortion is not removed from the frame here: the camera model undistorts the refined
@@ -22,6 +23,11 @@ import java.util.List;
 public final class MarkerDetector {
     private static final double ASPECT = 7.0 / 3.0;
     private static final int MAX_REJECTIONS = 32;
+    /**
+     * Edges at least this wide (ramp-equivalent; in modules, and in pixels) mark a blurred marker
+     * worth the blur model: sharp edges measure 2–2.4 px (pixel and optics), 0.5 module at 4.4 px.
+     */
+    private static final double BLURRED_EDGE_MODULES = 0.6, BLURRED_EDGE_PX = 2.6;
 
     private final DetectorConfig cfg;
     private final CollectionLabeler labeler = new CollectionLabeler();
@@ -29,6 +35,9 @@ public final class MarkerDetector {
     private final HoleFiller filler = new HoleFiller();
     private final EdgeRefiner refiner = new EdgeRefiner();
     private final SideReader reader = new SideReader();
+    private final BlurModelReader blurReader = new BlurModelReader();
+    private final List<double[]> blurFailurePlaces = new ArrayList<>();
+    private final List<String> blurFailures = new ArrayList<>();
     private final LocalThreshold local = new LocalThreshold();
     private final int[] hist = new int[256];
     private GrayU8 gray, coarse;
@@ -49,6 +58,7 @@ public final class MarkerDetector {
     public int[] lastHistogram() { return hist; }
 
     public DetectionResult detect(RgbU8 frame) {
+        forgetBlurFailures();
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
         long[] coarseNanos = null;
         if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
@@ -98,6 +108,7 @@ public final class MarkerDetector {
 
     /** Detection on a gray frame (the histogram is computed here). */
     public DetectionResult detect(GrayU8 g) {
+        forgetBlurFailures();
         long t0 = System.nanoTime();
         GrayConverter.histogram(g, hist);
         return detectGray(g, System.nanoTime() - t0);
@@ -183,14 +194,43 @@ public final class MarkerDetector {
         EdgeRefiner.Result edges = refiner.refine(g, bar, light);
         if (edges == null) return reject(rej, bar, "outer edges not found");
         double[] k = edges.corners();
+        double refinedAspect = aspect(k);
+        double contrast = Math.abs(edges.fgLevel() - edges.bgLevel()), minContrast = Math.max(10, 0.2 * contrast);
+        SideReader.Reading r = null;
+        String why;
+        if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
+            Homography h = Homography.fit(new double[] {-3.5, -1.5, 3.5, -1.5, 3.5, 1.5, -3.5, 1.5}, k);
+            if (h == null) return reject(rej, bar, "degenerate corners");
+            r = reader.read(g, h, minContrast, light);
+            why = reader.lastFailure();
+        } else why = String.format("refined aspect %.2f, not 7:3", refinedAspect);
+        if (!blurred(edges, bar)) {
+            if (r == null) return reject(rej, bar, why);
+        } else {
+            // Blur beyond about a module mixes the cells and bends the edge fit; near two modules the
+            // cell sampler can even misread. The blur model decides, and gives corners free of the
+            // blur's bias; a sampler reading it contradicts is dropped.
+            int seen = blurTried(bar, light);
+            BlurModelReader.Reading b = seen >= 0 ? null : blurReader.read(g, k, minContrast, light);
+            if (b == null) {
+                String bwhy = seen >= 0 ? blurFailures.get(seen) : blurReader.lastFailure();
+                boolean contradicts = seen >= 0 ? blurFailurePlaces.get(seen)[3] == 1 : blurReader.lastContradicts();
+                if (seen < 0) rememberBlurFailure(bar, light, bwhy, contradicts);
+                if (r == null) return reject(rej, bar, why + "; " + bwhy);
+                if (contradicts) return reject(rej, bar, "cells read side " + r.side() + ", but " + bwhy);
+                // The model could not fit at all (a shadow edge across the marker, the frame's edge): the cells stand.
+            } else {
+                if (r != null && (r.side() != b.side() || r.reversed() != b.reversed()))
+                    return reject(rej, bar, String.format("cells read side %d, the blur model side %d", r.side(), b.side()));
+                double a2 = aspect(b.corners());
+                if (Math.abs(a2 / ASPECT - 1) <= tol) {
+                    k = b.corners();
+                    refinedAspect = a2;
+                    r = new SideReader.Reading(b.side(), b.reversed(), b.bits(), b.margin());
+                } else if (r == null) return reject(rej, bar, String.format("%s; blur model's corners have aspect %.2f, not 7:3", why, a2));
+            }
+        }
         double e01 = dist(k, 0, 1), e32 = dist(k, 3, 2), e03 = dist(k, 0, 3), e12 = dist(k, 1, 2);
-        double refinedAspect = (e01 + e32) / (e03 + e12);
-        if (Math.abs(refinedAspect / ASPECT - 1) > tol) return reject(rej, bar, String.format("refined aspect %.2f, not 7:3", refinedAspect));
-        Homography h = Homography.fit(new double[] {-3.5, -1.5, 3.5, -1.5, 3.5, 1.5, -3.5, 1.5}, k);
-        if (h == null) return reject(rej, bar, "degenerate corners");
-        double contrast = Math.abs(edges.fgLevel() - edges.bgLevel());
-        SideReader.Reading r = reader.read(g, h, Math.max(10, 0.2 * contrast), light);
-        if (r == null) return reject(rej, bar, reader.lastFailure());
         double[] corners = r.reversed() ? new double[] {k[4], k[5], k[6], k[7], k[0], k[1], k[2], k[3]} : k;
         double[] centre = diagonalCentre(corners);
         if (centre == null) return reject(rej, bar, "diagonals do not cross");
@@ -202,10 +242,38 @@ public final class MarkerDetector {
                 light ? Polarity.LIGHT : Polarity.DARK, method, r.bits(), edges.rmsPx());
     }
 
+    /**
+     * The blur model is costly and a marker is met again in every threshold pass: a failed reading is
+     * remembered for the frame by its centre and polarity, and not repeated.
+     */
+    private void forgetBlurFailures() { blurFailurePlaces.clear(); blurFailures.clear(); }
+
+    /** Index of a failed blur reading at this place and polarity in this frame, or -1. */
+    private int blurTried(FilledBar bar, boolean light) {
+        double near = bar.length() / 14;
+        for (int i = 0; i < blurFailures.size(); i++) {
+            double[] f = blurFailurePlaces.get(i);
+            if ((f[2] == 1) == light && Math.hypot(f[0] - bar.cx(), f[1] - bar.cy()) < near) return i;
+        }
+        return -1;
+    }
+
+    private void rememberBlurFailure(FilledBar bar, boolean light, String why, boolean contradicts) {
+        blurFailurePlaces.add(new double[] {bar.cx(), bar.cy(), light ? 1 : 0, contradicts ? 1 : 0});
+        blurFailures.add(why);
+    }
+
     private static MarkerObservation reject(List<Rejection> rej, FilledBar bar, String why) {
         if (rej.size() < MAX_REJECTIONS) rej.add(new Rejection(bar.cx(), bar.cy(), why));
         return null;
     }
+
+    private static boolean blurred(EdgeRefiner.Result edges, FilledBar bar) {
+        double w = edges.maxEdgeWidthPx();
+        return w >= BLURRED_EDGE_PX && w >= BLURRED_EDGE_MODULES * bar.length() / 7;
+    }
+
+    private static double aspect(double[] k) { return (dist(k, 0, 1) + dist(k, 3, 2)) / (dist(k, 0, 3) + dist(k, 1, 2)); }
 
     private static double dist(double[] k, int i, int j) { return Math.hypot(k[2 * i] - k[2 * j], k[2 * i + 1] - k[2 * j + 1]); }
 

@@ -74,23 +74,54 @@ class RenderedDetectionTest {
         return best;
     }
 
-    @Test
-    void heavyMotionBlurLosesMarkersButNeverReadsAWrongSide() {
-        MarkerDetector det = new MarkerDetector();
-        int wrong = 0, detected = 0, frames = 0;
-        for (double blur : new double[] {5, 6, 8}) {
-            for (SceneSpec s0 : SceneSuites.suite(SceneSuites.MOTION_BLUR, 60, 11)) {
-                SceneSpec s = s0.toBuilder().motion(blur, s0.motion().angleDeg()).build();
-                RenderedScene scene = SceneRenderer.render(s);
-                MarkerObservation m = nearest(det.detect(scene.image()), scene.truth());
-                frames++;
-                if (m == null) continue;
-                detected++;
-                if (m.side() != scene.truth().sideUp()) wrong++;
-            }
+    /**
+     * Motion of 1.1–1.8 modules (5–8 px at the paper rig): the cell sampler alone read 79 % at 5 px
+     * and 3 % at 8 px; through the blur model nearly all are read, precisely, and never wrongly.
+     */
+    /** Detections of the motion-blur suite's scenes re-rendered with each given blur length. */
+    private record BlurRun(int frames, int detected, int wrong, double[] centreErr, double[] angleErr) {
+        static BlurRun of(double[] lengths, int perLength, long seed) {
+            MarkerDetector det = new MarkerDetector();
+            int wrong = 0, detected = 0, frames = 0;
+            List<Double> ce = new ArrayList<>(), ae = new ArrayList<>();
+            for (double blur : lengths)
+                for (SceneSpec s0 : SceneSuites.suite(SceneSuites.MOTION_BLUR, perLength, seed)) {
+                    RenderedScene scene = SceneRenderer.render(s0.toBuilder().motion(blur, s0.motion().angleDeg()).build());
+                    MarkerObservation m = nearest(det.detect(scene.image()), scene.truth());
+                    frames++;
+                    if (m == null) continue;
+                    detected++;
+                    if (m.side() != scene.truth().sideUp()) wrong++;
+                    ce.add(Math.hypot(m.u() - scene.truth().centreU(), m.v() - scene.truth().centreV()));
+                    ae.add(Math.abs(ErrorTable.angleDiff(m.angleImgDeg(), scene.truth().angleImgDeg())));
+                }
+            return new BlurRun(frames, detected, wrong, ErrorTable.stats(ce.stream().mapToDouble(Double::doubleValue).toArray()),
+                    ErrorTable.stats(ae.stream().mapToDouble(Double::doubleValue).toArray()));
         }
-        System.out.printf(Locale.ROOT, "[motion blur 5-8 px] %d of %d detected, %d wrong sides%n", detected, frames, wrong);
-        assertThat(wrong).isZero();
+    }
+
+    /**
+     * Motion of 1.1–1.8 modules (5–8 px at the paper rig): the cell sampler alone read 79 % at 5 px
+     * and 3 % at 8 px; through the blur model nearly all are read, precisely, and never wrongly.
+     */
+    @Test
+    void motionBlurUpToTwoModulesIsReadPreciselyAndNeverWrongly() {
+        BlurRun r = BlurRun.of(new double[] {5, 6, 8}, 60, 11);
+        System.out.printf(Locale.ROOT, "[motion blur 5-8 px] %d of %d detected, %d wrong sides, centre err px p95 %.3f max %.3f, angle err deg p95 %.3f%n",
+                r.detected(), r.frames(), r.wrong(), r.centreErr()[1], r.centreErr()[2], r.angleErr()[1]);
+        assertThat(r.wrong()).as("wrong sides").isZero();
+        assertThat((double) r.detected() / r.frames()).as("detection rate").isGreaterThanOrEqualTo(0.95);
+        assertThat(r.centreErr()[1]).as("p95 centre error, px").isLessThan(0.3);
+        assertThat(r.angleErr()[1]).as("p95 angle error, deg").isLessThan(0.5);
+    }
+
+    /** Beyond what the blur model searches (2.4 modules) markers may be lost, but a side is never misread. */
+    @Test
+    void motionBlurBeyondTwoModulesNeverReadsAWrongSide() {
+        BlurRun r = BlurRun.of(new double[] {10, 12, 14}, 40, 13);
+        System.out.printf(Locale.ROOT, "[motion blur 10-14 px] %d of %d detected, %d wrong sides%n", r.detected(), r.frames(), r.wrong());
+        assertThat(r.wrong()).as("wrong sides").isZero();
+        assertThat(r.frames()).isEqualTo(120);
     }
 
     @Test
