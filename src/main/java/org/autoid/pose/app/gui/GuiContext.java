@@ -114,7 +114,10 @@ public final class GuiContext implements AutoCloseable {
                 SimulatedFeed.FIELD, SimulatedStation.SAMPLE_EPC_HEX, toPlacement(placement.get()));
         try {
             TagReader reader = "simulator".equals(readerKind) ? ss.newInProcessReader() : realReader();
-            StationFeed f = new StationFeed(model, config(ss.camera(), reader, ss.cameraParams()), ss.camera()::truthOf, true, ss, "simulator");
+            // The simulator renders through its own camera (the paper's rig: the "real" camera); poses
+            // are solved with the camera settings, as on real hardware, so a calibration shows — and so
+            // does a wrong camera.json.
+            StationFeed f = new StationFeed(model, config(ss.camera(), reader, cam), ss.camera()::truthOf, true, ss, "simulator");
             switchTo(f, true);
             simStation = ss;
         } catch (RuntimeException e) {
@@ -211,7 +214,7 @@ public final class GuiContext implements AutoCloseable {
     public void applyCamera(CameraParams p) {
         camera.set(p);
         if (feed != null) feed.setCamera(p);
-        // the station's camera is fixed when it is built: rebuild the simulated one with the new parameters
+        // the station's camera is fixed when it is built: rebuild the simulated one to solve with the new parameters
         if (simStation != null) useStationSimulator();
     }
 

@@ -5,6 +5,7 @@ import org.autoid.pose.app.gui.feed.SimulatedFeed;
 import org.autoid.pose.app.gui.feed.SimulatedFeed.BoxPlacement;
 import org.autoid.pose.app.gui.feed.StationFeed;
 import org.autoid.pose.app.gui.model.FrameResult;
+import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.geometry.Pose;
 import org.autoid.pose.core.geometry.Side;
 import org.autoid.pose.core.pose.FrameStatus;
@@ -69,6 +70,24 @@ class GuiStationTest extends GuiTestSupport {
         double far = SimulatedFeed.FIELD.x() + SimulatedFeed.FIELD.radius() + 0.02;
         fxRun(() -> window.context().moveBox(new BoxPlacement(Side.TOP, far, 0, 0)));
         waitUntil("the tag leaves the reader view", 10, () -> window.context().model().readerField().isEmpty());
+    }
+
+    /** The simulator renders through the paper's rig; the station solves with the camera settings, so a wrong camera shows. */
+    @Test
+    void theSimulatedStationSolvesWithTheAppliedCamera() {
+        waitForStationPose("a first station pose", 3);
+        CameraParams rig = fx(() -> window.context().cameraProperty().get());
+        CameraParams wrong = CameraParams.of(rig.width(), rig.height(), rig.heightM() + 0.03, rig.fovXDeg(), rig.fovYDeg(),
+                rig.tiltXDeg(), rig.tiltYDeg(), rig.lensK());
+        fxRun(() -> window.context().applyCamera(wrong));
+        // 3 cm too high a camera puts the box ≈ 6 % further out: x 0.06 → ≈ 0.064
+        waitForFrame("a pose solved with the 3 cm too high camera", 15, f -> fromStation(f, 3)
+                && f.pose().estimate().pose().centre().x() > 0.062);
+        fxRun(() -> window.context().applyCamera(rig));
+        FrameResult back = waitForStationPose("a pose with the right camera again", 3);
+        waitForFrame("a pose solved with the rig again", 15, f -> fromStation(f, 3)
+                && Math.abs(f.pose().estimate().pose().centre().x() - 0.06) < 0.001);
+        assertThat(back.truth().sideUp()).isEqualTo(Side.FRONT.number);
     }
 
     @Test
