@@ -16,10 +16,10 @@ class PtyReaderTest extends ReaderTransportContract {
     Path dir;
     private SocatPtyPair pty;
 
-    /** socat relays through two ptys; leave room for a scheduler hiccup. */
+    /** socat relays through two ptys; leave room for a scheduler hiccup (250 ms failed twice under load 9). */
     @Override
     Duration replyTimeout() {
-        return Duration.ofMillis(250);
+        return Duration.ofMillis(500);
     }
 
     @Override
