@@ -47,6 +47,8 @@ public final class GuiContext implements AutoCloseable {
     private final GuiOptions options;
     private final ObjectInfo info;
     private final ObjectProperty<CameraParams> camera = new SimpleObjectProperty<>(this, "camera");
+    /** Opens the running MJPEG or webcam station's source again (null for the other sources). */
+    private Runnable restartLive;
     private final ObjectProperty<BoxPlacement> placement = new SimpleObjectProperty<>(this, "placement");
     private final BooleanProperty simulated = new SimpleBooleanProperty(this, "simulated");
     private Feed feed;
@@ -146,7 +148,7 @@ public final class GuiContext implements AutoCloseable {
         }
         model.error(null);
         model.cameraState("camera: connecting to " + uri);
-        useStationOn(new MjpegFrameSource(uri), "MJPEG " + uri);
+        useStationOn(new MjpegFrameSource(uri), "MJPEG " + uri, () -> useMjpeg(url));
     }
 
     /** The station on webcam {@code index}; opening it (and its driver's discovery) runs off the FX thread. */
@@ -157,7 +159,7 @@ public final class GuiContext implements AutoCloseable {
         Thread t = new Thread(() -> {
             try {
                 FrameSource src = WebcamFrameSource.open(index, cam.width(), cam.height());
-                Platform.runLater(() -> useStationOn(src, "webcam " + index));
+                Platform.runLater(() -> useStationOn(src, "webcam " + index, () -> useWebcam(index)));
             } catch (Throwable e) {
                 model.error("camera source: webcam " + index + ": " + e.getMessage());
                 model.cameraState("camera: no webcam");
@@ -167,7 +169,7 @@ public final class GuiContext implements AutoCloseable {
         t.start();
     }
 
-    private void useStationOn(FrameSource src, String label) {
+    private void useStationOn(FrameSource src, String label, Runnable reopen) {
         BriSimulator bs = null;
         try {
             TagReader reader;
@@ -180,6 +182,7 @@ public final class GuiContext implements AutoCloseable {
                 reader = realReader();
             }
             switchTo(new StationFeed(model, config(src, reader, camera.get()), null, false, bs, null), false);
+            restartLive = reopen;
         } catch (RuntimeException e) {
             src.close();
             if (bs != null) bs.close();
@@ -205,6 +208,7 @@ public final class GuiContext implements AutoCloseable {
     private void switchTo(Feed f, boolean sim) {
         if (feed != null) feed.close();
         simStation = null;
+        restartLive = null;
         feed = f;
         simulated.set(sim);
         f.start();
@@ -214,8 +218,10 @@ public final class GuiContext implements AutoCloseable {
     public void applyCamera(CameraParams p) {
         camera.set(p);
         if (feed != null) feed.setCamera(p);
-        // the station's camera is fixed when it is built: rebuild the simulated one to solve with the new parameters
+        // the station's camera is fixed when it is built: rebuild it to solve with the new parameters
+        // (for MJPEG and webcam that means opening the source again: a short reconnect)
         if (simStation != null) useStationSimulator();
+        else if (restartLive != null && feed instanceof StationFeed) restartLive.run();
     }
 
     /** Moves the simulated box (no effect unless the simulator is the source). */

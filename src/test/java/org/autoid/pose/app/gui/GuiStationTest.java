@@ -1,6 +1,8 @@
 package org.autoid.pose.app.gui;
 
 import javafx.stage.Stage;
+import org.autoid.pose.adapter.camera.MjpegTestServer;
+import org.autoid.pose.adapter.image.Jpeg;
 import org.autoid.pose.app.gui.feed.SimulatedFeed;
 import org.autoid.pose.app.gui.feed.SimulatedFeed.BoxPlacement;
 import org.autoid.pose.app.gui.feed.StationFeed;
@@ -9,11 +11,16 @@ import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.geometry.Pose;
 import org.autoid.pose.core.geometry.Side;
 import org.autoid.pose.core.pose.FrameStatus;
+import org.autoid.pose.core.sim.RenderedScene;
+import org.autoid.pose.core.sim.SceneRenderer;
+import org.autoid.pose.core.sim.SceneSpec;
+import org.autoid.pose.core.sim.SceneSuites;
 import org.junit.jupiter.api.Test;
 import org.testfx.api.FxRobot;
 import org.testfx.framework.junit5.Start;
 
 import java.net.ServerSocket;
+import java.util.List;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
@@ -88,6 +95,29 @@ class GuiStationTest extends GuiTestSupport {
         waitForFrame("a pose solved with the rig again", 15, f -> fromStation(f, 3)
                 && Math.abs(f.pose().estimate().pose().centre().x() - 0.06) < 0.001);
         assertThat(back.truth().sideUp()).isEqualTo(Side.FRONT.number);
+    }
+
+    /** New camera settings reach a running MJPEG station: it is opened again and solves with them. */
+    @Test
+    void newCameraSettingsRestartAnMjpegStation(FxRobot robot) throws Exception {
+        waitForPose(15);
+        RenderedScene scene = SceneRenderer.render(SceneSpec.builder().box(SceneSuites.paperBox())
+                .resting(Side.FRONT, 0.06, 0.01, 40).noiseSigma(2).blurSigma(0.5).seed(1).build());
+        try (MjpegTestServer server = new MjpegTestServer(List.of(Jpeg.encode(scene.image(), 95)), 100)) {
+            DevicesController d = window.controller().devices();
+            use(robot, () -> { d.mjpegRadio().setSelected(true); d.mjpegField().setText(server.uri().toString()); });
+            waitForFrame("a pose from the MJPEG stream", 15, f -> !f.source().equals("simulator") && f.pose().status() == FrameStatus.OK
+                    && Math.abs(f.pose().estimate().pose().centre().x() - 0.06) < 0.001);
+            Object before = fx(() -> window.context().feed());
+            CameraParams rig = fx(() -> window.context().cameraProperty().get());
+            fxRun(() -> window.context().applyCamera(CameraParams.of(rig.width(), rig.height(), rig.heightM() + 0.03, rig.fovXDeg(),
+                    rig.fovYDeg(), rig.tiltXDeg(), rig.tiltYDeg(), rig.lensK())));
+            assertThat(fx(() -> window.context().feed())).isNotSameAs(before).isInstanceOf(StationFeed.class);
+            waitForFrame("a pose solved with the new camera", 15, f -> !f.source().equals("simulator") && f.pose().status() == FrameStatus.OK
+                    && f.pose().estimate().pose().centre().x() > 0.062);
+            assertThat(server.connections()).as("stream opened again").isGreaterThanOrEqualTo(2);
+            use(robot, () -> d.simRadio().setSelected(true));
+        }
     }
 
     @Test
