@@ -6,7 +6,6 @@ import javafx.beans.property.SimpleBooleanProperty;
 import javafx.beans.property.SimpleObjectProperty;
 import org.autoid.pose.adapter.pml.PmlClient;
 import org.autoid.pose.app.gui.feed.Feed;
-import org.autoid.pose.app.gui.feed.FolderFeed;
 import org.autoid.pose.app.gui.feed.SimulatedFeed;
 import org.autoid.pose.app.gui.feed.SimulatedFeed.BoxPlacement;
 import org.autoid.pose.app.gui.model.LiveModel;
@@ -14,6 +13,7 @@ import org.autoid.pose.core.autoid.ObjectInfo;
 import org.autoid.pose.core.geometry.CameraParams;
 
 import javafx.application.Platform;
+import org.autoid.pose.adapter.camera.FolderFrameSource;
 import org.autoid.pose.adapter.camera.FrameSource;
 import org.autoid.pose.adapter.camera.MjpegFrameSource;
 import org.autoid.pose.adapter.camera.SimulatedCamera.Placement;
@@ -29,6 +29,7 @@ import org.autoid.pose.app.gui.feed.StationFeed;
 import org.autoid.pose.station.SimulatedStation;
 import org.autoid.pose.station.StationConfig;
 
+import java.io.IOException;
 import java.net.URI;
 import java.nio.file.Path;
 import java.time.Duration;
@@ -47,7 +48,7 @@ public final class GuiContext implements AutoCloseable {
     private final GuiOptions options;
     private final ObjectInfo info;
     private final ObjectProperty<CameraParams> camera = new SimpleObjectProperty<>(this, "camera");
-    /** Opens the running MJPEG or webcam station's source again (null for the other sources). */
+    /** Opens the running folder, MJPEG or webcam station's source again (null for the simulated sources). */
     private Runnable restartLive;
     private final ObjectProperty<BoxPlacement> placement = new SimpleObjectProperty<>(this, "placement");
     private final BooleanProperty simulated = new SimpleBooleanProperty(this, "simulated");
@@ -97,10 +98,24 @@ public final class GuiContext implements AutoCloseable {
         switchTo(sim, true);
     }
 
+    /** The station on a folder of frames, played in name order in a loop (the reader chosen in the devices panel). */
     public void useFolder(Path folder) {
         model.error(null);
         model.cameraState("camera: opening folder " + folder);
-        switchTo(new FolderFeed(model, info, camera.get(), folder, Math.min(options.fps(), 8)), false);
+        FrameSource src;
+        try {
+            src = FolderFrameSource.of(folder, Math.min(options.fps(), 8), true);
+        } catch (IOException e) {
+            // A refused choice stops a running live source, as for a refused MJPEG URL.
+            if (feed != null && !simulated.get()) {
+                feed.close();
+                feed = null;
+            }
+            model.error("camera source: " + e.getMessage());
+            model.cameraState("camera: none");
+            return;
+        }
+        useStationOn(src, "folder " + folder, () -> useFolder(folder));
     }
 
     /** Reader for the station sources that follow: "simulator", "tcp" (host[:port]) or "serial" (port name). */
@@ -219,7 +234,7 @@ public final class GuiContext implements AutoCloseable {
         camera.set(p);
         if (feed != null) feed.setCamera(p);
         // the station's camera is fixed when it is built: rebuild it to solve with the new parameters
-        // (for MJPEG and webcam that means opening the source again: a short reconnect)
+        // (for a folder, MJPEG or webcam that means opening the source again: a short reconnect)
         if (simStation != null) useStationSimulator();
         else if (restartLive != null && feed instanceof StationFeed) restartLive.run();
     }

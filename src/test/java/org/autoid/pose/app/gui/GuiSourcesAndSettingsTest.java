@@ -36,6 +36,9 @@ class GuiSourcesAndSettingsTest extends GuiTestSupport {
         assertThat(fx(() -> window.controller().live().surface().getImage().getWidth())).isEqualTo(320);
         // the nominal sample frames give poses
         waitForFrame("a pose from a sample frame", 15, f -> f.source().endsWith(".png") && f.pose().status() == org.autoid.pose.core.pose.FrameStatus.OK);
+        // the frames run through the station: the (simulated) reader's tag and the PML through ONS
+        assertThat(fx(() -> window.context().feed())).isInstanceOf(org.autoid.pose.app.gui.feed.StationFeed.class);
+        waitUntil("the sample tag in the reader view", 10, () -> window.context().model().readerField().contains("urn:epc:id:gid:95100000.12345.1"));
     }
 
     @Test
@@ -46,7 +49,7 @@ class GuiSourcesAndSettingsTest extends GuiTestSupport {
                 && window.controller().devices().sourceError().getText().contains("/no/such/folder-of-frames does not exist"));
         assertThat(fx(() -> window.controller().status().errorLabel().getText())).contains("does not exist");
         chooseFolder(robot, empty.toString());
-        waitUntil("the empty-folder error", 5, () -> String.valueOf(window.context().model().getError()).contains("holds no .png frames"));
+        waitUntil("the empty-folder error", 5, () -> String.valueOf(window.context().model().getError()).contains("holds no PNG, JPEG or BMP images"));
         // back to the simulator: the error clears once frames flow
         fxRun(() -> { window.controller().devices().simRadio().setSelected(true); window.context().model().error(null); window.context().useSimulator(); });
         waitForFrame("simulator frames again", 15, f -> f.source().equals("simulator"));

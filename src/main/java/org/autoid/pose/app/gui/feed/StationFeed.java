@@ -133,9 +133,15 @@ public final class StationFeed implements Feed {
             t.add(stage("detect", tm.detectMs()));
         }
         t.add(stage("pose", tm.poseMs()));
-        String src = label != null ? label : f.name() != null ? f.name() : f.source() + "#" + f.seq();
+        String src = label != null ? label : f.name() != null ? fileName(f.name()) : f.source() + "#" + f.seq();
         return new FrameResult(f.image(), station.config().camera(), det, pose, t, src,
                 truth == null ? null : truth.apply(f.seq()));
+    }
+
+    /** A folder's frames are named by their paths; the window shows the file's name. */
+    private static String fileName(String name) {
+        int cut = Math.max(name.lastIndexOf('/'), name.lastIndexOf(java.io.File.separatorChar));
+        return name.substring(cut + 1);
     }
 
     private static FrameResult.StageTime stage(String name, double ms) {
