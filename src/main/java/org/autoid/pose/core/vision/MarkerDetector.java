@@ -36,8 +36,9 @@ public final class MarkerDetector {
     private final EdgeRefiner refiner = new EdgeRefiner();
     private final SideReader reader = new SideReader();
     private final BlurModelReader blurReader = new BlurModelReader();
-    private final List<double[]> blurFailurePlaces = new ArrayList<>();
-    private final List<String> blurFailures = new ArrayList<>();
+    /** A blur reading that failed in this frame: where, for which polarity, why, and whether it contradicted the cells. */
+    private record BlurFailure(double cx, double cy, boolean light, String why, boolean contradicts) {}
+    private final List<BlurFailure> blurFailures = new ArrayList<>();
     private final LocalThreshold local = new LocalThreshold();
     private final int[] hist = new int[256];
     private GrayU8 gray, coarse;
@@ -210,12 +211,12 @@ public final class MarkerDetector {
             // Blur beyond about a module mixes the cells and bends the edge fit; near two modules the
             // cell sampler can even misread. The blur model decides, and gives corners free of the
             // blur's bias; a sampler reading it contradicts is dropped.
-            int seen = blurTried(bar, light);
-            BlurModelReader.Reading b = seen >= 0 ? null : blurReader.read(g, k, minContrast, light);
+            BlurFailure seen = blurTried(bar, light);
+            BlurModelReader.Reading b = seen != null ? null : blurReader.read(g, k, minContrast, light);
             if (b == null) {
-                String bwhy = seen >= 0 ? blurFailures.get(seen) : blurReader.lastFailure();
-                boolean contradicts = seen >= 0 ? blurFailurePlaces.get(seen)[3] == 1 : blurReader.lastContradicts();
-                if (seen < 0) rememberBlurFailure(bar, light, bwhy, contradicts);
+                if (seen == null) blurFailures.add(seen = new BlurFailure(bar.cx(), bar.cy(), light, blurReader.lastFailure(), blurReader.lastContradicts()));
+                String bwhy = seen.why();
+                boolean contradicts = seen.contradicts();
                 if (r == null) return reject(rej, bar, why + "; " + bwhy);
                 if (contradicts) return reject(rej, bar, "cells read side " + r.side() + ", but " + bwhy);
                 // The model could not fit at all (a shadow edge across the marker, the frame's edge): the cells stand.
@@ -246,21 +247,13 @@ public final class MarkerDetector {
      * The blur model is costly and a marker is met again in every threshold pass: a failed reading is
      * remembered for the frame by its centre and polarity, and not repeated.
      */
-    private void forgetBlurFailures() { blurFailurePlaces.clear(); blurFailures.clear(); }
+    private void forgetBlurFailures() { blurFailures.clear(); }
 
-    /** Index of a failed blur reading at this place and polarity in this frame, or -1. */
-    private int blurTried(FilledBar bar, boolean light) {
+    /** A failed blur reading at this place (within half a module) and polarity in this frame, or null. */
+    private BlurFailure blurTried(FilledBar bar, boolean light) {
         double near = bar.length() / 14;
-        for (int i = 0; i < blurFailures.size(); i++) {
-            double[] f = blurFailurePlaces.get(i);
-            if ((f[2] == 1) == light && Math.hypot(f[0] - bar.cx(), f[1] - bar.cy()) < near) return i;
-        }
-        return -1;
-    }
-
-    private void rememberBlurFailure(FilledBar bar, boolean light, String why, boolean contradicts) {
-        blurFailurePlaces.add(new double[] {bar.cx(), bar.cy(), light ? 1 : 0, contradicts ? 1 : 0});
-        blurFailures.add(why);
+        for (BlurFailure f : blurFailures) if (f.light() == light && Math.hypot(f.cx() - bar.cx(), f.cy() - bar.cy()) < near) return f;
+        return null;
     }
 
     private static MarkerObservation reject(List<Rejection> rej, FilledBar bar, String why) {
