@@ -45,7 +45,7 @@ public final class BlurModelReader {
     private static final double MAX_BLUR_MODULES = 2.4;
     /** Region fitted, in modules: the marker and most of its quiet zone, not the face edge beyond. */
     private static final double RX = 4.0, RY = 2.2;
-    private static final double[] MARKER = {-3.5, -1.5, 3.5, -1.5, 3.5, 1.5, -3.5, 1.5};
+    private static final double[] MARKER = MarkerCorners.OUTER;
     private static final int PARAMS = 10;
 
     private float[] px = new float[1024], py = new float[1024], val = new float[1024];
@@ -74,7 +74,7 @@ public final class BlurModelReader {
         this.light = light;
         Homography toImage = Homography.fit(MARKER, corners), toMarker = Homography.fit(corners, MARKER);
         if (toImage == null || toMarker == null) { failure = "blur model: degenerate corners"; return null; }
-        modulePx = (dist(corners, 0, 1) + dist(corners, 3, 2)) / 14 / 2 + (dist(corners, 0, 3) + dist(corners, 1, 2)) / 6 / 2;
+        modulePx = MarkerCorners.modulePx(corners);
         if (!collect(g, toImage, toMarker)) return null;
         delta = FOOTPRINT_PX / modulePx;
         tapPx = Math.max(1.0, modulePx / 5);
@@ -112,15 +112,12 @@ public final class BlurModelReader {
             sse2 = Math.min(sse2, refine(q2, rival));
         }
 
+        // first is a side code (checked above): a light start and a dark stop at opposite ends.
         int p = first;
-        boolean reversed;
-        if ((p & 1) == 1 && (p & 16) == 0) reversed = false;
-        else if ((p & 1) == 0 && (p & 16) != 0) reversed = true;
-        else { failure = "blur model: best pattern " + bits(p) + " has no light start and dark stop cell"; contradicts = true; return null; }
+        boolean reversed = (p & 1) == 0;
         int[] bits = new int[5];
         for (int i = 0; i < 5; i++) bits[i] = (p >> (reversed ? 4 - i : i)) & 1;
         int side = bits[1] * 4 + bits[2] * 2 + bits[3];
-        if (side == 0 || side == 7) { failure = "blur model: code " + bits[1] + bits[2] + bits[3] + " is not a side"; contradicts = true; return null; }
         double c = Math.abs(c1);
         if (c < minContrast) { failure = String.format("blur model: contrast %.0f too low", c); return null; }
         double residual = Math.sqrt(sse1 / n) / c;
@@ -423,6 +420,4 @@ public final class BlurModelReader {
     }
 
     private static double clamp(double d) { return d <= 0 ? 0 : d >= 1 ? 1 : d; }
-
-    private static double dist(double[] k, int i, int j) { return Math.hypot(k[2 * i] - k[2 * j], k[2 * i + 1] - k[2 * j + 1]); }
 }

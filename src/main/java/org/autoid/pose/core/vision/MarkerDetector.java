@@ -195,12 +195,12 @@ public final class MarkerDetector {
         EdgeRefiner.Result edges = refiner.refine(g, bar, light);
         if (edges == null) return reject(rej, bar, "outer edges not found");
         double[] k = edges.corners();
-        double refinedAspect = aspect(k);
+        double refinedAspect = MarkerCorners.aspect(k);
         double contrast = Math.abs(edges.fgLevel() - edges.bgLevel()), minContrast = Math.max(10, 0.2 * contrast);
         SideReader.Reading r = null;
         String why;
         if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
-            Homography h = Homography.fit(new double[] {-3.5, -1.5, 3.5, -1.5, 3.5, 1.5, -3.5, 1.5}, k);
+            Homography h = Homography.fit(MarkerCorners.OUTER, k);
             if (h == null) return reject(rej, bar, "degenerate corners");
             r = reader.read(g, h, minContrast, light);
             why = reader.lastFailure();
@@ -223,7 +223,7 @@ public final class MarkerDetector {
             } else {
                 if (r != null && (r.side() != b.side() || r.reversed() != b.reversed()))
                     return reject(rej, bar, String.format("cells read side %d, the blur model side %d", r.side(), b.side()));
-                double a2 = aspect(b.corners());
+                double a2 = MarkerCorners.aspect(b.corners());
                 if (Math.abs(a2 / ASPECT - 1) <= tol) {
                     k = b.corners();
                     refinedAspect = a2;
@@ -231,12 +231,11 @@ public final class MarkerDetector {
                 } else if (r == null) return reject(rej, bar, String.format("%s; blur model's corners have aspect %.2f, not 7:3", why, a2));
             }
         }
-        double e01 = dist(k, 0, 1), e32 = dist(k, 3, 2), e03 = dist(k, 0, 3), e12 = dist(k, 1, 2);
         double[] corners = r.reversed() ? new double[] {k[4], k[5], k[6], k[7], k[0], k[1], k[2], k[3]} : k;
         double[] centre = diagonalCentre(corners);
         if (centre == null) return reject(rej, bar, "diagonals do not cross");
         double angle = axisAngle(corners, centre);
-        double module = ((e01 + e32) / 14 + (e03 + e12) / 6) / 2;
+        double module = MarkerCorners.modulePx(k);
         double shape = Math.max(0, 1 - Math.abs(refinedAspect / ASPECT - 1) / tol);
         double quality = r.margin() * shape * Math.exp(-edges.rmsPx());
         return new MarkerObservation(r.side(), centre[0], centre[1], angle, corners, module, quality,
@@ -266,9 +265,7 @@ public final class MarkerDetector {
         return w >= BLURRED_EDGE_PX && w >= BLURRED_EDGE_MODULES * bar.length() / 7;
     }
 
-    private static double aspect(double[] k) { return (dist(k, 0, 1) + dist(k, 3, 2)) / (dist(k, 0, 3) + dist(k, 1, 2)); }
 
-    private static double dist(double[] k, int i, int j) { return Math.hypot(k[2 * i] - k[2 * j], k[2 * i + 1] - k[2 * j + 1]); }
 
     /** Intersection of the diagonals 0–2 and 1–3: the image of the marker centre under perspective. */
     static double[] diagonalCentre(double[] k) {

@@ -32,7 +32,7 @@ public record MarkerObservation(int side, double u, double v, double angleImgDeg
 
     /** Marker point (modules, reading frame) → image, through the corners' homography. */
     public double[] toImage(double mx, double my) {
-        Homography h = Homography.fit(new double[] {-3.5, -1.5, 3.5, -1.5, 3.5, 1.5, -3.5, 1.5}, corners);
+        Homography h = Homography.fit(MarkerCorners.OUTER, corners);
         double[] out = new double[2];
         if (h != null) h.map(mx, my, out);
         return out;
