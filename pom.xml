@@ -30,6 +30,16 @@
     <dependency><groupId>org.glassfish.jaxb</groupId><artifactId>jaxb-runtime</artifactId><version>4.0.5</version></dependency>
     <dependency><groupId>dnsjava</groupId><artifactId>dnsjava</artifactId><version>3.6.3</version></dependency>
     <dependency><groupId>com.fazecast</groupId><artifactId>jSerialComm</artifactId><version>2.11.4</version></dependency>
+    <!-- (issue 15) LLRP readers (Impinj, Zebra): the LLRP Toolkit's message classes; its log4j 1.x calls go to SLF4J.
+         Not its MINA 1.1 network layer (the driver frames over a plain socket, docs/reader.md), and not xerces 2.4.0,
+         whose JAXP service entries would replace the JDK's XML parsers for the PML reader. -->
+    <dependency><groupId>org.llrp</groupId><artifactId>ltkjava</artifactId><version>1.0.0.7</version>
+      <exclusions>
+        <exclusion><groupId>log4j</groupId><artifactId>log4j</artifactId></exclusion>
+        <exclusion><groupId>org.apache.mina</groupId><artifactId>mina-core</artifactId></exclusion>
+        <exclusion><groupId>xerces</groupId><artifactId>xercesImpl</artifactId></exclusion>
+      </exclusions></dependency>
+    <dependency><groupId>org.slf4j</groupId><artifactId>log4j-over-slf4j</artifactId><version>2.0.17</version></dependency>
     <!-- Real cameras (station, issue 6). Its default driver needs Debian's libv4l-0 at run time; loaded only when a camera device is chosen. -->
     <dependency><groupId>com.github.sarxos</groupId><artifactId>webcam-capture</artifactId><version>0.3.12</version></dependency>
     <!-- (issue 7) the operator's window; only the no-argument path touches these classes -->

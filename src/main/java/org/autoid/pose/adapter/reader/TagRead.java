@@ -3,20 +3,28 @@ package org.autoid.pose.adapter.reader;
 import java.time.Instant;
 import java.util.Locale;
 import java.util.Objects;
+import java.util.OptionalInt;
 
 /**
- * One EPC seen by the reader: the EPC as the reader printed it (hex after BRI's {@code H}
- * prefix, upper case), the antenna that saw it (0 when the reply did not say) and when.
- * Deliberately not the core {@code Epc} type: the driver only transports the bits; decoding
- * them is the station's job.
+ * One EPC seen by the reader: the EPC as the reader reported it (hex after BRI's {@code H}
+ * prefix, or LLRP's EPC bits; upper case, any length of whole bytes, any header), the antenna
+ * that saw it (0 when the reply did not say), when, and the peak RSSI in dBm where the reader
+ * reports one (LLRP {@code PeakRSSI}; BRI does not). Deliberately not the core {@code Epc}
+ * type: the driver only transports the bits; decoding them is the station's job.
  */
-public record TagRead(String epcHex, int antenna, Instant time) {
+public record TagRead(String epcHex, int antenna, Instant time, OptionalInt peakRssi) {
 
     public TagRead {
         Objects.requireNonNull(epcHex, "epcHex");
         Objects.requireNonNull(time, "time");
+        Objects.requireNonNull(peakRssi, "peakRssi");
         epcHex = normalize(epcHex);
         if (antenna < 0) throw new IllegalArgumentException("antenna must be >= 0: " + antenna);
+    }
+
+    /** A read without RSSI (BRI). */
+    public TagRead(String epcHex, int antenna, Instant time) {
+        this(epcHex, antenna, time, OptionalInt.empty());
     }
 
     /** True for the usual 96-bit EPC (24 hex digits). */
