@@ -75,8 +75,8 @@ public final class FaultPlan {
         return this;
     }
 
-    /** The fault for the next reply, if any (called once per reply). */
-    synchronized Optional<SimFault> next() {
+    /** The fault for the next reply, if any (called once per reply; public for the LLRP simulator). */
+    public synchronized Optional<SimFault> next() {
         replies++;
         if (!once.isEmpty()) return Optional.of(once.poll());
         if (disconnectAfter > 0 && replies == disconnectAfter) return Optional.of(SimFault.DISCONNECT);
