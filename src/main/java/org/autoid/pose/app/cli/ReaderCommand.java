@@ -7,6 +7,9 @@ import org.autoid.pose.adapter.reader.BriReaderConfig;
 import org.autoid.pose.adapter.reader.ConnectionStatus;
 import org.autoid.pose.adapter.reader.TagPoller;
 import org.autoid.pose.adapter.reader.TagRead;
+import org.autoid.pose.adapter.reader.TagReader;
+import org.autoid.pose.adapter.reader.llrp.LlrpReader;
+import org.autoid.pose.adapter.reader.llrp.LlrpReaderConfig;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -21,12 +24,13 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /**
- * {@code pose reader}: polls an Intermec BRI reader and prints arrivals and departures of EPCs
- * as JSON lines, until killed (or {@code --count} events / {@code --duration}).
+ * {@code pose reader}: polls an Intermec BRI reader or an LLRP reader and prints arrivals and
+ * departures of EPCs as JSON lines, until killed (or {@code --count} events / {@code --duration}).
  */
 @Command(name = "reader", mixinStandardHelpOptions = true,
-        description = {"Poll an Intermec BRI reader; print EPC arrivals/departures as JSON lines.",
-                "Example: pose reader --port /dev/ttyUSB0   |   pose reader --tcp 192.168.1.50:2189"})
+        description = {"Poll an Intermec BRI reader or an LLRP reader; print EPC arrivals/departures as JSON lines.",
+                "Example: pose reader --port /dev/ttyUSB0   |   pose reader --tcp 192.168.1.50:2189",
+                "         pose reader --llrp 192.168.1.60 --antennas 1,2   (Impinj, Zebra: LLRP on port 5084)"})
 public final class ReaderCommand implements java.util.concurrent.Callable<Integer> {
 
     static final class Target {
@@ -35,6 +39,9 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
 
         @Option(names = "--tcp", paramLabel = "HOST[:PORT]", description = "Network reader (BRI port 2189 by default).")
         String tcp;
+
+        @Option(names = "--llrp", paramLabel = "HOST[:PORT]", description = "LLRP reader (Impinj, Zebra, ...; port 5084 by default).")
+        String llrp;
     }
 
     @ArgGroup(exclusive = true, multiplicity = "1")
@@ -50,14 +57,19 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
             description = "Missed reads before a tag counts as departed (default ${DEFAULT-VALUE}).")
     int misses;
 
-    @Option(names = "--antennas", split = ",", defaultValue = "1", description = "Antennas to read (ATTRIB ANTS), e.g. 1,2.")
+    @Option(names = "--antennas", split = ",", defaultValue = "1", description = "Antennas to read (BRI ATTRIB ANTS, LLRP AntennaIDs), e.g. 1,2.")
     List<Integer> antennas;
 
-    @Option(names = "--timeout", paramLabel = "MS", defaultValue = "1000", description = "Reply timeout in ms (default ${DEFAULT-VALUE}).")
+    @Option(names = "--timeout", paramLabel = "MS", defaultValue = "1000",
+            description = "Reply timeout in ms (default ${DEFAULT-VALUE}; LLRP: 5000, a factory reset takes a reader a while).")
     long timeoutMs;
 
     @Option(names = "--events", description = "Also turn on the reader's EVT:TAG reports (READ ... REPORT=EVENT).")
     boolean eventReports;
+
+    @Option(names = "--llrp-mode", paramLabel = "continuous|periodic", defaultValue = "continuous",
+            description = "LLRP ROSpec: continuous (default; a report per tag read) or periodic (one round per --period).")
+    String llrpMode;
 
     @Option(names = "--status", description = "Also print connection state changes as JSON lines.")
     boolean status;
@@ -80,11 +92,15 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
             spec.commandLine().getErr().println("pose reader: --period, --misses, --timeout and --count must be positive");
             return PoseCommand.EXIT_USAGE;
         }
-        BriReaderConfig config = BriReaderConfig.defaults().withAntennas(antennas)
-                .withReplyTimeout(Duration.ofMillis(timeoutMs)).withEventReports(eventReports);
-        BriReader reader;
+        TagReader reader;
         try {
-            reader = target.port != null ? BriReader.serial(target.port, baud, config) : BriReader.tcp(target.tcp, config);
+            if (target.llrp != null) {
+                reader = LlrpReader.tcp(target.llrp, llrpConfig());
+            } else {
+                BriReaderConfig config = BriReaderConfig.defaults().withAntennas(antennas)
+                        .withReplyTimeout(Duration.ofMillis(timeoutMs)).withEventReports(eventReports);
+                reader = target.port != null ? BriReader.serial(target.port, baud, config) : BriReader.tcp(target.tcp, config);
+            }
         } catch (IllegalArgumentException e) {
             spec.commandLine().getErr().println("pose reader: " + e.getMessage());
             return PoseCommand.EXIT_USAGE;
@@ -136,8 +152,21 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
         n.put("event", event);
         n.put("epc", tag.epcHex());
         n.put("antenna", tag.antenna());
+        if (tag.peakRssi().isPresent()) n.put("rssi", tag.peakRssi().getAsInt());
         n.put("time", tag.time().toString());
         return n;
+    }
+
+    /** LLRP: the same antennas and period; --timeout only when given (the LLRP default is longer). */
+    private LlrpReaderConfig llrpConfig() {
+        LlrpReaderConfig.Mode mode = switch (llrpMode.toLowerCase(java.util.Locale.ROOT)) {
+            case "continuous" -> LlrpReaderConfig.Mode.CONTINUOUS;
+            case "periodic" -> LlrpReaderConfig.Mode.PERIODIC;
+            default -> throw new IllegalArgumentException("--llrp-mode must be continuous or periodic, not '" + llrpMode + "'");
+        };
+        LlrpReaderConfig c = LlrpReaderConfig.defaults().withAntennas(antennas).withMode(mode, Duration.ofMillis(periodMs));
+        if (spec.commandLine().getParseResult().hasMatchedOption("--timeout")) c = c.withResponseTimeout(Duration.ofMillis(timeoutMs));
+        return c;
     }
 
     private ObjectNode statusLine(ConnectionStatus s) {

@@ -4,6 +4,7 @@ import org.autoid.pose.adapter.reader.sim.BriSimulator;
 import org.autoid.pose.adapter.reader.sim.SimConnection;
 import org.autoid.pose.adapter.reader.sim.SimTag;
 import org.autoid.pose.adapter.reader.sim.SimTcpServer;
+import org.autoid.pose.adapter.reader.sim.llrp.LlrpSimulator;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import picocli.CommandLine.ArgGroup;
@@ -27,8 +28,9 @@ import java.util.concurrent.TimeUnit;
  * or a TCP port, with a scripted set of tags and optional faults.
  */
 @Command(name = "reader-sim", mixinStandardHelpOptions = true,
-        description = {"Simulate an Intermec BRI reader on a pty or TCP port.",
+        description = {"Simulate an Intermec BRI reader on a pty or TCP port, or an LLRP reader on a TCP port.",
                 "Example: pose reader-sim --tcp 2189 --tags tags.txt",
+                "         pose reader-sim --llrp 5084 --tag 3005FB63AC1F3681EC880468:2",
                 "         socat -d -d pty,raw,echo=0,link=/tmp/ttyA pty,raw,echo=0,link=/tmp/ttyB &",
                 "         pose reader-sim --pty /tmp/ttyB --tag 3005FB63AC1F3681EC880468"})
 public final class ReaderSimCommand implements java.util.concurrent.Callable<Integer> {
@@ -40,6 +42,9 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
 
         @Option(names = "--tcp", paramLabel = "PORT", description = "Listen on this TCP port (0 = any free port; printed).")
         Integer tcp;
+
+        @Option(names = "--llrp", paramLabel = "PORT", description = "An LLRP reader on this TCP port (5084 on real readers; 0 = any free port).")
+        Integer llrp;
     }
 
     @ArgGroup(exclusive = true, multiplicity = "1")
@@ -75,19 +80,20 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
     @Override
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
-        BriSimulator sim = new BriSimulator();
+        List<SimTag> field = new ArrayList<>();
         try {
-            List<SimTag> field = new ArrayList<>();
             if (tagsFile != null) field.addAll(org.autoid.pose.adapter.reader.sim.TagScript.load(tagsFile));
             for (String t : tags) {
                 int colon = t.indexOf(':');
                 field.add(colon < 0 ? SimTag.of(t) : SimTag.of(t.substring(0, colon), Integer.parseInt(t.substring(colon + 1))));
             }
-            sim.setTags(field);
         } catch (IOException | IllegalArgumentException e) {
             spec.commandLine().getErr().println("pose reader-sim: " + e.getMessage());
             return PoseCommand.EXIT_USAGE;
         }
+        if (front.llrp != null) return serveLlrp(out, field);
+        BriSimulator sim = new BriSimulator();
+        sim.setTags(field);
         sim.faults().dropEvery(dropEvery).corruptEvery(corruptEvery).replyDelayMs(delayMs).disconnectAfter(disconnectAfter);
         CountDownLatch stop = new CountDownLatch(1);
         Thread hook = new Thread(stop::countDown, "reader-sim-shutdown");
@@ -103,6 +109,30 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
                 out.flush();
                 servePty(sim, stop);
             }
+        } finally {
+            sim.close();
+            try {
+                Runtime.getRuntime().removeShutdownHook(hook);
+            } catch (IllegalStateException ignored) {
+                // shutting down
+            }
+        }
+        return PoseCommand.EXIT_OK;
+    }
+
+    /** {@code --llrp PORT}: the same tags and faults on the LLRP simulator. */
+    private int serveLlrp(PrintWriter out, List<SimTag> field) throws Exception {
+        LlrpSimulator sim = new LlrpSimulator();
+        sim.setTags(field);
+        sim.faults().dropEvery(dropEvery).corruptEvery(corruptEvery).replyDelayMs(delayMs).disconnectAfter(disconnectAfter);
+        CountDownLatch stop = new CountDownLatch(1);
+        Thread hook = new Thread(stop::countDown, "reader-sim-shutdown");
+        Runtime.getRuntime().addShutdownHook(hook);
+        try {
+            LlrpSimulator.Server server = sim.listenTcp(InetAddress.getByName(bind), front.llrp);
+            out.println("reader-sim: LLRP on " + bind + ":" + server.port() + ", " + field.size() + " tags");
+            out.flush();
+            await(stop);
         } finally {
             sim.close();
             try {
