@@ -380,7 +380,7 @@ public final class Station implements AutoCloseable {
             }
             if (epc.isEmpty()) {
                 out[i] = new TagResult(hex, epc, Optional.empty(), TagResult.Status.LOOKUP_FAILED, null,
-                        hex + " is not an EPC this station decodes (GID-96, SGTIN-96, SSCC-96)");
+                        hex + ": unknown scheme (this station decodes GID-96, SGTIN-96 and SSCC-96)");
                 continue;
             }
             ObjectLookup.State s = lookup.state(epc.get(), hex);

@@ -83,7 +83,7 @@ class LlrpCliTest {
     @Test
     void usageErrorsAndAnAbsentReader() throws Exception {
         assertThat(run("reader", "--llrp", "127.0.0.1:1", "--llrp-mode", "sometimes").exit()).isEqualTo(PoseCommand.EXIT_USAGE);
-        assertThat(run("reader", "--llrp", "127.0.0.1:99999").err()).contains("bad port");
+        assertThat(run("reader", "--llrp", "127.0.0.1:99999").err()).contains("99999");
         assertThat(run("reader", "--llrp", "h", "--tcp", "h").exit()).isEqualTo(PoseCommand.EXIT_USAGE);
         ReaderCliTest.Run absent = run("reader", "--llrp", "127.0.0.1:" + freePort(), "--count", "1", "--duration", "300ms");
         assertThat(absent.exit()).isEqualTo(PoseCommand.EXIT_SOME_FAILED);

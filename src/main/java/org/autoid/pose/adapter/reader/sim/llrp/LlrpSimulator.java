@@ -42,7 +42,7 @@ public final class LlrpSimulator implements AutoCloseable {
     /** Firmware string the simulator reports; its PEN 0 is "reserved", so no real maker is claimed. */
     public static final String FIRMWARE = "pose station LLRP simulator 1.0";
 
-    private final TagField field = new TagField();
+    private final TagField field;
     private final FaultPlan faults = new FaultPlan();
     private final List<LlrpSimConnection> connections = new CopyOnWriteArrayList<>();
     private final List<Server> servers = new CopyOnWriteArrayList<>();
@@ -56,6 +56,12 @@ public final class LlrpSimulator implements AutoCloseable {
     }
 
     public LlrpSimulator(int antennaCount, long roundMs) {
+        this(new TagField(), antennaCount, roundMs);
+    }
+
+    /** Reads an existing field (e.g. the one the simulated station moves its box through). */
+    public LlrpSimulator(TagField field, int antennaCount, long roundMs) {
+        this.field = field;
         if (antennaCount < 1 || antennaCount > 8) throw new IllegalArgumentException("antennas 1..8");
         if (roundMs < 1) throw new IllegalArgumentException("roundMs >= 1");
         this.antennaCount = antennaCount;
