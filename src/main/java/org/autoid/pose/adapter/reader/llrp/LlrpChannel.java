@@ -170,6 +170,8 @@ final class LlrpChannel {
 
     /** One read from the link (waits at most the link's poll interval); returns the bytes read. */
     private int pump() throws ReaderException {
+        // poller.stop() interrupts a read that outlives its grace period: give the thread back
+        if (Thread.currentThread().isInterrupted()) throw new ReaderException("interrupted while talking to " + link.describe(), true);
         int n;
         try {
             n = link.read(buffer);
