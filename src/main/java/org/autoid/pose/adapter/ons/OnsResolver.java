@@ -3,6 +3,8 @@ package org.autoid.pose.adapter.ons;
 import org.autoid.pose.core.autoid.Epc;
 import org.autoid.pose.core.autoid.NaptrSelection;
 
+import org.autoid.pose.adapter.net.HostPort;
+
 import java.net.InetSocketAddress;
 import java.net.URI;
 import java.time.Clock;
@@ -49,33 +51,6 @@ public interface OnsResolver {
 
     /** {@code host:port} (port 53 if omitted; {@code [v6]:port} for IPv6 literals). */
     static InetSocketAddress parseServer(String hostPort) {
-        String s = hostPort.trim();
-        String host = s;
-        int port = 53;
-        int colon = s.lastIndexOf(':');
-        if (s.startsWith("[")) {
-            int close = s.indexOf(']');
-            if (close < 0) throw new IllegalArgumentException("bad server '" + hostPort + "'");
-            host = s.substring(1, close);
-            if (close + 1 < s.length()) {
-                if (s.charAt(close + 1) != ':') throw new IllegalArgumentException("bad server '" + hostPort + "'");
-                port = parsePort(s.substring(close + 2), hostPort);
-            }
-        } else if (colon >= 0 && s.indexOf(':') == colon) {
-            host = s.substring(0, colon);
-            port = parsePort(s.substring(colon + 1), hostPort);
-        }
-        if (host.isEmpty()) throw new IllegalArgumentException("bad server '" + hostPort + "': no host");
-        return new InetSocketAddress(host, port);
-    }
-
-    private static int parsePort(String p, String whole) {
-        try {
-            int port = Integer.parseInt(p);
-            if (port < 1 || port > 65535) throw new NumberFormatException();
-            return port;
-        } catch (NumberFormatException e) {
-            throw new IllegalArgumentException("bad server '" + whole + "': port must be 1..65535");
-        }
+        return HostPort.parse(hostPort, 53).socketAddress();
     }
 }

@@ -1,5 +1,6 @@
 package org.autoid.pose.adapter.reader;
 
+import org.autoid.pose.adapter.net.HostPort;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -74,33 +75,8 @@ public final class BriReader implements TagReader {
 
     /** Parses {@code host}, {@code host:port}, {@code [v6addr]:port} or a bare IPv6 address (port 2189 by default). */
     public static BriReader tcp(String hostAndPort, BriReaderConfig config) {
-        String s = hostAndPort.strip();
-        String host = s;
-        int port = TcpLink.DEFAULT_PORT;
-        if (s.startsWith("[")) {
-            int close = s.indexOf(']');
-            if (close < 0) throw new IllegalArgumentException("bad address: " + hostAndPort);
-            host = s.substring(1, close);
-            if (s.length() > close + 1) {
-                if (s.charAt(close + 1) != ':') throw new IllegalArgumentException("bad address: " + hostAndPort);
-                port = parsePort(s.substring(close + 2), hostAndPort);
-            }
-        } else if (s.indexOf(':') >= 0 && s.indexOf(':') == s.lastIndexOf(':')) {
-            host = s.substring(0, s.indexOf(':'));
-            port = parsePort(s.substring(s.indexOf(':') + 1), hostAndPort);
-        }
-        if (host.isEmpty()) throw new IllegalArgumentException("no host in: " + hostAndPort);
-        return tcp(host, port, config);
-    }
-
-    private static int parsePort(String p, String whole) {
-        try {
-            int port = Integer.parseInt(p);
-            if (port < 1 || port > 65535) throw new NumberFormatException();
-            return port;
-        } catch (NumberFormatException e) {
-            throw new IllegalArgumentException("bad port in: " + whole);
-        }
+        HostPort a = HostPort.parse(hostAndPort, TcpLink.DEFAULT_PORT);
+        return tcp(a.host(), a.port(), config);
     }
 
     /** Connects now (also resets a {@link ConnectionState#FAILED} reader). */

@@ -1,6 +1,7 @@
 package org.autoid.pose.app.cli;
 
 import org.autoid.pose.adapter.image.RenderedScenes;
+import org.autoid.pose.app.cli.options.ExitCodes;
 import org.autoid.pose.core.geometry.ExactCamera;
 import org.autoid.pose.core.geometry.PaperCamera;
 import org.autoid.pose.core.geometry.PoseSolver;
@@ -61,7 +62,7 @@ public final class AccuracyCommand implements Callable<Integer> {
                 System.out.println(paper.row(name + " (paper)"));
             }
         }
-        return PoseCommand.EXIT_OK;
+        return ExitCodes.OK;
     }
 
     private void score(ErrorTable t, FramePose fp, GroundTruth gt, DetectionResult d, String label) {

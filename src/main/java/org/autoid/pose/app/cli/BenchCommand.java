@@ -4,6 +4,9 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.autoid.pose.adapter.image.ImageFiles;
 import org.autoid.pose.app.cli.batch.ImageList;
+import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.FrameSize;
+import org.autoid.pose.app.cli.options.UsageErrors;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.pose.ErrorTable;
 import org.autoid.pose.core.sim.SceneRenderer;
@@ -13,8 +16,10 @@ import org.autoid.pose.core.vision.DetectionResult;
 import org.autoid.pose.core.vision.MarkerDetector;
 import org.autoid.pose.core.vision.image.RgbU8;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -31,7 +36,9 @@ import java.util.concurrent.Callable;
         description = "Time marker detection on one core: frames from DIR, or rendered scenes of --size.")
 public final class BenchCommand implements Callable<Integer> {
     @Parameters(arity = "0..1", paramLabel = "DIR", description = "Folder of PNG/JPEG/BMP frames.") Path dir;
-    @Option(names = "--size", defaultValue = "640x480", description = "Rendered frame size WxH (default ${DEFAULT-VALUE}).") String size;
+    @Spec CommandSpec spec;
+    @Option(names = "--size", defaultValue = "640x480", paramLabel = "WxH", converter = FrameSize.Converter.class,
+            description = "Rendered frame size WxH (default ${DEFAULT-VALUE}).") FrameSize size;
     @Option(names = "--frames", defaultValue = "200", description = "Rendered frames (default ${DEFAULT-VALUE}).") int frames;
     @Option(names = "--rounds", defaultValue = "5", description = "Timed passes over all frames (default ${DEFAULT-VALUE}).") int rounds;
     @Option(names = "--warmup", defaultValue = "2", description = "Untimed passes first, for the JIT (default ${DEFAULT-VALUE}).") int warmup;
@@ -44,14 +51,12 @@ public final class BenchCommand implements Callable<Integer> {
         List<RgbU8> imgs = new ArrayList<>();
         String source;
         if (dir != null) {
-            if (!Files.isDirectory(dir)) throw new IllegalArgumentException(dir + " is not a folder");
+            if (!Files.isDirectory(dir)) throw UsageErrors.of(spec, dir + " is not a folder");
             for (Path p : ImageList.expand(java.util.List.of(dir))) imgs.add(ImageFiles.read(p));
-            if (imgs.isEmpty()) throw new IllegalArgumentException(dir + " holds no PNG, JPEG or BMP frames");
+            if (imgs.isEmpty()) throw UsageErrors.of(spec, dir + " holds no PNG, JPEG or BMP frames");
             source = dir.toString();
         } else {
-            String[] wh = size.toLowerCase(Locale.ROOT).split("x");
-            if (wh.length != 2) throw new IllegalArgumentException("--size must be WxH, e.g. 640x480 (was " + size + ")");
-            int w = Integer.parseInt(wh[0]), h = Integer.parseInt(wh[1]);
+            int w = size.width(), h = size.height();
             // The paper's rig at this size with square pixels, each box placed so its marker is in view.
             CameraParams rig = CameraParams.paperRig();
             CameraParams cam = CameraParams.of(w, h, rig.heightM(), rig.fovXDeg(), CameraParams.squarePixelFovY(rig.fovXDeg(), w, h),
@@ -109,6 +114,6 @@ public final class BenchCommand implements Callable<Integer> {
             double[] tt = ErrorTable.stats(total);
             System.out.printf(Locale.ROOT, "%-10s %10.3f %10.3f%nframes/s  %10.0f%n", "total", tt[0], tt[1], fps);
         }
-        return PoseCommand.EXIT_OK;
+        return ExitCodes.OK;
     }
 }

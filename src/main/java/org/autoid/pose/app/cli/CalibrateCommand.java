@@ -2,6 +2,9 @@ package org.autoid.pose.app.cli;
 
 import org.autoid.pose.adapter.files.CameraFile;
 import org.autoid.pose.adapter.image.ImageFiles;
+import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.PolarityConverter;
+import org.autoid.pose.app.cli.options.UsageErrors;
 import org.autoid.pose.core.calib.CalibrationException;
 import org.autoid.pose.core.calib.CalibrationReport;
 import org.autoid.pose.core.calib.CalibrationSheet;
@@ -12,16 +15,15 @@ import org.autoid.pose.core.vision.DetectorConfig;
 import org.autoid.pose.core.vision.MarkerDetector;
 import org.autoid.pose.core.vision.Polarity;
 import org.autoid.pose.core.vision.image.RgbU8;
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
+import picocli.CommandLine;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import java.util.concurrent.Callable;
 
 /**
@@ -44,56 +46,49 @@ public final class CalibrateCommand implements Callable<Integer> {
     @Option(names = "--fov", paramLabel = "DEG", description = "Keep the horizontal field of view fixed (degrees).") Double fov;
     @Option(names = "--fit-principal-point", description = "Also fit cx, cy (default: the image centre).") boolean fitPrincipalPoint;
     @Option(names = "--max-rms-px", defaultValue = "0.5", paramLabel = "PX", description = "Refuse a fit whose reprojection RMS exceeds this (default ${DEFAULT-VALUE}).") double maxRms;
-    @Option(names = "--polarity", defaultValue = "auto", paramLabel = "auto|light|dark", description = "How the sheet was printed (default ${DEFAULT-VALUE}).") String polarity;
+    @Option(names = "--polarity", defaultValue = "auto", paramLabel = "auto|light|dark", converter = PolarityConverter.class,
+            description = "How the sheet was printed (default ${DEFAULT-VALUE}).") Polarity polarity;
     @Option(names = "--out", required = true, paramLabel = "camera.json") Path out;
 
     @Override
     public Integer call() throws Exception {
-        return BadArgument.guard(spec, () -> {
-            PrintWriter w = spec.commandLine().getOut();
-            CalibrationSheet s;
-            try {
-                s = CalibrationSheet.of(PageSize.parse(sheet));
-            } catch (IllegalArgumentException e) {
-                throw new BadArgument("--sheet: " + e.getMessage());
-            }
-            if (sheetOrigin != null && sheetOrigin.size() != 3) throw new BadArgument("--sheet-origin takes X,Y,YAWDEG");
-            if (sheetZ != null && sheetZ.size() != images.size()) throw new BadArgument("--sheet-z needs one value per image (" + images.size() + ")");
-            Polarity pol;
-            try {
-                pol = Polarity.valueOf(polarity.toUpperCase(Locale.ROOT));
-            } catch (IllegalArgumentException e) {
-                throw new BadArgument("--polarity must be auto, light or dark");
-            }
-            MarkerDetector det = new MarkerDetector(DetectorConfig.defaults().withPolarity(pol));
-            List<CameraCalibrator.View> views = new ArrayList<>();
-            int iw = -1, ih = -1;
-            for (int i = 0; i < images.size(); i++) {
-                Path p = images.get(i);
-                RgbU8 img = ImageFiles.read(p);
-                if ((width != null && img.width != width) || (height != null && img.height != height))
-                    throw new BadArgument(p + ": image is " + img.width + "×" + img.height + ", expected " + (width != null ? width : img.width) + "×" + (height != null ? height : img.height));
-                if (iw < 0) { iw = img.width; ih = img.height; }
-                else if (img.width != iw || img.height != ih) throw new BadArgument(p + ": image is " + img.width + "×" + img.height + ", the first was " + iw + "×" + ih);
-                SheetView v = SheetView.detect(det, s, img, sheetZ == null ? 0 : sheetZ.get(i));
-                w.println(p + ": " + v.summary());
-                views.add(v.toView(p.toString()));
-            }
-            CameraCalibrator.Options o = CameraCalibrator.Options.defaults().withFixedK(lensK).withFixedHeight(heightM).withFixedFov(fov)
-                    .withPrincipalPoint(fitPrincipalPoint).withMaxRms(maxRms)
-                    .withSheetOrigin(sheetOrigin == null ? null : new double[] {sheetOrigin.get(0), sheetOrigin.get(1), sheetOrigin.get(2)});
-            CameraCalibrator.Result r;
-            try {
-                r = CameraCalibrator.calibrate(iw, ih, views, o);
-            } catch (CalibrationException e) {
-                spec.commandLine().getErr().println("pose calibrate: refused: " + e.getMessage());
-                return PoseCommand.EXIT_SOME_FAILED;
-            }
-            report(w, r);
-            CameraFile.write(r.camera(), out);
-            w.println("wrote " + out);
-            return PoseCommand.EXIT_OK;
-        });
+        PrintWriter w = spec.commandLine().getOut();
+        CalibrationSheet s;
+        try {
+            s = CalibrationSheet.of(PageSize.parse(sheet));
+        } catch (IllegalArgumentException e) {
+            throw UsageErrors.of(spec, "--sheet: " + e.getMessage());
+        }
+        if (sheetOrigin != null && sheetOrigin.size() != 3) throw UsageErrors.of(spec, "--sheet-origin takes X,Y,YAWDEG");
+        if (sheetZ != null && sheetZ.size() != images.size()) throw UsageErrors.of(spec, "--sheet-z needs one value per image (" + images.size() + ")");
+        MarkerDetector det = new MarkerDetector(DetectorConfig.defaults().withPolarity(polarity));
+        List<CameraCalibrator.View> views = new ArrayList<>();
+        int iw = -1, ih = -1;
+        for (int i = 0; i < images.size(); i++) {
+            Path p = images.get(i);
+            RgbU8 img = ImageFiles.read(p);
+            if ((width != null && img.width != width) || (height != null && img.height != height))
+                throw UsageErrors.of(spec, p + ": image is " + img.width + "×" + img.height + ", expected " + (width != null ? width : img.width) + "×" + (height != null ? height : img.height));
+            if (iw < 0) { iw = img.width; ih = img.height; }
+            else if (img.width != iw || img.height != ih) throw UsageErrors.of(spec, p + ": image is " + img.width + "×" + img.height + ", the first was " + iw + "×" + ih);
+            SheetView v = SheetView.detect(det, s, img, sheetZ == null ? 0 : sheetZ.get(i));
+            w.println(p + ": " + v.summary());
+            views.add(v.toView(p.toString()));
+        }
+        CameraCalibrator.Options o = CameraCalibrator.Options.defaults().withFixedK(lensK).withFixedHeight(heightM).withFixedFov(fov)
+                .withPrincipalPoint(fitPrincipalPoint).withMaxRms(maxRms)
+                .withSheetOrigin(sheetOrigin == null ? null : new double[] {sheetOrigin.get(0), sheetOrigin.get(1), sheetOrigin.get(2)});
+        CameraCalibrator.Result r;
+        try {
+            r = CameraCalibrator.calibrate(iw, ih, views, o);
+        } catch (CalibrationException e) {
+            spec.commandLine().getErr().println("pose calibrate: refused: " + e.getMessage());
+            return ExitCodes.SOME_FAILED;
+        }
+        report(w, r);
+        CameraFile.write(r.camera(), out);
+        w.println("wrote " + out);
+        return ExitCodes.OK;
     }
 
     static void report(PrintWriter w, CameraCalibrator.Result r) {

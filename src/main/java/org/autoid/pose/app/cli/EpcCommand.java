@@ -2,17 +2,19 @@ package org.autoid.pose.app.cli;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
+import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.UsageErrors;
 import org.autoid.pose.core.autoid.Epc;
 import org.autoid.pose.core.autoid.EpcFormatException;
 import org.autoid.pose.core.autoid.Gid96;
 import org.autoid.pose.core.autoid.OnsName;
 import org.autoid.pose.core.autoid.Sgtin96;
 import org.autoid.pose.core.autoid.Sscc96;
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import picocli.CommandLine;
 
 import java.io.PrintWriter;
 import java.util.LinkedHashMap;
@@ -28,16 +30,15 @@ public final class EpcCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        spec.commandLine().usage(spec.commandLine().getErr());
-        return PoseCommand.EXIT_USAGE;
+        throw UsageErrors.of(spec, "give a subcommand: decode or encode (see pose epc --help)");
     }
 
     /** Parses an EPC argument; a bad one is a usage error with one clear line. */
-    static Epc parseArgument(String text) {
+    static Epc parseArgument(CommandLine.Model.CommandSpec spec, String text) {
         try {
             return Epc.parse(text);
         } catch (EpcFormatException e) {
-            throw new BadArgument(e.getMessage());
+            throw UsageErrors.of(spec, e.getMessage());
         }
     }
 
@@ -51,31 +52,29 @@ public final class EpcCommand implements Callable<Integer> {
 
         @Override
         public Integer call() throws Exception {
-            return BadArgument.guard(spec, () -> {
-                Epc e = parseArgument(epc);
-                Map<String, Object> out = new LinkedHashMap<>();
-                out.put("scheme", e.scheme().tagName());
-                out.put("fields", e.fields());
-                out.put("pureUri", e.toPureUri());
-                out.put("tagUri", e.toTagUri());
-                out.put("hex", e.toHex());
-                out.put("epcClass", e.epcClass().idpatUri());
-                out.put("onsDomain", OnsName.of(e, OnsName.DEFAULT_ROOT));
-                PrintWriter w = spec.commandLine().getOut();
-                if (json) {
-                    w.println(new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsString(out));
-                } else {
-                    w.printf("scheme:     %s%n", out.get("scheme"));
-                    e.fields().forEach((k, v) -> w.printf("  %-16s %s%n", k + ":", v));
-                    w.printf("pure URI:   %s%n", e.toPureUri());
-                    w.printf("tag URI:    %s%n", e.toTagUri());
-                    w.printf("hex:        %s%n", e.toHex());
-                    w.printf("EPC class:  %s%n", out.get("epcClass"));
-                    w.printf("ONS domain: %s%n", out.get("onsDomain"));
-                }
-                w.flush();
-                return PoseCommand.EXIT_OK;
-            });
+            Epc e = parseArgument(spec, epc);
+            Map<String, Object> out = new LinkedHashMap<>();
+            out.put("scheme", e.scheme().tagName());
+            out.put("fields", e.fields());
+            out.put("pureUri", e.toPureUri());
+            out.put("tagUri", e.toTagUri());
+            out.put("hex", e.toHex());
+            out.put("epcClass", e.epcClass().idpatUri());
+            out.put("onsDomain", OnsName.of(e, OnsName.DEFAULT_ROOT));
+            PrintWriter w = spec.commandLine().getOut();
+            if (json) {
+                w.println(new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsString(out));
+            } else {
+                w.printf("scheme:     %s%n", out.get("scheme"));
+                e.fields().forEach((k, v) -> w.printf("  %-16s %s%n", k + ":", v));
+                w.printf("pure URI:   %s%n", e.toPureUri());
+                w.printf("tag URI:    %s%n", e.toTagUri());
+                w.printf("hex:        %s%n", e.toHex());
+                w.printf("EPC class:  %s%n", out.get("epcClass"));
+                w.printf("ONS domain: %s%n", out.get("onsDomain"));
+            }
+            w.flush();
+            return ExitCodes.OK;
         }
     }
 
@@ -89,23 +88,21 @@ public final class EpcCommand implements Callable<Integer> {
 
         @Override
         public Integer call() throws Exception {
-            return BadArgument.guard(spec, () -> {
-                Epc e = parseArgument(uri);
-                if (filter != null) e = withFilter(e, filter);
-                spec.commandLine().getOut().println((bri ? "H" : "") + e.toHex());
-                spec.commandLine().getOut().flush();
-                return PoseCommand.EXIT_OK;
-            });
+            Epc e = parseArgument(spec, uri);
+            if (filter != null) e = withFilter(e, filter);
+            spec.commandLine().getOut().println((bri ? "H" : "") + e.toHex());
+            spec.commandLine().getOut().flush();
+            return ExitCodes.OK;
         }
 
-        private static Epc withFilter(Epc e, int filter) {
+        private Epc withFilter(Epc e, int filter) {
             try {
                 if (e instanceof Sgtin96 s) return new Sgtin96(filter, s.companyPrefix(), s.itemReference(), s.serial());
                 if (e instanceof Sscc96 s) return new Sscc96(filter, s.companyPrefix(), s.serialReference());
             } catch (IllegalArgumentException ex) {
-                throw new BadArgument("--filter: " + ex.getMessage());
+                throw UsageErrors.of(spec, "--filter: " + ex.getMessage());
             }
-            if (e instanceof Gid96) throw new BadArgument("--filter: GID-96 has no filter value");
+            if (e instanceof Gid96) throw UsageErrors.of(spec, "--filter: GID-96 has no filter value");
             return e;
         }
     }

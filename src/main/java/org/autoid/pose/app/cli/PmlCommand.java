@@ -4,13 +4,15 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import org.autoid.pose.adapter.pml.PmlClient;
 import org.autoid.pose.adapter.pml.PmlFiles;
+import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.UsageErrors;
 import org.autoid.pose.core.autoid.Epc;
 import org.autoid.pose.core.autoid.ObjectInfo;
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import picocli.CommandLine;
 
 import java.io.PrintWriter;
 import java.net.URI;
@@ -28,8 +30,7 @@ public final class PmlCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        spec.commandLine().usage(spec.commandLine().getErr());
-        return PoseCommand.EXIT_USAGE;
+        throw UsageErrors.of(spec, "give a subcommand: show (see pose pml --help)");
     }
 
     @Command(name = "show", mixinStandardHelpOptions = true,
@@ -43,15 +44,13 @@ public final class PmlCommand implements Callable<Integer> {
 
         @Override
         public Integer call() throws Exception {
-            return BadArgument.guard(spec, () -> {
-                if (timeoutMs <= 0) throw new BadArgument("--timeout-ms must be positive");
-                ObjectInfo info = isUrl(location)
-                        ? new PmlClient(PmlClient.DEFAULT_CONNECT_TIMEOUT, Duration.ofMillis(timeoutMs),
-                                PmlClient.DEFAULT_MAX_BYTES, PmlClient.DEFAULT_MAX_REDIRECTS).load(URI.create(location))
-                        : PmlFiles.load(Path.of(location));
-                print(info);
-                return PoseCommand.EXIT_OK;
-            });
+            if (timeoutMs <= 0) throw UsageErrors.of(spec, "--timeout-ms must be positive");
+            ObjectInfo info = isUrl(location)
+                    ? new PmlClient(PmlClient.DEFAULT_CONNECT_TIMEOUT, Duration.ofMillis(timeoutMs),
+                            PmlClient.DEFAULT_MAX_BYTES, PmlClient.DEFAULT_MAX_REDIRECTS).load(URI.create(location))
+                    : PmlFiles.load(Path.of(location));
+            print(info);
+            return ExitCodes.OK;
         }
 
         /** A scheme of two or more letters (so a Windows drive letter stays a path). */

@@ -1,7 +1,9 @@
 package org.autoid.pose.app.cli;
 
-import picocli.CommandLine;
+import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.UsageErrors;
 import picocli.CommandLine.Command;
+import picocli.CommandLine;
 
 import java.util.concurrent.Callable;
 
@@ -16,8 +18,8 @@ import java.util.concurrent.Callable;
                 "With a subcommand (or --batch): runs that mode without any window."})
 public final class PoseCommand implements Callable<Integer> {
 
-    /** Exit codes shared by all subcommands. */
-    public static final int EXIT_OK = 0, EXIT_SOME_FAILED = 1, EXIT_USAGE = 2;
+    /** The exit codes, as {@link ExitCodes} defines them (kept for callers of these names). */
+    public static final int EXIT_OK = ExitCodes.OK, EXIT_SOME_FAILED = ExitCodes.SOME_FAILED, EXIT_USAGE = ExitCodes.USAGE;
 
     /** No subcommand and no option: the operator's window (the only path that loads JavaFX classes). */
     @Override
@@ -42,9 +44,10 @@ public final class PoseCommand implements Callable<Integer> {
 
         cl.addSubcommand(new MarkersCommand());   // (issue 8) markers
         cl.addSubcommand(new CalibrateCommand()); // (issue 8) calibrate
+        cl.setParameterExceptionHandler(UsageErrors.handler()); // bad arguments: one line, exit 2
         cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
             cmd.getErr().println("pose: " + ex.getMessage());
-            return EXIT_SOME_FAILED;
+            return ExitCodes.SOME_FAILED;
         });
         return cl;
     }

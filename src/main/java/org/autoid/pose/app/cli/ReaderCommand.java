@@ -2,13 +2,19 @@ package org.autoid.pose.app.cli;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import org.autoid.pose.adapter.reader.BriReader;
 import org.autoid.pose.adapter.reader.BriReaderConfig;
 import org.autoid.pose.adapter.reader.ConnectionStatus;
 import org.autoid.pose.adapter.reader.TagPoller;
 import org.autoid.pose.adapter.reader.TagRead;
-import picocli.CommandLine.ArgGroup;
+import org.autoid.pose.adapter.reader.TagReader;
+import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.ReaderOptions;
+import org.autoid.pose.app.cli.options.StopOptions;
+import org.autoid.pose.app.cli.options.UsageErrors;
+import org.autoid.pose.station.Owned;
+import org.autoid.pose.station.SimulatedStation;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
@@ -17,7 +23,6 @@ import java.io.PrintWriter;
 import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /**
@@ -29,22 +34,7 @@ import java.util.concurrent.atomic.AtomicInteger;
                 "Example: pose reader --port /dev/ttyUSB0   |   pose reader --tcp 192.168.1.50:2189"})
 public final class ReaderCommand implements java.util.concurrent.Callable<Integer> {
 
-    static final class Target {
-        @Option(names = "--port", paramLabel = "PORT", description = "Serial port (e.g. /dev/ttyUSB0, COM3).")
-        String port;
-
-        @Option(names = "--tcp", paramLabel = "HOST[:PORT]", description = "Network reader (BRI port 2189 by default).")
-        String tcp;
-    }
-
-    @ArgGroup(exclusive = true, multiplicity = "1")
-    Target target;
-
-    @Option(names = "--baud", defaultValue = "115200", description = "Serial speed (default ${DEFAULT-VALUE}; 8N1).")
-    int baud;
-
-    @Option(names = "--period", paramLabel = "MS", defaultValue = "250", description = "Read period in ms (default ${DEFAULT-VALUE}).")
-    long periodMs;
+    @Mixin ReaderOptions readerOptions;
 
     @Option(names = "--misses", defaultValue = "3",
             description = "Missed reads before a tag counts as departed (default ${DEFAULT-VALUE}).")
@@ -62,37 +52,35 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
     @Option(names = "--status", description = "Also print connection state changes as JSON lines.")
     boolean status;
 
-    @Option(names = "--count", paramLabel = "N", description = "Stop after N arrival/departure lines.")
-    Integer count;
-
-    @Option(names = "--duration", converter = DurationConverter.class, description = "Stop after this long (e.g. 10s).")
-    Duration duration;
+    @Mixin StopOptions stop;
 
     @Spec
     CommandSpec spec;
 
     private final ObjectMapper json = new ObjectMapper();
+    /** What opening the reader opened besides (the simulator behind {@code --reader sim}). */
+    private final Owned owned = new Owned();
 
     @Override
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
-        if (periodMs <= 0 || misses < 1 || timeoutMs <= 0 || (count != null && count < 1)) {
-            spec.commandLine().getErr().println("pose reader: --period, --misses, --timeout and --count must be positive");
-            return PoseCommand.EXIT_USAGE;
-        }
+        if (!readerOptions.given()) throw UsageErrors.of(spec, "give the reader: --port PORT (serial) or --tcp HOST[:PORT]");
+        if (misses < 1) throw UsageErrors.of(spec, "--misses must be >= 1, was " + misses);
+        if (timeoutMs <= 0) throw UsageErrors.of(spec, "--timeout must be positive, was " + timeoutMs);
         BriReaderConfig config = BriReaderConfig.defaults().withAntennas(antennas)
                 .withReplyTimeout(Duration.ofMillis(timeoutMs)).withEventReports(eventReports);
-        BriReader reader;
+        TagReader reader;
         try {
-            reader = target.port != null ? BriReader.serial(target.port, baud, config) : BriReader.tcp(target.tcp, config);
+            reader = readerOptions.choice(config, SimulatedStation.SAMPLE_EPC_HEX).open(owned);
         } catch (IllegalArgumentException e) {
-            spec.commandLine().getErr().println("pose reader: " + e.getMessage());
-            return PoseCommand.EXIT_USAGE;
+            owned.close();
+            throw UsageErrors.of(spec, e.getMessage());
         }
+        Integer count = stop.count();
         CountDownLatch done = new CountDownLatch(count == null ? Integer.MAX_VALUE : count);
         AtomicInteger printed = new AtomicInteger();
         if (status) reader.addConnectionListener(s -> print(out, statusLine(s)));
-        TagPoller poller = new TagPoller(reader, Duration.ofMillis(periodMs), misses, new TagPoller.Listener() {
+        TagPoller poller = new TagPoller(reader, readerOptions.period(), misses, new TagPoller.Listener() {
             @Override
             public void onArrival(TagRead tag) {
                 emit(tag, "arrival");
@@ -117,18 +105,18 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
         Runtime.getRuntime().addShutdownHook(hook);
         try {
             poller.start();
-            if (duration != null) done.await(duration.toMillis(), TimeUnit.MILLISECONDS);
-            else done.await();
+            stop.await(done);
         } finally {
             poller.stop();
             reader.close();
+            owned.close();
             try {
                 Runtime.getRuntime().removeShutdownHook(hook);
             } catch (IllegalStateException ignored) {
                 // already shutting down
             }
         }
-        return count != null && printed.get() < count ? PoseCommand.EXIT_SOME_FAILED : PoseCommand.EXIT_OK;
+        return count != null && printed.get() < count ? ExitCodes.SOME_FAILED : ExitCodes.OK;
     }
 
     private ObjectNode tagLine(String event, TagRead tag) {

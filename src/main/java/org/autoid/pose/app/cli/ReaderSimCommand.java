@@ -4,6 +4,9 @@ import org.autoid.pose.adapter.reader.sim.BriSimulator;
 import org.autoid.pose.adapter.reader.sim.SimConnection;
 import org.autoid.pose.adapter.reader.sim.SimTag;
 import org.autoid.pose.adapter.reader.sim.SimTcpServer;
+import org.autoid.pose.app.cli.options.DurationConverter;
+import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.UsageErrors;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import picocli.CommandLine.ArgGroup;
@@ -85,8 +88,8 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
             }
             sim.setTags(field);
         } catch (IOException | IllegalArgumentException e) {
-            spec.commandLine().getErr().println("pose reader-sim: " + e.getMessage());
-            return PoseCommand.EXIT_USAGE;
+            sim.close();
+            throw UsageErrors.of(spec, e.getMessage());
         }
         sim.faults().dropEvery(dropEvery).corruptEvery(corruptEvery).replyDelayMs(delayMs).disconnectAfter(disconnectAfter);
         CountDownLatch stop = new CountDownLatch(1);
@@ -111,7 +114,7 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
                 // shutting down
             }
         }
-        return PoseCommand.EXIT_OK;
+        return ExitCodes.OK;
     }
 
     private static int field(BriSimulator sim) {

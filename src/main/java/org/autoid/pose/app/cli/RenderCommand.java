@@ -6,6 +6,7 @@ import org.autoid.pose.adapter.files.AtomicFiles;
 import org.autoid.pose.adapter.files.CameraFile;
 import org.autoid.pose.adapter.image.ImageFiles;
 import org.autoid.pose.adapter.image.RenderedScenes;
+import org.autoid.pose.app.cli.options.ExitCodes;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.sim.GroundTruth;
 import org.autoid.pose.core.sim.RenderedScene;
@@ -63,6 +64,6 @@ public final class RenderCommand implements Callable<Integer> {
         if (camera != null) CameraFile.write(camera, out.resolve("camera.json"));
         AtomicFiles.writeString(out.resolve("truth.jsonl"), truth.toString());
         System.err.println("wrote " + n + " scenes, camera.json and truth.jsonl to " + out);
-        return PoseCommand.EXIT_OK;
+        return ExitCodes.OK;
     }
 }

@@ -10,6 +10,8 @@ import javafx.scene.control.TextField;
 import javafx.stage.DirectoryChooser;
 import javafx.stage.Stage;
 import org.autoid.pose.adapter.camera.WebcamFrameSource;
+import org.autoid.pose.station.OnsChoice;
+import org.autoid.pose.station.ReaderChoice;
 
 import java.io.File;
 import java.nio.file.Path;
@@ -119,8 +121,8 @@ public final class DevicesController {
     @FXML private void onUse() {
         String rc = readerChoice.getValue();
         String arg = readerField.getEditor().getText();
-        ctx.setReader(READER_TCP.equals(rc) ? "tcp" : READER_SERIAL.equals(rc) ? "serial" : "simulator", arg);
-        ctx.setOnsServer(ONS_DNS.equals(onsChoice.getValue()) ? text(onsField) : null);
+        ctx.setReader(READER_TCP.equals(rc) ? ReaderChoice.tcp(arg) : READER_SERIAL.equals(rc) ? ReaderChoice.serial(arg) : ReaderChoice.simulator());
+        ctx.setOns(ONS_DNS.equals(onsChoice.getValue()) && !text(onsField).isEmpty() ? OnsChoice.dns(text(onsField)) : OnsChoice.embedded());
         if (ONS_DNS.equals(onsChoice.getValue()) && text(onsField).isEmpty()) { ctx.model().error("ONS: give the DNS server as host:port"); return; }
         if (simRadio.isSelected()) { ctx.model().error(null); ctx.useSimulator(); return; }
         if (rendererRadio.isSelected()) { ctx.model().error(null); ctx.useRendererOnly(); return; }

@@ -13,27 +13,21 @@ import org.autoid.pose.core.autoid.ObjectInfo;
 import org.autoid.pose.core.geometry.CameraParams;
 
 import javafx.application.Platform;
-import org.autoid.pose.adapter.camera.FolderFrameSource;
 import org.autoid.pose.adapter.camera.FrameSource;
-import org.autoid.pose.adapter.camera.MjpegFrameSource;
 import org.autoid.pose.adapter.camera.SimulatedCamera.Placement;
 import org.autoid.pose.adapter.camera.WebcamFrameSource;
-import org.autoid.pose.adapter.ons.OnsResolver;
-import org.autoid.pose.adapter.ons.StaticOnsTable;
-import org.autoid.pose.adapter.reader.BriReader;
-import org.autoid.pose.adapter.reader.BriReaderConfig;
-import org.autoid.pose.adapter.reader.TagReader;
-import org.autoid.pose.adapter.reader.sim.BriSimulator;
-import org.autoid.pose.adapter.reader.sim.SimTag;
 import org.autoid.pose.app.gui.feed.StationFeed;
+import org.autoid.pose.adapter.camera.FrameSourceException;
+import org.autoid.pose.station.BuiltStation;
+import org.autoid.pose.station.CameraChoice;
+import org.autoid.pose.station.OnsChoice;
+import org.autoid.pose.station.ReaderChoice;
 import org.autoid.pose.station.SimulatedStation;
-import org.autoid.pose.station.StationConfig;
+import org.autoid.pose.station.StationBuilder;
 
 import java.io.IOException;
 import java.net.URI;
 import java.nio.file.Path;
-import java.time.Duration;
-import java.util.List;
 
 /**
  * The controllers' shared application state (FX thread): the model, the active feed, the camera
@@ -54,10 +48,9 @@ public final class GuiContext implements AutoCloseable {
     private final BooleanProperty simulated = new SimpleBooleanProperty(this, "simulated");
     private Feed feed;
     private SimulatedStation simStation;
-    /** Reader choice for station sources: "simulator", "tcp", "serial"; its argument (host[:port], port name). */
-    private volatile String readerKind = "simulator", readerArg = "";
-    /** ONS: null for the embedded table, else a DNS server host:port. */
-    private volatile String onsServer;
+    /** The reader and the ONS for the station sources that follow (the devices panel sets them). */
+    private volatile ReaderChoice reader = ReaderChoice.simulator();
+    private volatile OnsChoice ons = OnsChoice.embedded();
 
     public GuiContext(GuiOptions options) {
         this.options = options;
@@ -102,43 +95,30 @@ public final class GuiContext implements AutoCloseable {
     public void useFolder(Path folder) {
         model.error(null);
         model.cameraState("camera: opening folder " + folder);
-        FrameSource src;
-        try {
-            src = FolderFrameSource.of(folder, Math.min(options.fps(), 8), true);
-        } catch (IOException e) {
-            // A refused choice stops a running live source, as for a refused MJPEG URL.
-            if (feed != null && !simulated.get()) {
-                feed.close();
-                feed = null;
-            }
-            model.error("camera source: " + e.getMessage());
-            model.cameraState("camera: none");
-            return;
-        }
-        useStationOn(src, "folder " + folder, () -> useFolder(folder));
+        useStationOn(new CameraChoice.Folder(folder, Math.min(options.fps(), 8), true), () -> useFolder(folder));
     }
 
-    /** Reader for the station sources that follow: "simulator", "tcp" (host[:port]) or "serial" (port name). */
-    public void setReader(String kind, String arg) { readerKind = kind; readerArg = arg == null ? "" : arg.trim(); }
+    /** The reader for the station sources that follow. */
+    public void setReader(ReaderChoice r) { reader = r; }
 
-    /** ONS for the station sources that follow: null or blank for the embedded table, else a DNS server host:port. */
-    public void setOnsServer(String hostPort) { onsServer = hostPort == null || hostPort.isBlank() ? null : hostPort.trim(); }
+    /** The ONS for the station sources that follow. */
+    public void setOns(OnsChoice o) { ons = o; }
 
     /** The live station on the simulated rig (simulated camera and reader, the box at the table view's placement). */
     public void useStationSimulator() {
         CameraParams cam = camera.get();
-        SimulatedStation ss = new SimulatedStation(SimulatedStation.scene(cam.width(), cam.height(), 2), options.fps(),
-                SimulatedFeed.FIELD, SimulatedStation.SAMPLE_EPC_HEX, toPlacement(placement.get()));
+        CameraChoice rig = CameraChoice.simulatedRig(cam.width(), cam.height(), options.fps())
+                .placed(SimulatedFeed.FIELD, toPlacement(placement.get()));
         try {
-            TagReader reader = "simulator".equals(readerKind) ? ss.newInProcessReader() : realReader();
             // The simulator renders through its own camera (the paper's rig: the "real" camera); poses
             // are solved with the camera settings, as on real hardware, so a calibration shows — and so
             // does a wrong camera.json.
-            StationFeed f = new StationFeed(model, config(ss.camera(), reader, cam), ss.camera()::truthOf, true, ss, "simulator");
+            BuiltStation built = builder(rig, cam).build();
+            SimulatedStation ss = built.simulated().orElseThrow();
+            StationFeed f = new StationFeed(model, built, ss.camera()::truthOf, true, "simulator");
             switchTo(f, true);
             simStation = ss;
-        } catch (RuntimeException e) {
-            ss.close();
+        } catch (IOException | FrameSourceException | RuntimeException e) {
             model.error("station: " + e.getMessage());
         }
     }
@@ -163,7 +143,7 @@ public final class GuiContext implements AutoCloseable {
         }
         model.error(null);
         model.cameraState("camera: connecting to " + uri);
-        useStationOn(new MjpegFrameSource(uri), "MJPEG " + uri, () -> useMjpeg(url));
+        useStationOn(new CameraChoice.Mjpeg(uri), () -> useMjpeg(url));
     }
 
     /** The station on webcam {@code index}; opening it (and its driver's discovery) runs off the FX thread. */
@@ -174,7 +154,7 @@ public final class GuiContext implements AutoCloseable {
         Thread t = new Thread(() -> {
             try {
                 FrameSource src = WebcamFrameSource.open(index, cam.width(), cam.height());
-                Platform.runLater(() -> useStationOn(src, "webcam " + index, () -> useWebcam(index)));
+                Platform.runLater(() -> useStationOn(owned -> src, () -> useWebcam(index)));
             } catch (Throwable e) {
                 model.error("camera source: webcam " + index + ": " + e.getMessage());
                 model.cameraState("camera: no webcam");
@@ -184,36 +164,30 @@ public final class GuiContext implements AutoCloseable {
         t.start();
     }
 
-    private void useStationOn(FrameSource src, String label, Runnable reopen) {
-        BriSimulator bs = null;
+    private void useStationOn(CameraChoice source, Runnable reopen) {
+        BuiltStation built;
         try {
-            TagReader reader;
-            if ("simulator".equals(readerKind)) {
-                // a real camera with the simulated reader: the sample tag is always in the field
-                bs = new BriSimulator();
-                bs.setTags(List.of(SimTag.of(SimulatedStation.SAMPLE_EPC_HEX, 1)));
-                reader = bs.newInProcessReader(BriReaderConfig.defaults());
-            } else {
-                reader = realReader();
+            built = builder(source, camera.get()).build();
+        } catch (IOException | FrameSourceException e) {
+            // A refused source stops a running live source, as for a refused MJPEG URL.
+            if (feed != null && !simulated.get()) {
+                feed.close();
+                feed = null;
             }
-            switchTo(new StationFeed(model, config(src, reader, camera.get()), null, false, bs, null), false);
-            restartLive = reopen;
+            model.error("camera source: " + e.getMessage());
+            model.cameraState("camera: none");
+            return;
         } catch (RuntimeException e) {
-            src.close();
-            if (bs != null) bs.close();
             model.error("station: " + e.getMessage());
+            return;
         }
+        switchTo(new StationFeed(model, built, null, false, null), false);
+        restartLive = reopen;
     }
 
-    private TagReader realReader() {
-        if (readerArg.isEmpty()) throw new IllegalArgumentException("reader: give a " + ("tcp".equals(readerKind) ? "host[:port]" : "serial port"));
-        return "tcp".equals(readerKind) ? BriReader.tcp(readerArg, BriReaderConfig.defaults()) : BriReader.serial(readerArg);
-    }
-
-    private StationConfig config(FrameSource src, TagReader reader, CameraParams cam) {
-        OnsResolver ons = onsServer == null ? StaticOnsTable.embedded()
-                : OnsResolver.dns(OnsResolver.parseServer(onsServer), Duration.ofSeconds(2), "onsepc.com");
-        return StationConfig.builder(src, reader, cam).ons(ons).build();
+    /** Every station of the window is built here: the chosen source, the devices panel's reader and ONS, poses solved with {@code cam}. */
+    private StationBuilder builder(CameraChoice source, CameraParams cam) {
+        return new StationBuilder(source).reader(reader).ons(ons).cameraParams(cam);
     }
 
     private static Placement toPlacement(BoxPlacement p) {

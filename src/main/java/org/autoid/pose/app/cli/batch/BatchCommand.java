@@ -9,7 +9,10 @@ import org.autoid.pose.adapter.files.PoseRecord;
 import org.autoid.pose.adapter.files.PoseRecordWriter;
 import org.autoid.pose.adapter.image.ImageFiles;
 import org.autoid.pose.adapter.pml.PmlFiles;
-import org.autoid.pose.app.cli.PoseCommand;
+import org.autoid.pose.app.cli.options.CameraModelKind;
+import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.PolarityConverter;
+import org.autoid.pose.app.cli.options.UsageErrors;
 import org.autoid.pose.core.autoid.Epc;
 import org.autoid.pose.core.autoid.ObjectInfo;
 import org.autoid.pose.core.geometry.CameraModel;
@@ -25,10 +28,10 @@ import org.autoid.pose.core.vision.MarkerDetector;
 import org.autoid.pose.core.vision.Polarity;
 import org.autoid.pose.core.vision.image.RgbU8;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
-import picocli.CommandLine.Model.CommandSpec;
 
 import java.io.BufferedWriter;
 import java.io.IOException;
@@ -51,15 +54,14 @@ import java.util.concurrent.Callable;
         description = {"Pose of the box in each image (PNG, JPEG, BMP files or folders of them), one line per image.",
                 "Exit 0 when every image was read, 1 when some failed, 2 for bad arguments."})
 public final class BatchCommand implements Callable<Integer> {
-    public enum Model { exact, paper }
     public enum Format { jsonl, csv }
 
     @Spec CommandSpec spec;
     @Parameters(arity = "1..*", paramLabel = "PATH", description = "Image files or folders.") List<Path> paths;
     @Option(names = "--camera", required = true, paramLabel = "FILE", description = "Camera JSON (geometry.md).") Path camera;
     @Option(names = "--pml", required = true, paramLabel = "FILE", description = "PML file of the box.") Path pml;
-    @Option(names = "--model", defaultValue = "exact", description = "exact (default) or paper.") Model model;
-    @Option(names = "--polarity", defaultValue = "auto", description = "auto (default), light or dark.") String polarity;
+    @Option(names = "--model", defaultValue = "exact", converter = CameraModelKind.Converter.class, description = "exact (default) or paper.") CameraModelKind model;
+    @Option(names = "--polarity", defaultValue = "auto", converter = PolarityConverter.class, description = "auto (default), light or dark.") Polarity polarity;
     @Option(names = "--format", defaultValue = "jsonl", description = "jsonl (default) or csv.") Format format;
     @Option(names = "--out", paramLabel = "FILE", description = "Write here instead of stdout (complete or not at all).") Path out;
     @Option(names = "--truth", paramLabel = "FILE", description = "Ground truth JSON lines: print the error table to stderr.") Path truth;
@@ -72,23 +74,20 @@ public final class BatchCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         CameraParams cam;
         ObjectInfo info;
-        Polarity pol;
         Map<String, TruthFile.Truth> truths = null;
         String epc;
         try {
-            pol = Polarity.parse(polarity);
             cam = CameraFile.read(camera);
             info = PmlFiles.load(pml);
             epc = epcText != null ? Epc.parse(epcText).toPureUri() : info.epc().map(Epc::toPureUri).orElse(null);
             if (truth != null) truths = TruthFile.read(truth);
         } catch (Exception e) {
-            err.println("pose batch: " + e.getMessage());
-            return PoseCommand.EXIT_USAGE;
+            throw UsageErrors.of(spec, e.getMessage());
         }
         List<Path> images = ImageList.expand(paths);
-        CameraModel cm = model == Model.paper ? new PaperCamera(cam) : new ExactCamera(cam);
+        CameraModel cm = model.paper() ? new PaperCamera(cam) : new ExactCamera(cam);
         PoseFinder finder = new PoseFinder(new PoseSolver(cm, 0.12));
-        DetectorConfig dc = DetectorConfig.defaults().withPolarity(pol);
+        DetectorConfig dc = DetectorConfig.defaults().withPolarity(polarity);
         ThreadLocal<MarkerDetector> detectors = ThreadLocal.withInitial(() -> new MarkerDetector(dc));
 
         Path tmp = null;
@@ -99,8 +98,7 @@ public final class BatchCommand implements Callable<Integer> {
                 w = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8);
             } else w = new BufferedWriter(new OutputStreamWriter(System.out, StandardCharsets.UTF_8));
         } catch (IOException e) {
-            err.println("pose batch: cannot write --out " + out + ": " + e.getMessage());
-            return PoseCommand.EXIT_USAGE;
+            throw UsageErrors.of(spec, "cannot write --out " + out + ": " + e.getMessage());
         }
         Map<String, Integer> counts = new java.util.LinkedHashMap<>();
         for (String s : new String[] {"ok", "no-marker", "ambiguous", "error"}) counts.put(s, 0);
@@ -125,7 +123,7 @@ public final class BatchCommand implements Callable<Integer> {
         } catch (java.io.UncheckedIOException e) {
             if (tmp != null) Files.deleteIfExists(tmp);
             err.println("pose batch: writing " + (out != null ? out : "stdout") + " failed: " + e.getCause().getMessage());
-            return PoseCommand.EXIT_SOME_FAILED;
+            return ExitCodes.SOME_FAILED;
         }
         if (tmp != null) {
             w.close();
@@ -139,7 +137,7 @@ public final class BatchCommand implements Callable<Integer> {
             err.println(table.row(model + " model"));
         }
         err.flush();
-        return counts.get("error") > 0 ? PoseCommand.EXIT_SOME_FAILED : PoseCommand.EXIT_OK;
+        return counts.get("error") > 0 ? ExitCodes.SOME_FAILED : ExitCodes.OK;
     }
 
     private static void score(Map<String, TruthFile.Truth> truths, PoseRecord rec, ErrorTable table) {

@@ -7,6 +7,7 @@ import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.pose.FramePose;
 import org.autoid.pose.core.sim.GroundTruth;
 import org.autoid.pose.core.vision.DetectionResult;
+import org.autoid.pose.station.BuiltStation;
 import org.autoid.pose.station.CameraEvent;
 import org.autoid.pose.station.FrameEvent;
 import org.autoid.pose.station.FrameInfo;
@@ -14,7 +15,6 @@ import org.autoid.pose.station.NoTagEvent;
 import org.autoid.pose.station.ObjectInfoEvent;
 import org.autoid.pose.station.ReaderEvent;
 import org.autoid.pose.station.Station;
-import org.autoid.pose.station.StationConfig;
 import org.autoid.pose.station.StationEvent;
 import org.autoid.pose.station.TagArrivedEvent;
 import org.autoid.pose.station.TagDepartedEvent;
@@ -32,14 +32,14 @@ import java.util.function.LongFunction;
  * coalesces onto the FX thread, so the event thread never blocks). Frame events become
  * {@link FrameResult}s (the first tag's pose, or why there is none), arrivals/departures the reader
  * field, lookups the object's PML data or an error, camera/reader events the state texts.
- * {@link #close()} stops the station (which closes its source and reader) and then {@code owned}.
+ * {@link #close()} closes the built station (the station, its source and reader, what the builder opened).
  */
 public final class StationFeed implements Feed {
     private final FrameSink sink;
     private final Station station;
     private final LongFunction<GroundTruth> truth;
     private final boolean simulated;
-    private final AutoCloseable owned;
+    private final BuiltStation built;
     private final String label;
     /** epc hex → shown text, in arrival order; only touched on the station's event thread. */
     private final Map<String, String> fieldEpcs = new LinkedHashMap<>();
@@ -48,17 +48,16 @@ public final class StationFeed implements Feed {
     /**
      * @param truth     the simulator's ground truth of a frame seq, or null for real sources
      * @param simulated whether the table view may move the box (the simulated station)
-     * @param owned     closed after the station (a simulated reader, the simulated station), or null
+     * @param built     the station and what was opened for it (closed with this feed)
      * @param label     the source shown in {@link FrameResult#source()} ("simulator" for the simulated station)
      */
-    public StationFeed(FrameSink sink, StationConfig config, LongFunction<GroundTruth> truth, boolean simulated,
-                       AutoCloseable owned, String label) {
+    public StationFeed(FrameSink sink, BuiltStation built, LongFunction<GroundTruth> truth, boolean simulated, String label) {
         this.sink = sink;
         this.truth = truth;
         this.simulated = simulated;
-        this.owned = owned;
+        this.built = built;
         this.label = label;
-        this.station = new Station(config);
+        this.station = built.station();
         station.addListener(this::onEvent);
     }
 
@@ -150,9 +149,6 @@ public final class StationFeed implements Feed {
 
     @Override
     public void close() {
-        station.stop();
-        if (owned != null) {
-            try { owned.close(); } catch (Exception ignored) { }
-        }
+        built.close();
     }
 }

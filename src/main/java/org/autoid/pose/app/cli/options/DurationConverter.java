@@ -1,4 +1,4 @@
-package org.autoid.pose.app.cli;
+package org.autoid.pose.app.cli.options;
 
 import picocli.CommandLine;
 
@@ -7,7 +7,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 /** {@code 500ms}, {@code 10s}, {@code 2m}, a bare number of milliseconds, or ISO-8601 ({@code PT10S}). */
-final class DurationConverter implements CommandLine.ITypeConverter<Duration> {
+public final class DurationConverter implements CommandLine.ITypeConverter<Duration> {
     private static final Pattern SIMPLE = Pattern.compile("(\\d+)(ms|s|m|h)?");
 
     @Override
@@ -26,7 +26,7 @@ final class DurationConverter implements CommandLine.ITypeConverter<Duration> {
         try {
             return Duration.parse(value);
         } catch (RuntimeException e) {
-            throw new CommandLine.TypeConversionException("not a duration: '" + value + "' (e.g. 500ms, 10s, PT1M)");
+            throw new CommandLine.TypeConversionException("must be a duration such as 250ms, 10s, 2m or PT1M, or a number of milliseconds (was '" + value + "')");
         }
     }
 }

@@ -1,0 +1,111 @@
+package org.autoid.pose.station;
+
+import org.autoid.pose.adapter.camera.FolderFrameSource;
+import org.autoid.pose.adapter.camera.FrameSource;
+import org.autoid.pose.adapter.camera.FrameSourceException;
+import org.autoid.pose.adapter.camera.MjpegFrameSource;
+import org.autoid.pose.adapter.camera.SimulatedCamera.Placement;
+import org.autoid.pose.adapter.camera.WebcamFrameSource;
+import org.autoid.pose.core.geometry.CameraParams;
+
+import java.io.IOException;
+import java.net.URI;
+import java.nio.file.Path;
+import java.util.Objects;
+import java.util.function.DoubleFunction;
+
+/**
+ * Where a station's frames come from (paper §5.2 step 3). Each kind is one record; a new kind
+ * of camera is one more record with its own {@link #open}. The simulated rig is opened by the
+ * {@link StationBuilder} itself, because it shares its scene with the simulated reader.
+ */
+public interface CameraChoice {
+    /**
+     * Opens the source; anything else it needs to live goes to {@code owned}.
+     *
+     * @throws IOException          a folder that cannot be read or holds no frames
+     * @throws FrameSourceException a device that cannot be opened
+     */
+    FrameSource open(Owned owned) throws IOException, FrameSourceException;
+
+    /** The simulated rig: the paper's rig at {@code width}×{@code height}, the box animated by {@link SimulatedStation#defaultAnimation}. */
+    static SimulatedRig simulatedRig(int width, int height, double fps) {
+        return new SimulatedRig(width, height, fps, null, AntennaField.DEFAULT, Placement.none(),
+                SimulatedStation.defaultAnimation(AntennaField.DEFAULT));
+    }
+
+    /**
+     * A {@link SimulatedStation}: a rendered scene seen by a simulated camera and shared with the
+     * simulated reader (when the reader is {@link ReaderChoice.Simulator}: its EPC is the box's).
+     *
+     * @param width     frame width (ignored when {@code camera} is given)
+     * @param height    frame height (ignored when {@code camera} is given)
+     * @param fps       frames rendered per second
+     * @param camera    the camera the scene is rendered through; null: the paper's rig at width×height
+     * @param field     the reader's antenna field on the table
+     * @param initial   the box's first placement
+     * @param animation the box's placement over time, or null to leave it where it is placed
+     */
+    record SimulatedRig(int width, int height, double fps, CameraParams camera, AntennaField field, Placement initial,
+                        DoubleFunction<Placement> animation) implements CameraChoice {
+        public SimulatedRig {
+            Objects.requireNonNull(field, "field");
+            Objects.requireNonNull(initial, "initial");
+        }
+
+        public SimulatedRig withCamera(CameraParams c) {
+            return new SimulatedRig(width, height, fps, c, field, initial, animation);
+        }
+
+        /** The box starts at {@code p} in {@code f} and stays where it is placed (the window's table view moves it). */
+        public SimulatedRig placed(AntennaField f, Placement p) {
+            return new SimulatedRig(width, height, fps, camera, f, p, null);
+        }
+
+        /** Opened by {@link StationBuilder#build()} with the reader's EPC; this opens the rig alone, with the sample box. */
+        @Override
+        public FrameSource open(Owned owned) {
+            return owned.add(station(SimulatedStation.SAMPLE_EPC_HEX)).camera();
+        }
+
+        SimulatedStation station(String epcHex) {
+            var scene = SimulatedStation.scene(width, height, 2);
+            if (camera != null) scene = scene.toBuilder().camera(camera).build();
+            SimulatedStation s = new SimulatedStation(scene, fps, field, epcHex, initial);
+            if (animation != null) s.animate(animation);
+            return s;
+        }
+    }
+
+    /** Image files: a folder in name order (or one file) at {@code fps}, looping or played once. */
+    record Folder(Path dir, double fps, boolean loop) implements CameraChoice {
+        public Folder {
+            Objects.requireNonNull(dir, "dir");
+        }
+
+        @Override
+        public FrameSource open(Owned owned) throws IOException {
+            return FolderFrameSource.of(dir, fps, loop);
+        }
+    }
+
+    /** An MJPEG stream over HTTP (multipart/x-mixed-replace). */
+    record Mjpeg(URI url) implements CameraChoice {
+        public Mjpeg {
+            Objects.requireNonNull(url, "url");
+        }
+
+        @Override
+        public FrameSource open(Owned owned) {
+            return new MjpegFrameSource(url);
+        }
+    }
+
+    /** Webcam {@code device} (webcam-capture) at {@code width}×{@code height}. */
+    record Webcam(int device, int width, int height) implements CameraChoice {
+        @Override
+        public FrameSource open(Owned owned) throws FrameSourceException {
+            return WebcamFrameSource.open(device, width, height);
+        }
+    }
+}
