@@ -28,19 +28,11 @@ import java.util.function.Consumer;
  * {@code timeout}.
  */
 final class ObjectLookup implements AutoCloseable {
-    sealed interface State permits Pending, Found, Failed {}
-
-    record Pending() implements State {}
-
-    record Found(ObjectInfo info) implements State {}
-
-    record Failed(String error, long atNanos) implements State {}
-
     private final OnsResolver ons;
     private final PmlClient pml;
     private final Duration timeout, retry;
     private final Consumer<ObjectInfoEvent> listener;
-    private final ConcurrentHashMap<EpcClass, State> cache = new ConcurrentHashMap<>();
+    private final ConcurrentHashMap<EpcClass, LookupState> cache = new ConcurrentHashMap<>();
     private final ExecutorService executor = Executors.newCachedThreadPool(r -> {
         Thread t = new Thread(r, "station-lookup");
         t.setDaemon(true);
@@ -56,13 +48,13 @@ final class ObjectLookup implements AutoCloseable {
     }
 
     /** The cached state for {@code epc}'s class, starting a lookup when needed. */
-    State state(Epc epc, String epcHex) {
+    LookupState state(Epc epc, String epcHex) {
         EpcClass cls = epc.epcClass();
         boolean[] start = {false};
-        State s = cache.compute(cls, (k, old) -> {
-            if (old == null || (old instanceof Failed f && System.nanoTime() - f.atNanos() >= retry.toNanos())) {
+        LookupState s = cache.compute(cls, (k, old) -> {
+            if (old == null || (old instanceof LookupState.Failed f && System.nanoTime() - f.atNanos() >= retry.toNanos())) {
                 start[0] = true;
-                return new Pending();
+                return new LookupState.Pending();
             }
             return old;
         });
@@ -71,12 +63,12 @@ final class ObjectLookup implements AutoCloseable {
     }
 
     /** The cached state, without starting anything; null when never asked. */
-    State peek(Epc epc) {
+    LookupState peek(Epc epc) {
         return cache.get(epc.epcClass());
     }
 
     /** The ObjectInfo per EPC class known so far. */
-    java.util.Map<EpcClass, State> snapshot() {
+    java.util.Map<EpcClass, LookupState> snapshot() {
         return java.util.Map.copyOf(cache);
     }
 
@@ -86,20 +78,20 @@ final class ObjectLookup implements AutoCloseable {
         try {
             f = CompletableFuture.supplyAsync(() -> fetch(epc), executor);
         } catch (java.util.concurrent.RejectedExecutionException e) {
-            cache.put(cls, new Failed("station stopped", System.nanoTime()));
+            cache.put(cls, new LookupState.Failed("station stopped", System.nanoTime()));
             return;
         }
         f.orTimeout(timeout.toMillis(), TimeUnit.MILLISECONDS).whenComplete((info, err) -> {
             double ms = (System.nanoTime() - t0) / 1e6;
             if (info != null) {
-                cache.put(cls, new Found(info));
+                cache.put(cls, new LookupState.Found(info));
                 listener.accept(new ObjectInfoEvent(Instant.now(), epcHex, Optional.of(info.withEpc(epc)), "", ms));
             } else {
                 Throwable c = err instanceof CompletionException && err.getCause() != null ? err.getCause() : err;
                 String msg = c instanceof TimeoutException
                         ? "ONS/PML lookup for " + epc.toPureUri() + " took longer than " + timeout.toMillis() + " ms"
                         : (c.getMessage() != null ? c.getMessage() : c.toString());
-                cache.put(cls, new Failed(msg, System.nanoTime()));
+                cache.put(cls, new LookupState.Failed(msg, System.nanoTime()));
                 listener.accept(new ObjectInfoEvent(Instant.now(), epcHex, Optional.empty(), msg, ms));
             }
         });

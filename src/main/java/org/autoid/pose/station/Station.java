@@ -9,22 +9,10 @@ import org.autoid.pose.adapter.reader.TagPoller;
 import org.autoid.pose.adapter.reader.TagRead;
 import org.autoid.pose.core.autoid.Epc;
 import org.autoid.pose.core.autoid.ObjectInfo;
-import org.autoid.pose.core.geometry.BoxDimensions;
-import org.autoid.pose.core.geometry.CameraModel;
-import org.autoid.pose.core.geometry.CameraParams;
-import org.autoid.pose.core.geometry.ExactCamera;
-import org.autoid.pose.core.geometry.PaperCamera;
-import org.autoid.pose.core.geometry.PoseSolver;
-import org.autoid.pose.core.pose.BoxMatcher;
-import org.autoid.pose.core.pose.FramePose;
-import org.autoid.pose.core.pose.PoseFinder;
-import org.autoid.pose.core.vision.DetectionResult;
-import org.autoid.pose.core.vision.MarkerDetector;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 import java.time.Instant;
-import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -45,9 +33,9 @@ import java.util.concurrent.atomic.AtomicLong;
  * <p>Threads: the reader's poller ({@link TagPoller}) keeps the field of EPCs and starts lookups
  * on arrivals; lookups run on lookup threads and are cached per EPC class; the capture thread
  * grabs frames into a single slot (the newest wins, capture never waits for detection); the
- * detection thread takes the newest frame, detects markers and matches them to the boxes in
- * the field; one event thread delivers all events to the listeners in order. Nothing on the
- * frame path waits for the reader or for a lookup.
+ * detection thread takes the newest frame and hands it to the {@link FrameAnalyzer} (detect the
+ * markers, match them to the boxes in the field); one event thread delivers all events to the
+ * listeners in order. Nothing on the frame path waits for the reader or for a lookup.
  *
  * <pre>
  * Station st = new Station(StationConfig.builder(source, reader, cameraParams).build());
@@ -72,7 +60,18 @@ public final class Station implements AutoCloseable {
     private final Map<String, Optional<Epc>> decoded = new ConcurrentHashMap<>();
     private final Map<String, ObjectInfoEvent> objects = new ConcurrentHashMap<>();
     private final ObjectLookup lookup;
-    private final BoxMatcher matcher;
+    /** The analyzer's view of the field's EPCs and their lookups (never blocks). */
+    private final FrameAnalyzer.Lookups lookups = new FrameAnalyzer.Lookups() {
+        @Override
+        public Optional<Epc> decode(String epcHex) {
+            return Station.this.decode(epcHex);
+        }
+
+        @Override
+        public LookupState state(Epc epc, String epcHex) {
+            return lookup.state(epc, epcHex);
+        }
+    };
     private final CountDownLatch sourceEnded = new CountDownLatch(1);
     private final AtomicLong captured = new AtomicLong(), processed = new AtomicLong(), frameErrors = new AtomicLong(),
             delivered = new AtomicLong();
@@ -87,9 +86,6 @@ public final class Station implements AutoCloseable {
         this.cfg = cfg;
         this.source = cfg.source();
         this.sourceName = source.describe();
-        CameraParams p = cfg.camera();
-        CameraModel cm = cfg.paperModel() ? new PaperCamera(p) : new ExactCamera(p);
-        this.matcher = new BoxMatcher(new PoseFinder(new PoseSolver(cm, cfg.moduleTolerance())));
         this.lookup = new ObjectLookup(cfg.ons(), cfg.pml(), cfg.lookupTimeout(), cfg.lookupRetry(), e -> {
             objects.put(e.epcHex(), e);
             publish(e);
@@ -316,8 +312,8 @@ public final class Station implements AutoCloseable {
         while (running && System.nanoTime() < deadline) {
             List<TagRead> tags = field();
             if (!tags.isEmpty() && tags.stream().allMatch(t -> decode(t.epcHex()).map(e -> {
-                ObjectLookup.State s = lookup.peek(e);
-                return s != null && !(s instanceof ObjectLookup.Pending);
+                LookupState s = lookup.peek(e);
+                return s != null && !(s instanceof LookupState.Pending);
             }).orElse(true))) return;
             pause(10);
         }
@@ -338,7 +334,7 @@ public final class Station implements AutoCloseable {
     }
 
     private void detectLoop() {
-        MarkerDetector detector = new MarkerDetector(cfg.detector());
+        FrameAnalyzer analyzer = FrameAnalyzer.of(cfg);
         while (true) {
             LatestFrameSlot.Taken t;
             try {
@@ -348,7 +344,7 @@ public final class Station implements AutoCloseable {
             }
             if (t == null) return;
             try {
-                FrameEvent e = process(detector, t);
+                FrameEvent e = process(analyzer, t);
                 latest = e;
                 processed.incrementAndGet();
                 publish(e);
@@ -358,63 +354,14 @@ public final class Station implements AutoCloseable {
         }
     }
 
-    FrameEvent process(MarkerDetector detector, LatestFrameSlot.Taken t) {
+    /** One frame through the analyzer (§5.2 steps 3–5), timed from when it left the slot. */
+    FrameEvent process(FrameAnalyzer analyzer, LatestFrameSlot.Taken t) {
         Frame f = t.frame();
         long tTake = System.nanoTime();
-        List<TagRead> tags = field();
-        CameraParams cam = cfg.camera();
-        boolean sizeOk = f.image().width == cam.width() && f.image().height == cam.height();
-        DetectionResult det = sizeOk ? detector.detect(f.image()) : null;
-        long tDet = System.nanoTime();
-        TagResult[] out = new TagResult[tags.size()];
-        List<Integer> resolvedIdx = new ArrayList<>();
-        List<BoxDimensions> boxes = new ArrayList<>();
-        List<ObjectInfo> infos = new ArrayList<>();
-        for (int i = 0; i < tags.size(); i++) {
-            String hex = tags.get(i).epcHex();
-            Optional<Epc> epc = decode(hex);
-            if (!sizeOk) {
-                out[i] = new TagResult(hex, epc, Optional.empty(), TagResult.Status.ERROR, null, "frame is " + f.image().width + "x"
-                        + f.image().height + " but the camera file says " + cam.width() + "x" + cam.height());
-                continue;
-            }
-            if (epc.isEmpty()) {
-                out[i] = new TagResult(hex, epc, Optional.empty(), TagResult.Status.LOOKUP_FAILED, null,
-                        hex + " is not an EPC this station decodes (GID-96, SGTIN-96, SSCC-96)");
-                continue;
-            }
-            ObjectLookup.State s = lookup.state(epc.get(), hex);
-            if (s instanceof ObjectLookup.Pending) {
-                out[i] = new TagResult(hex, epc, Optional.empty(), TagResult.Status.LOOKUP_PENDING, null,
-                        "looking up " + epc.get().toPureUri() + " (ONS, PML)");
-            } else if (s instanceof ObjectLookup.Failed fl) {
-                out[i] = new TagResult(hex, epc, Optional.empty(), TagResult.Status.LOOKUP_FAILED, null, fl.error());
-            } else if (s instanceof ObjectLookup.Found fd) {
-                ObjectInfo info = fd.info().withEpc(epc.get());
-                resolvedIdx.add(i);
-                boxes.add(info.dimensions());
-                infos.add(info);
-            }
-        }
-        if (!boxes.isEmpty()) {
-            List<FramePose> poses = matcher.match(det, boxes);
-            for (int k = 0; k < poses.size(); k++) {
-                int i = resolvedIdx.get(k);
-                FramePose fp = poses.get(k);
-                TagResult.Status st = switch (fp.status()) {
-                    case OK -> TagResult.Status.OK;
-                    case NO_MARKER -> TagResult.Status.NO_MARKER;
-                    case AMBIGUOUS -> TagResult.Status.AMBIGUOUS;
-                    case ERROR -> TagResult.Status.ERROR;
-                };
-                String hex = tags.get(i).epcHex();
-                out[i] = new TagResult(hex, decode(hex), Optional.of(infos.get(k)), st, fp, fp.message());
-            }
-        }
-        long tPose = System.nanoTime();
-        FrameInfo.Timings tm = new FrameInfo.Timings(f.captureMs(), (tTake - f.captureNanos()) / 1e6, (tDet - tTake) / 1e6,
-                (tPose - tDet) / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6);
-        return FrameEvent.of(FrameInfo.of(f, det, tm, t.droppedBefore(), sourceName), List.of(out));
+        FrameAnalyzer.Analysis a = analyzer.analyze(f, field(), lookups);
+        FrameInfo.Timings tm = new FrameInfo.Timings(f.captureMs(), (tTake - f.captureNanos()) / 1e6, a.detectNanos() / 1e6,
+                a.poseNanos() / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6);
+        return FrameEvent.of(FrameInfo.of(f, a.detection(), tm, t.droppedBefore(), sourceName), a.results());
     }
 
     private void publish(StationEvent e) {

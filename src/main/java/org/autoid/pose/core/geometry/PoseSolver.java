@@ -12,11 +12,17 @@ package org.autoid.pose.core.geometry;
  * side it names, comes out the wrong size and is refused.
  */
 public final class PoseSolver {
+    /**
+     * The relative module error accepted unless configured otherwise (docs/pose.md, "Choosing the
+     * up side"): the one value the batch, the station and the window share.
+     */
+    public static final double DEFAULT_MODULE_TOLERANCE = 0.12;
+
     private final CameraModel camera;
     private final boolean paper;
     private final double moduleTolerance;
 
-    /** @param moduleTolerance accepted relative module error, e.g. 0.12 */
+    /** @param moduleTolerance accepted relative module error, e.g. {@link #DEFAULT_MODULE_TOLERANCE} */
     public PoseSolver(CameraModel camera, double moduleTolerance) {
         this.camera = camera;
         this.paper = camera instanceof PaperCamera;

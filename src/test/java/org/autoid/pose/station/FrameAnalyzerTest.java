@@ -1,0 +1,118 @@
+package org.autoid.pose.station;
+
+import org.autoid.pose.adapter.camera.Frame;
+import org.autoid.pose.adapter.reader.TagRead;
+import org.autoid.pose.core.autoid.Epc;
+import org.autoid.pose.core.autoid.ObjectInfo;
+import org.autoid.pose.core.geometry.PoseSolver;
+import org.autoid.pose.core.geometry.Side;
+import org.autoid.pose.core.sim.RenderedScene;
+import org.autoid.pose.core.sim.SceneRenderer;
+import org.autoid.pose.core.sim.SceneSpec;
+import org.autoid.pose.core.vision.DetectorConfig;
+import org.autoid.pose.core.vision.image.RgbU8;
+import org.junit.jupiter.api.Test;
+
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+/** The per-frame analysis on its own: one rendered frame, a field of tags, a table of lookup states. */
+class FrameAnalyzerTest {
+    static final SceneSpec SCENE = SimulatedStation.scene(320, 240, 0).toBuilder().resting(Side.TOP, 0.06, 0.02, 33).build();
+    static final String SAMPLE = SimulatedStation.SAMPLE_EPC_HEX;
+    /** Another GID-96 of another class (object class 12346): its lookup is a separate entry. */
+    static final String OTHER = Epc.parse("urn:epc:id:gid:95100000.12346.1").toHex();
+
+    static Frame frame(RgbU8 image) {
+        return new Frame(image, 1, Instant.EPOCH, System.nanoTime(), 0);
+    }
+
+    static TagRead tag(String hex) {
+        return new TagRead(hex, 1, Instant.EPOCH);
+    }
+
+    /** Decodes like the station; answers lookups from {@code states} by hex and records what was asked. */
+    static final class Table implements FrameAnalyzer.Lookups {
+        final Map<String, LookupState> states;
+        final List<String> asked = new ArrayList<>();
+
+        Table(Map<String, LookupState> states) { this.states = states; }
+
+        @Override
+        public Optional<Epc> decode(String epcHex) {
+            try {
+                return Optional.of(Epc.fromHex(epcHex));
+            } catch (RuntimeException e) {
+                return Optional.empty();
+            }
+        }
+
+        @Override
+        public LookupState state(Epc epc, String epcHex) {
+            asked.add(epcHex);
+            return states.get(epcHex);
+        }
+    }
+
+    private static FrameAnalyzer analyzer() {
+        return new FrameAnalyzer(SCENE.camera(), false, PoseSolver.DEFAULT_MODULE_TOLERANCE, DetectorConfig.defaults());
+    }
+
+    private static ObjectInfo sampleBox() {
+        return ObjectInfo.of(null, SCENE.box().length(), SCENE.box().width(), SCENE.box().height(), SCENE.box().module(), "box");
+    }
+
+    @Test
+    void everyTagInTheFieldGetsItsOutcomeInFieldOrder() {
+        RenderedScene scene = SceneRenderer.render(SCENE);
+        Table table = new Table(Map.of(SAMPLE, new LookupState.Found(sampleBox()), OTHER, new LookupState.Pending()));
+        FrameAnalyzer.Analysis a = analyzer().analyze(frame(scene.image()), List.of(tag(OTHER), tag("ABCD"), tag(SAMPLE)), table);
+
+        assertThat(a.detection()).isNotNull();
+        assertThat(a.detection().markers()).isNotEmpty();
+        assertThat(a.results()).extracting(TagResult::epcHex).containsExactly(OTHER, "ABCD", SAMPLE);
+        assertThat(a.results()).extracting(TagResult::status)
+                .containsExactly(TagResult.Status.LOOKUP_PENDING, TagResult.Status.LOOKUP_FAILED, TagResult.Status.OK);
+        assertThat(a.results().get(1).message()).contains("not an EPC this station decodes");
+        TagResult ok = a.results().get(2);
+        // the box found by the lookup carries the tag's EPC
+        assertThat(ok.info()).isPresent();
+        assertThat(ok.info().get().epc().map(Epc::toHex)).contains(SAMPLE);
+        assertThat(ok.pose().estimate().pose().centre().minus(scene.truth().pose().centre()).norm()).isLessThan(0.001);
+        assertThat(table.asked).containsExactly(OTHER, SAMPLE); // the undecodable tag is never looked up
+        assertThat(a.detectNanos()).isPositive();
+    }
+
+    @Test
+    void aFailedLookupKeepsItsReasonAndAnEmptyFieldHasNoResults() {
+        RenderedScene scene = SceneRenderer.render(SCENE);
+        FrameAnalyzer fa = analyzer();
+        Table failed = new Table(Map.of(SAMPLE, new LookupState.Failed("ONS: no NAPTR for the class", 0)));
+        FrameAnalyzer.Analysis a = fa.analyze(frame(scene.image()), List.of(tag(SAMPLE)), failed);
+        assertThat(a.results()).singleElement().satisfies(r -> {
+            assertThat(r.status()).isEqualTo(TagResult.Status.LOOKUP_FAILED);
+            assertThat(r.message()).isEqualTo("ONS: no NAPTR for the class");
+            assertThat(r.pose()).isNull();
+        });
+
+        FrameAnalyzer.Analysis none = fa.analyze(frame(scene.image()), List.of(), failed);
+        assertThat(none.results()).isEmpty();
+        assertThat(none.detection().markers()).isNotEmpty(); // detection runs without tags too
+    }
+
+    @Test
+    void aFrameOfAnotherSizeIsAnErrorPerTagWithoutDetection() {
+        FrameAnalyzer.Analysis a = analyzer().analyze(frame(new RgbU8(160, 120)), List.of(tag(SAMPLE)),
+                new Table(Map.of(SAMPLE, new LookupState.Found(sampleBox()))));
+        assertThat(a.detection()).isNull();
+        assertThat(a.results()).singleElement().satisfies(r -> {
+            assertThat(r.status()).isEqualTo(TagResult.Status.ERROR);
+            assertThat(r.message()).isEqualTo("frame is 160x120 but the camera file says 320x240");
+        });
+    }
+}
