@@ -5,6 +5,9 @@ import org.autoid.pose.adapter.reader.sim.SimConnection;
 import org.autoid.pose.adapter.reader.sim.SimTag;
 import org.autoid.pose.adapter.reader.sim.SimTcpServer;
 import org.autoid.pose.adapter.reader.sim.llrp.LlrpSimulator;
+import org.autoid.pose.app.cli.options.DurationConverter;
+import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.UsageErrors;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import picocli.CommandLine.ArgGroup;
@@ -88,8 +91,7 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
                 field.add(colon < 0 ? SimTag.of(t) : SimTag.of(t.substring(0, colon), Integer.parseInt(t.substring(colon + 1))));
             }
         } catch (IOException | IllegalArgumentException e) {
-            spec.commandLine().getErr().println("pose reader-sim: " + e.getMessage());
-            return PoseCommand.EXIT_USAGE;
+            throw UsageErrors.of(spec, e.getMessage());
         }
         if (front.llrp != null) return serveLlrp(out, field);
         BriSimulator sim = new BriSimulator();
@@ -117,7 +119,7 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
                 // shutting down
             }
         }
-        return PoseCommand.EXIT_OK;
+        return ExitCodes.OK;
     }
 
     /** {@code --llrp PORT}: the same tags and faults on the LLRP simulator. */
@@ -141,7 +143,7 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
                 // shutting down
             }
         }
-        return PoseCommand.EXIT_OK;
+        return ExitCodes.OK;
     }
 
     private static int field(BriSimulator sim) {

@@ -89,4 +89,30 @@ class LlrpCliTest {
         assertThat(absent.exit()).isEqualTo(PoseCommand.EXIT_SOME_FAILED);
         assertThat(absent.out()).isEmpty();
     }
+
+    @Test
+    void theStationReadsAnLlrpReader(@TempDir Path dir) throws Exception {
+        org.autoid.pose.core.sim.SceneSpec s = org.autoid.pose.station.SimulatedStation.scene(320, 240, 1).toBuilder()
+                .resting(org.autoid.pose.core.geometry.Side.BOTTOM, 0.04, -0.01, 300).build();
+        Path cam = dir.resolve("camera.json");
+        org.autoid.pose.adapter.files.CameraFile.write(s.camera(), cam);
+        byte[] jpeg = org.autoid.pose.adapter.image.Jpeg.encode(org.autoid.pose.core.sim.SceneRenderer.render(s).image(), 95);
+        try (var server = new org.autoid.pose.adapter.camera.MjpegTestServer(List.of(jpeg), 30);
+             LlrpSimulator sim = new LlrpSimulator()) {
+            sim.setTags(List.of(SimTag.of(org.autoid.pose.station.SimulatedStation.SAMPLE_EPC_HEX, 1)));
+            int port = sim.listenTcp(0).port();
+            StationCliTest.Run r = StationCliTest.run("--station", "--mjpeg", server.uri().toString(), "--reader-llrp",
+                    "127.0.0.1:" + port, "--camera", cam.toString(), "--period", "50ms", "--duration", "40s", "--count", "150");
+            assertThat(r.code()).as(r.err()).isZero();
+            List<JsonNode> ok = StationCliTest.lines(r.out()).stream().filter(n -> n.get("status").asText().equals("ok")).toList();
+            assertThat(ok).as(r.out()).isNotEmpty();
+            assertThat(ok.get(0).get("epc").asText()).isEqualTo("urn:epc:id:gid:95100000.12345.1");
+            assertThat(ok.get(0).get("side_up").asInt()).isEqualTo(2);
+            assertThat(r.err()).contains("reader CONNECTED").contains(LlrpSimulator.FIRMWARE);
+        }
+        // the subcommand spelling and a bad address
+        StationCliTest.Run bad = StationCliTest.run("station", "--reader-llrp", "127.0.0.1:0", "--count", "1");
+        assertThat(bad.code()).isEqualTo(2);
+        assertThat(bad.err()).contains("--reader-llrp");
+    }
 }

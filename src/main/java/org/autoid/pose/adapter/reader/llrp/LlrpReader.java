@@ -1,5 +1,6 @@
 package org.autoid.pose.adapter.reader.llrp;
 
+import org.autoid.pose.adapter.net.HostPort;
 import org.autoid.pose.adapter.reader.BriLink;
 import org.autoid.pose.adapter.reader.ConnectionListener;
 import org.autoid.pose.adapter.reader.ConnectionState;
@@ -8,7 +9,6 @@ import org.autoid.pose.adapter.reader.ReaderException;
 import org.autoid.pose.adapter.reader.TagListener;
 import org.autoid.pose.adapter.reader.TagRead;
 import org.autoid.pose.adapter.reader.TagReader;
-import org.autoid.pose.adapter.reader.TcpAddress;
 import org.autoid.pose.adapter.reader.TcpLink;
 import org.llrp.ltk.generated.enumerations.ConnectionAttemptStatusType;
 import org.llrp.ltk.generated.enumerations.ROSpecEventType;
@@ -99,7 +99,7 @@ public final class LlrpReader implements TagReader {
 
     /** {@code host}, {@code host:port}, {@code [v6addr]:port}; port 5084 by default. */
     public static LlrpReader tcp(String hostAndPort, LlrpReaderConfig config) {
-        TcpAddress a = TcpAddress.parse(hostAndPort, LlrpReaderConfig.DEFAULT_PORT);
+        HostPort a = HostPort.parse(hostAndPort, LlrpReaderConfig.DEFAULT_PORT);
         int connectTimeout = (int) Math.max(100, Math.min(config.responseTimeout().toMillis(), 5000));
         return new LlrpReader(TcpLink.opener(a.host(), a.port(), connectTimeout), config, a.toString());
     }
