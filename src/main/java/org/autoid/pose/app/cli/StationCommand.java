@@ -201,7 +201,7 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
             };
         }
         if (e instanceof ReaderEvent r) return r.readError().isEmpty() ? "reader " + r.status() : "reader read failed: " + r.readError();
-        if (e instanceof TagArrivedEvent a) return "tag arrived: " + a.epc().map(Epc::toPureUri).orElse(a.tag().epcHex());
+        if (e instanceof TagArrivedEvent a) return "tag arrived: " + a.epc().map(Epc::toPureUri).orElse(a.tag().epcHex() + " (unknown scheme)");
         if (e instanceof TagDepartedEvent d) return "tag departed: " + d.lastSeen().epcHex();
         if (e instanceof ObjectInfoEvent o) {
             return o.ok() ? String.format(Locale.ROOT, "lookup %s: %s (%.0f ms)", o.epcHex(), o.info().get().dimensions(), o.lookupMs())

@@ -110,6 +110,20 @@ class LlrpCliTest {
             assertThat(ok.get(0).get("side_up").asInt()).isEqualTo(2);
             assertThat(r.err()).contains("reader CONNECTED").contains(LlrpSimulator.FIRMWARE);
         }
+        // an EPC of no scheme the station decodes: its hex, 'unknown scheme', never dropped
+        try (LlrpSimulator sim = new LlrpSimulator()) {
+            sim.setTags(List.of(SimTag.of("E20000000000000000000001", 1)));
+            int port = sim.listenTcp(0).port();
+            StationCliTest.Run r = StationCliTest.run("station", "--reader-llrp", "127.0.0.1:" + port, "--count", "60",
+                    "--duration", "40s");
+            assertThat(r.code()).as(r.err()).isZero();
+            assertThat(r.err()).contains("tag arrived: E20000000000000000000001 (unknown scheme)");
+            assertThat(StationCliTest.lines(r.out())).anySatisfy(n -> {
+                assertThat(n.get("status").asText()).isEqualTo("lookup-failed");
+                assertThat(n.get("epc").asText()).isEqualTo("E20000000000000000000001");
+                assertThat(n.get("message").asText()).contains("unknown scheme");
+            });
+        }
         // the subcommand spelling and a bad address
         StationCliTest.Run bad = StationCliTest.run("station", "--reader-llrp", "127.0.0.1:0", "--count", "1");
         assertThat(bad.code()).isEqualTo(2);
