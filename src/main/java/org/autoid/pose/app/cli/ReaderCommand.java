@@ -49,7 +49,7 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
             description = "Reply timeout in ms (default ${DEFAULT-VALUE}; LLRP: 5000, a factory reset takes a reader a while).")
     long timeoutMs;
 
-    @Option(names = "--events", description = "Also turn on the reader's EVT:TAG reports (READ ... REPORT=EVENT).")
+    @Option(names = "--events", description = "BRI: also turn on the reader's EVT:TAG reports (READ ... REPORT=EVENT); LLRP reports anyway.")
     boolean eventReports;
 
     @Option(names = "--status", description = "Also print connection state changes as JSON lines.")

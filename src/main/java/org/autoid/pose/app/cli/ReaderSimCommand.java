@@ -53,7 +53,7 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
     @ArgGroup(exclusive = true, multiplicity = "1")
     Front front;
 
-    @Option(names = "--bind", defaultValue = "127.0.0.1", description = "Address for --tcp (default ${DEFAULT-VALUE}).")
+    @Option(names = "--bind", defaultValue = "127.0.0.1", description = "Address for --tcp and --llrp (default ${DEFAULT-VALUE}).")
     String bind;
 
     @Option(names = "--tags", paramLabel = "FILE", description = "Tags file: lines 'EPC-hex [antenna] [from_ms] [to_ms]'.")

@@ -31,7 +31,6 @@ final class LlrpChannel {
     private long nextId = 1;
     private long lastReceivedNanos = System.nanoTime();
     private long partialSinceNanos = -1;
-    private long keepalives;
 
     LlrpChannel(BriLink link, Duration responseTimeout, int maxFrame, Consumer<LLRPMessage> asyncHandler) {
         this.link = link;
@@ -46,10 +45,6 @@ final class LlrpChannel {
 
     long lastReceivedNanos() {
         return lastReceivedNanos;
-    }
-
-    long keepalivesAnswered() {
-        return keepalives;
     }
 
     /** Sends a message with a fresh message ID; returns that ID. */
@@ -121,7 +116,6 @@ final class LlrpChannel {
             KEEPALIVE_ACK ack = new KEEPALIVE_ACK();
             ack.setMessageID(k.getMessageID() == null ? new UnsignedInteger(0) : k.getMessageID());
             write(ack);
-            keepalives++;
         }
         asyncHandler.accept(m);
     }

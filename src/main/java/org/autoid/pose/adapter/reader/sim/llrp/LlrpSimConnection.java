@@ -6,6 +6,7 @@ import org.autoid.pose.adapter.reader.llrp.LlrpProtocolException;
 import org.autoid.pose.adapter.reader.sim.FaultPlan;
 import org.autoid.pose.adapter.reader.sim.SimFault;
 import org.llrp.ltk.generated.LLRPMessageFactory;
+import org.llrp.ltk.generated.enumerations.ConnectionAttemptStatusType;
 import org.llrp.ltk.generated.enumerations.StatusCode;
 import org.llrp.ltk.generated.messages.ERROR_MESSAGE;
 import org.llrp.ltk.generated.parameters.ReaderEventNotificationData;
@@ -99,12 +100,11 @@ public final class LlrpSimConnection implements AutoCloseable {
         try {
             if (!sim.claim(this)) {
                 log.info("LLRP simulator: refusing {}, another host is connected", link.describe());
-                send(session.connectionEvent(
-                        org.llrp.ltk.generated.enumerations.ConnectionAttemptStatusType.Failed_A_Client_Initiated_Connection_Already_Exists,
+                send(session.connectionEvent(ConnectionAttemptStatusType.Failed_A_Client_Initiated_Connection_Already_Exists,
                         sim.wallMicros()));
                 return;
             }
-            send(session.connectionEvent(org.llrp.ltk.generated.enumerations.ConnectionAttemptStatusType.Success, sim.wallMicros()));
+            send(session.connectionEvent(ConnectionAttemptStatusType.Success, sim.wallMicros()));
             while (running) {
                 int n = link.read(buffer);
                 if (n < 0) break;

@@ -6,7 +6,6 @@ import org.llrp.ltk.generated.enumerations.AirProtocolsArray;
 import org.llrp.ltk.generated.enumerations.ConnectionAttemptStatusType;
 import org.llrp.ltk.generated.enumerations.KeepaliveTriggerType;
 import org.llrp.ltk.generated.enumerations.NotificationEventType;
-import org.llrp.ltk.generated.enumerations.ROReportTriggerType;
 import org.llrp.ltk.generated.enumerations.ROSpecEventType;
 import org.llrp.ltk.generated.enumerations.ROSpecStartTriggerType;
 import org.llrp.ltk.generated.enumerations.ROSpecStopTriggerType;
@@ -364,10 +363,9 @@ final class LlrpSimSession {
             }
             if (all) for (int a = 1; a <= antennaCount; a++) antennas.add(a);
             var rs = spec.getROReportSpec();
-            int trigger = rs == null || rs.getROReportTrigger() == null ? ROReportTriggerType.Upon_N_Tags_Or_End_Of_ROSpec
-                    : rs.getROReportTrigger().intValue();
+            // N = 0: one report when the ROSpec (or AISpec) ends; N > 0: every N tags as well
             reportN = rs == null || rs.getN() == null ? 0 : rs.getN().intValue();
-            reportAtEndOnly = trigger == ROReportTriggerType.None ? false : reportN == 0;
+            reportAtEndOnly = reportN == 0;
             selector = rs == null ? null : rs.getTagReportContentSelector();
         }
 
