@@ -4,8 +4,8 @@ import java.util.Set;
 
 /**
  * An RFID reader as the station sees it: "which EPCs are in the field now", plus tags the
- * reader reports on its own, plus the state of the connection. BRI is the first
- * implementation ({@link BriReader}); LLRP (TCP 5084) would be another behind this interface.
+ * reader reports on its own, plus the state of the connection. Implementations: BRI
+ * ({@link BriReader}) and LLRP over TCP 5084 ({@code llrp.LlrpReader}).
  */
 public interface TagReader extends AutoCloseable {
 

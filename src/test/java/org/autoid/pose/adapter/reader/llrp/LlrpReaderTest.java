@@ -278,6 +278,7 @@ class LlrpReaderTest {
         LlrpSimConnection c = sim.connections().get(0);
         r.close();
         assertThat(c.awaitClosed(10, java.util.concurrent.TimeUnit.SECONDS)).isTrue();
+        assertThat(c.closeRequested()).as("CLOSE_CONNECTION received").isTrue();
         assertThat(r.status().state()).isEqualTo(ConnectionState.CLOSED);
         assertThat(states).last().asString().startsWith("CLOSED");
         assertThatThrownBy(r::read).hasMessageContaining("closed");

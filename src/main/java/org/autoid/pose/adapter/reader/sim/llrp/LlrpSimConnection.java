@@ -67,6 +67,11 @@ public final class LlrpSimConnection implements AutoCloseable {
         injected.add(bytes.clone());
     }
 
+    /** The host sent CLOSE_CONNECTION (a clean close rather than a dropped socket). */
+    public boolean closeRequested() {
+        return session.closeRequested();
+    }
+
     /** KEEPALIVE_ACKs received from the host. */
     public long keepaliveAcks() {
         return session.keepaliveAcks();
