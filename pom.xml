@@ -66,6 +66,9 @@
             <monocle.platform>Headless</monocle.platform>
             <prism.order>sw</prism.order>
             <prism.text>t2k</prism.text>
+            <!-- opening the window takes long on a loaded 2-core machine (TestFX's default is 60 s) -->
+            <testfx.setup.timeout>180000</testfx.setup.timeout>
+            <testfx.launch.timeout>180000</testfx.launch.timeout>
           </systemPropertyVariables>
         </configuration>
       </plugin>
