@@ -56,8 +56,9 @@ public final class SimulatedCamera implements FrameSource {
     };
     private volatile Placement placement;
     private volatile DoubleFunction<Placement> animation;
-    private Placement cachedFor;
+    private volatile Placement cachedFor;
     private RgbU8 cachedImage;
+    private volatile java.util.function.UnaryOperator<SceneSpec> effects = java.util.function.UnaryOperator.identity();
     private long seq;
     private volatile boolean closed;
 
@@ -74,6 +75,15 @@ public final class SimulatedCamera implements FrameSource {
 
     public SceneSpec baseScene() {
         return base;
+    }
+
+    /**
+     * Effects applied to the scene of every frame from the next one on (the window's classroom
+     * faults: motion blur, a highlight); {@code UnaryOperator.identity()} undoes them. Thread-safe.
+     */
+    public void setEffects(java.util.function.UnaryOperator<SceneSpec> f) {
+        effects = Objects.requireNonNull(f);
+        cachedFor = null;
     }
 
     /** Puts the box somewhere (and stops any animation). Thread-safe. */
@@ -153,8 +163,8 @@ public final class SimulatedCamera implements FrameSource {
     }
 
     private SceneSpec spec(Placement p, long s) {
-        return base.toBuilder().resting(p.side(), p.x(), p.y(), p.yawDeg()).boxVisible(p.present())
-                .seed(base.seed() * 31 + s).build();
+        return effects.apply(base.toBuilder().resting(p.side(), p.x(), p.y(), p.yawDeg()).boxVisible(p.present())
+                .seed(base.seed() * 31 + s).build());
     }
 
     @Override

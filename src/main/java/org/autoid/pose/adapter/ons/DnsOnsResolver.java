@@ -41,6 +41,23 @@ final class DnsOnsResolver implements OnsResolver {
         });
     }
 
+    @Override
+    public OnsAnswer explain(Epc epc, String service) {
+        String domain = OnsName.of(epc, root);
+        List<NaptrRecord> records;
+        try {
+            records = query.query(domain).join();
+        } catch (CompletionException | java.util.concurrent.CancellationException e) {
+            return new OnsAnswer(domain, "DNS", List.of(), List.of(), Optional.of(mapFailure(epc, domain, e)));
+        }
+        List<NaptrSelection.Verdict> verdicts = NaptrSelection.explain(records, service);
+        try {
+            return new OnsAnswer(domain, "DNS", verdicts, urls(epc, domain, service, records), Optional.empty());
+        } catch (OnsException e) {
+            return new OnsAnswer(domain, "DNS", verdicts, List.of(), Optional.of(e));
+        }
+    }
+
     private static OnsException mapFailure(Epc epc, String domain, Throwable error) {
         Throwable e = error instanceof CompletionException && error.getCause() != null ? error.getCause() : error;
         if (e instanceof DnsFailure f) {

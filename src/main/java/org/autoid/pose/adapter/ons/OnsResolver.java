@@ -32,6 +32,20 @@ public interface OnsResolver {
         }
     }
 
+    /**
+     * The lookup with its evidence (domain, records served, which were taken and why); never throws
+     * for a lookup failure, which is in {@link OnsAnswer#failure()}. Resolvers that cannot show their
+     * records answer with the URLs alone.
+     */
+    default OnsAnswer explain(Epc epc, String service) {
+        String domain = org.autoid.pose.core.autoid.OnsName.of(epc, org.autoid.pose.core.autoid.OnsName.DEFAULT_ROOT);
+        try {
+            return new OnsAnswer(domain, getClass().getSimpleName(), List.of(), resolve(epc, service), java.util.Optional.empty());
+        } catch (OnsException e) {
+            return new OnsAnswer(e.domain(), getClass().getSimpleName(), List.of(), List.of(), java.util.Optional.of(e));
+        }
+    }
+
     /** The PML server's URLs ({@code EPC+pml}). */
     default List<URI> resolve(Epc epc) {
         return resolve(epc, NaptrSelection.PML_SERVICE);

@@ -122,6 +122,30 @@ public final class StaticOnsTable implements OnsResolver {
         return urls;
     }
 
+    /**
+     * The table's entries for this EPC's class shown as the NAPTR records a DNS server would serve
+     * for them (order and preference by file order, flags {@code u}, the regexp {@code !^.*$!URL!}).
+     */
+    @Override
+    public OnsAnswer explain(Epc epc, String service) {
+        String pattern = epc.epcClass().idpatUri();
+        String domain = OnsName.of(epc, root);
+        List<org.autoid.pose.core.autoid.NaptrRecord> records = new ArrayList<>();
+        for (Entry e : entries) {
+            if (e.key().equals(pattern) || e.key().equals(domain)) {
+                records.add(new org.autoid.pose.core.autoid.NaptrRecord(records.size(), 0, "u", e.service(),
+                        "!^.*$!" + e.url() + "!", ".", 0));
+            }
+        }
+        var verdicts = NaptrSelection.explain(records, service);
+        String from = "static ONS table " + source;
+        try {
+            return new OnsAnswer(domain, from, verdicts, lookup(epc, service), java.util.Optional.empty());
+        } catch (OnsException e) {
+            return new OnsAnswer(domain, from, verdicts, List.of(), java.util.Optional.of(e));
+        }
+    }
+
     /** Where the table came from. */
     public String source() { return source; }
 }

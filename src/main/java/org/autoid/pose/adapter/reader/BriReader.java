@@ -112,9 +112,20 @@ public final class BriReader implements TagReader {
         attemptConnect();
     }
 
+    private volatile String lastReply;
+
+    @Override
+    public java.util.Optional<String> lastReply() {
+        return java.util.Optional.ofNullable(lastReply);
+    }
+
     @Override
     public synchronized Set<TagRead> read() throws ReaderException {
         BriReply reply = execute(READ_COMMAND);
+        List<String> shown = new java.util.ArrayList<>(List.of(READ_COMMAND));
+        for (BriLine l : reply.lines()) shown.add(BriReply.text(l));
+        if (!shown.get(shown.size() - 1).equals("OK>")) shown.add("OK>");
+        lastReply = String.join("\n", shown);
         Instant now = Instant.now();
         Map<String, TagRead> tags = new LinkedHashMap<>();
         for (BriLine line : reply.lines()) {

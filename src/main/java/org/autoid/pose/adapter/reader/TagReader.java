@@ -28,6 +28,13 @@ public interface TagReader extends AutoCloseable {
 
     ConnectionStatus status();
 
+    /**
+     * The reader's last reply to a field read, as it came over the link (for the teaching view:
+     * the first step of the paper's §5.2); empty before the first read or where the transport
+     * has no text form.
+     */
+    default java.util.Optional<String> lastReply() { return java.util.Optional.empty(); }
+
     /** Closes the link; idempotent. */
     @Override
     void close();

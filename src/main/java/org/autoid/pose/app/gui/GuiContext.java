@@ -58,6 +58,11 @@ public final class GuiContext implements AutoCloseable {
     private volatile String readerKind = "simulator", readerArg = "";
     /** ONS: null for the embedded table, else a DNS server host:port. */
     private volatile String onsServer;
+    /** Pause and step (the live view's buttons) for every station source. */
+    private final LiveLoop liveLoop = new LiveLoop();
+    /** The classroom's faults (docs/teaching.md); the Auto-ID tab listens to {@link #autoIdChanged}. */
+    private final javafx.beans.property.LongProperty autoIdChanged = new javafx.beans.property.SimpleLongProperty(this, "autoIdChanged");
+    private final ClassroomFaults faults = new ClassroomFaults(() -> autoIdChanged.set(autoIdChanged.get() + 1));
 
     public GuiContext(GuiOptions options) {
         this.options = options;
@@ -73,6 +78,15 @@ public final class GuiContext implements AutoCloseable {
     public ObjectProperty<BoxPlacement> placementProperty() { return placement; }
     public BooleanProperty simulatedProperty() { return simulated; }
     public Feed feed() { return feed; }
+    public LiveLoop liveLoop() { return liveLoop; }
+    public ClassroomFaults faults() { return faults; }
+    /** Counts changes the Auto-ID chain must be shown again for (a fault switched, a new station). */
+    public javafx.beans.property.ReadOnlyLongProperty autoIdChangedProperty() { return autoIdChanged; }
+
+    /** The running station, if the source is one (null for the renderer-only feed). */
+    public org.autoid.pose.station.Station station() {
+        return feed instanceof StationFeed sf ? sf.station() : null;
+    }
 
     /**
      * The camera the simulated scenes are rendered through: the simulated station's own (the paper's
@@ -134,9 +148,10 @@ public final class GuiContext implements AutoCloseable {
             // The simulator renders through its own camera (the paper's rig: the "real" camera); poses
             // are solved with the camera settings, as on real hardware, so a calibration shows — and so
             // does a wrong camera.json.
-            StationFeed f = new StationFeed(model, config(ss.camera(), reader, cam), ss.camera()::truthOf, true, ss, "simulator");
+            StationFeed f = new StationFeed(model, config(liveLoop.gate(ss.camera()), reader, cam), ss.camera()::truthOf, true, ss, "simulator");
             switchTo(f, true);
             simStation = ss;
+            faults.attach(ss);
         } catch (RuntimeException e) {
             ss.close();
             model.error("station: " + e.getMessage());
@@ -196,7 +211,7 @@ public final class GuiContext implements AutoCloseable {
             } else {
                 reader = realReader();
             }
-            switchTo(new StationFeed(model, config(src, reader, camera.get()), null, false, bs, null), false);
+            switchTo(new StationFeed(model, config(liveLoop.gate(src), reader, camera.get()), null, false, bs, null), false);
             restartLive = reopen;
         } catch (RuntimeException e) {
             src.close();
@@ -223,10 +238,12 @@ public final class GuiContext implements AutoCloseable {
     private void switchTo(Feed f, boolean sim) {
         if (feed != null) feed.close();
         simStation = null;
+        faults.attach(null);
         restartLive = null;
         feed = f;
         simulated.set(sim);
         f.start();
+        autoIdChanged.set(autoIdChanged.get() + 1);
     }
 
     /** New camera parameters for the active feed and the views. */

@@ -2,7 +2,9 @@ package org.autoid.pose.app.gui;
 
 import javafx.fxml.FXML;
 import javafx.scene.canvas.GraphicsContext;
+import javafx.scene.control.Button;
 import javafx.scene.control.Label;
+import javafx.scene.control.ToggleButton;
 import org.autoid.pose.app.gui.model.FrameResult;
 import org.autoid.pose.app.gui.view.ImageCanvasPane;
 import org.autoid.pose.app.gui.view.ImageFit;
@@ -13,20 +15,34 @@ import org.autoid.pose.core.pose.FramePose;
 import org.autoid.pose.core.pose.FrameStatus;
 import org.autoid.pose.core.vision.MarkerObservation;
 
-/** The live view: the camera image fitted into the pane and the detection drawn over it. */
+/**
+ * The live view: the camera image fitted into the pane, the detection drawn over it, the pose (or
+ * the table's state, or the error) once below it, and pause / step for the classroom.
+ */
 public final class LiveViewController {
+    static final String POSE_OK = "pose-ok", POSE_STATE = "pose-state", POSE_ERROR = "pose-error";
+
     @FXML private ImageCanvasPane surface;
-    @FXML private Label poseLabel, messageLabel;
+    @FXML private Label poseLabel, messageLabel, frameLabel;
+    @FXML private ToggleButton pauseButton;
+    @FXML private Button stepButton;
     private GuiContext ctx;
 
     void init(GuiContext ctx) {
         this.ctx = ctx;
         surface.setPainter(this::paint);
         ctx.model().frameResultProperty().addListener((o, a, fr) -> show(fr));
+        pauseButton.selectedProperty().bindBidirectional(ctx.liveLoop().pausedProperty());
+        stepButton.disableProperty().bind(pauseButton.selectedProperty().not());
+        pauseButton.textProperty().bind(javafx.beans.binding.Bindings.when(pauseButton.selectedProperty())
+                .then("Resume").otherwise("Pause"));
     }
 
     public ImageCanvasPane surface() { return surface; }
     public Label poseLabel() { return poseLabel; }
+    public Label frameLabel() { return frameLabel; }
+    public ToggleButton pauseButton() { return pauseButton; }
+    public Button stepButton() { return stepButton; }
 
     /** The EPC the pose is reported for: the first one in the reader field, else the PML's. */
     public String currentEpc() {
@@ -36,17 +52,36 @@ public final class LiveViewController {
         return info.epc().map(Epc::toPureUri).orElse(null);
     }
 
+    @FXML private void onPause() { /* the binding to the live loop does the work */ }
+
+    @FXML private void onStep() { ctx.liveLoop().step(); }
+
     private void show(FrameResult fr) {
         if (fr == null) return;
         if (surface.getImage() != ctx.model().frameImageProperty().get()) surface.setImage(ctx.model().frameImageProperty().get());
         else surface.repaint();
         FramePose p = fr.pose();
+        String kind;
         if (p.status() == FrameStatus.OK) {
             poseLabel.setText(MarkerOverlay.poseText(p.estimate().pose(), currentEpc()));
+            kind = POSE_OK;
+        } else if (fr.state() != null) {
+            poseLabel.setText(fr.state());
+            kind = POSE_STATE;
         } else {
-            poseLabel.setText(p.status().word + ": " + p.message());
+            poseLabel.setText("error: " + p.message());
+            kind = POSE_ERROR;
         }
-        messageLabel.setText(fr.source() + " — " + (p.status() == FrameStatus.OK ? p.message() : "no pose"));
+        poseLabel.getStyleClass().removeAll(POSE_OK, POSE_STATE, POSE_ERROR);
+        poseLabel.getStyleClass().add(kind);
+        frameLabel.setText(fr.seq() > 0 ? "frame " + fr.seq() : "frame –");
+        messageLabel.setText(fr.source() + (p.status() == FrameStatus.OK && !p.message().isEmpty() ? " — " + p.message() : ""));
+    }
+
+    /** The frame's number as shown (0 before the first numbered frame). */
+    public long shownFrame() {
+        FrameResult fr = ctx.model().getFrameResult();
+        return fr == null ? 0 : fr.seq();
     }
 
     private void paint(GraphicsContext g, ImageFit fit) {
@@ -57,8 +92,6 @@ public final class LiveViewController {
             if (m != chosen) MarkerOverlay.drawMarker(g, fit, m, false);
         }
         if (chosen != null) MarkerOverlay.drawMarker(g, fit, chosen, true);
-        boolean ok = fr.pose().status() == FrameStatus.OK;
-        MarkerOverlay.drawLabel(g, fit, ok ? MarkerOverlay.poseText(fr.pose().estimate().pose(), currentEpc())
-                : fr.pose().status().word + ": " + fr.pose().message(), ok);
+        // The pose is written once, below the image (poseLabel), not again over it.
     }
 }

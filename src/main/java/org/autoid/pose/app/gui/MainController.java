@@ -27,7 +27,7 @@ import java.nio.file.Path;
 public final class MainController {
     @FXML private BorderPane root;
     @FXML private TabPane tabs;
-    @FXML private Tab liveTab, pipelineTab;
+    @FXML private Tab liveTab, pipelineTab, autoIdTab;
     @FXML private RadioMenuItem lightTheme, darkTheme;
     @FXML private MenuItem calibrateItem;
     @FXML private LiveViewController liveController;
@@ -37,6 +37,8 @@ public final class MainController {
     @FXML private DevicesController devicesController;
     @FXML private CameraSettingsController cameraController;
     @FXML private StatusBarController statusController;
+    @FXML private AutoIdController autoIdController;
+    @FXML private FaultsController faultsController;
 
     private GuiContext ctx;
     private Stage stage;
@@ -52,6 +54,8 @@ public final class MainController {
         devicesController.init(ctx, stage);
         cameraController.init(ctx, stage);
         statusController.init(ctx);
+        autoIdController.init(ctx);
+        faultsController.init(ctx);
         boolean dark = Themes.of(stage.getScene()) == Themes.DARK;
         (dark ? darkTheme : lightTheme).setSelected(true);
         tableController.setDark(dark);
@@ -60,6 +64,7 @@ public final class MainController {
     /** Stops the controllers' workers and closes the wizard (the window is closing). */
     void close() {
         pipelineController.close();
+        autoIdController.close();
         if (wizard != null) wizard.close();
     }
 
@@ -86,6 +91,9 @@ public final class MainController {
     public TabPane tabs() { return tabs; }
     public Tab liveTab() { return liveTab; }
     public Tab pipelineTab() { return pipelineTab; }
+    public Tab autoIdTab() { return autoIdTab; }
+    public AutoIdController autoId() { return autoIdController; }
+    public FaultsController faults() { return faultsController; }
 
     public void setTheme(Themes t) {
         t.apply(stage.getScene());

@@ -51,6 +51,36 @@ class DnsOnsResolverTest {
     }
 
     @Test
+    void explainShowsEveryServedRecordAndWhyItWasTakenOrDropped() {
+        OnsAnswer a = resolver.explain(Epc.parse("urn:epc:id:gid:95100000.12345.1"), "EPC+pml");
+        assertThat(a.ok()).isTrue();
+        assertThat(a.domain()).isEqualTo(BOX);
+        assertThat(a.records()).hasSize(5);
+        assertThat(a.urls()).first().isEqualTo(URI.create("http://127.0.0.1/first.pml"));
+        var byUrl = new java.util.HashMap<String, org.autoid.pose.core.autoid.NaptrSelection.Verdict>();
+        for (var v : a.records()) byUrl.put(v.record().regexp().replaceAll(".*/", "").replace("!", ""), v);
+        assertThat(byUrl.get("first.pml").rank()).isEqualTo(1);
+        assertThat(byUrl.get("first.pml").reason()).startsWith("taken");
+        assertThat(byUrl.get("second.pml").rank()).isEqualTo(2);
+        assertThat(byUrl.get("third.pml").rank()).isEqualTo(3);
+        assertThat(byUrl.get("not-terminal.pml").selected()).isFalse();
+        assertThat(byUrl.get("not-terminal.pml").reason()).contains("flags \"s\"");
+        assertThat(byUrl.get("page.html").selected()).isFalse();
+        assertThat(byUrl.get("page.html").reason()).contains("service EPC+html");
+    }
+
+    @Test
+    void explainCarriesTheFailureAndTheRecordsServed() {
+        OnsAnswer none = resolver.explain(Epc.parse("urn:epc:id:gid:95100000.888.1"), "EPC+pml");
+        assertThat(none.ok()).isFalse();
+        assertThat(none.records()).hasSize(1);
+        assertThat(none.failure().get()).isInstanceOf(OnsNoMatchingRecordException.class);
+        OnsAnswer nx = resolver.explain(Epc.parse("urn:epc:id:gid:95100000.999.1"), "EPC+pml");
+        assertThat(nx.failure().get()).isInstanceOf(OnsNameNotFoundException.class);
+        assertThat(nx.records()).isEmpty();
+    }
+
+    @Test
     void asyncGivesTheSameAnswer() {
         CompletableFuture<List<URI>> f = resolver.resolveAsync(Epc.parse("urn:epc:id:gid:95100000.12345.2"), "EPC+pml");
         assertThat(f.join()).hasSize(3).first().isEqualTo(URI.create("http://127.0.0.1/first.pml"));

@@ -115,12 +115,20 @@ public final class StationFeed implements Feed {
         FrameInfo f = fe.frame();
         List<TagResult> results = fe.results();
         FramePose pose = null;
+        String state = null;
         if (!results.isEmpty()) {
             TagResult r = results.get(0);
-            pose = r.pose() != null ? r.pose()
-                    : FramePose.error(r.status().word + (r.message().isEmpty() ? "" : ": " + r.message()));
+            String words = r.status().word + (r.message().isEmpty() ? "" : ": " + r.message());
+            pose = r.pose() != null ? r.pose() : FramePose.error(words);
+            // Waiting for a lookup, no marker, two candidates: states of the table, not failures.
+            if (r.pose() == null && (r.status() == TagResult.Status.LOOKUP_PENDING || r.status() == TagResult.Status.NO_MARKER
+                    || r.status() == TagResult.Status.AMBIGUOUS)) state = words;
+            else if (r.pose() != null) state = FrameResult.stateOf(r.pose());
         }
-        if (pose == null) pose = FramePose.error(fe instanceof NoTagEvent ? "no tag in the reader's field" : "no pose");
+        if (pose == null) {
+            state = fe instanceof NoTagEvent ? "no tag in the reader's field" : "no pose";
+            pose = FramePose.error(state);
+        }
         List<FrameResult.StageTime> t = new ArrayList<>();
         FrameInfo.Timings tm = f.timings();
         t.add(stage(simulated ? "render" : "capture", tm.captureMs()));
@@ -135,7 +143,7 @@ public final class StationFeed implements Feed {
         t.add(stage("pose", tm.poseMs()));
         String src = label != null ? label : f.name() != null ? fileName(f.name()) : f.source() + "#" + f.seq();
         return new FrameResult(f.image(), station.config().camera(), det, pose, t, src,
-                truth == null ? null : truth.apply(f.seq()));
+                truth == null ? null : truth.apply(f.seq()), f.seq(), state);
     }
 
     /** A folder's frames are named by their paths; the window shows the file's name. */

@@ -21,15 +21,36 @@ import java.util.Objects;
  * @param timings   per-stage latencies in pipeline order (capture/render, the detector's stages, pose)
  * @param source    where the frame came from ("simulator", a file name, ...)
  * @param truth     the simulator's ground truth, null for real frames
+ * @param seq       the source's frame number (0 when the feed does not number its frames)
+ * @param state     when there is no pose and that is a normal state of the table, not a failure
+ *                  ("no tag in the reader's field", "looking up …", no marker, ambiguous): its words,
+ *                  shown neutral; null for a pose or an error (shown red)
  */
 public record FrameResult(RgbU8 frame, CameraParams camera, DetectionResult detection, FramePose pose,
-                          List<StageTime> timings, String source, GroundTruth truth) {
+                          List<StageTime> timings, String source, GroundTruth truth, long seq, String state) {
     public FrameResult {
         Objects.requireNonNull(frame, "frame");
         Objects.requireNonNull(camera, "camera");
         Objects.requireNonNull(pose, "pose");
         timings = List.copyOf(timings);
     }
+
+    /** A frame without a number. */
+    public FrameResult(RgbU8 frame, CameraParams camera, DetectionResult detection, FramePose pose,
+                       List<StageTime> timings, String source, GroundTruth truth) {
+        this(frame, camera, detection, pose, timings, source, truth, 0, stateOf(pose));
+    }
+
+    /** No marker and ambiguous are states of the scene; {@code ERROR} is a failure. */
+    public static String stateOf(FramePose pose) {
+        return switch (pose.status()) {
+            case NO_MARKER, AMBIGUOUS -> pose.status().word + ": " + pose.message();
+            case OK, ERROR -> null;
+        };
+    }
+
+    /** A failure of a device or of the data (shown red), as opposed to a pose or a state. */
+    public boolean isError() { return pose.status() == org.autoid.pose.core.pose.FrameStatus.ERROR && state == null; }
 
     /** One stage's latency. */
     public record StageTime(String name, long nanos) {
