@@ -198,6 +198,17 @@ public final class AutoIdController {
     private static Label value(String v) {
         Label l = new Label(v);
         l.getStyleClass().add("bits-value");
+        l.setMinWidth(javafx.scene.layout.Region.USE_PREF_SIZE);
+        return l;
+    }
+
+    /** A long cell (a regexp, a verdict) wraps rather than being cut. */
+    private static Label wrapping(String v, double width) {
+        Label l = new Label(v);
+        l.getStyleClass().add("bits-value");
+        l.setWrapText(true);
+        l.setMaxWidth(width);
+        l.setMinHeight(javafx.scene.layout.Region.USE_PREF_SIZE);
         return l;
     }
 
@@ -208,10 +219,10 @@ public final class AutoIdController {
         int row = 1;
         for (NaptrSelection.Verdict v : records) {
             NaptrRecord r = v.record();
-            Label verdict = new Label(v.reason());
+            Label verdict = wrapping(v.reason(), 260);
             if (v.rank() == 1) verdict.getStyleClass().add("naptr-taken");
             g.addRow(row++, value(Integer.toString(r.order())), value(Integer.toString(r.preference())), value(r.flags()),
-                    value(r.service()), value(r.regexp()), verdict);
+                    value(r.service()), wrapping(r.regexp(), 240), verdict);
         }
         return g;
     }
@@ -219,6 +230,7 @@ public final class AutoIdController {
     private static Label head(String s) {
         Label l = new Label(s);
         l.getStyleClass().add("strong");
+        l.setMinWidth(javafx.scene.layout.Region.USE_PREF_SIZE);
         return l;
     }
 
