@@ -51,6 +51,11 @@ public final class GuiContext implements AutoCloseable {
     /** The reader and the ONS for the station sources that follow (the devices panel sets them). */
     private volatile ReaderChoice reader = ReaderChoice.simulator();
     private volatile OnsChoice ons = OnsChoice.embedded();
+    /** Pause and step (the live view's buttons) for every station source. */
+    private final LiveLoop liveLoop = new LiveLoop();
+    /** The classroom's faults (docs/teaching.md); the Auto-ID tab listens to {@link #autoIdChanged}. */
+    private final javafx.beans.property.LongProperty autoIdChanged = new javafx.beans.property.SimpleLongProperty(this, "autoIdChanged");
+    private final ClassroomFaults faults = new ClassroomFaults(() -> autoIdChanged.set(autoIdChanged.get() + 1));
 
     public GuiContext(GuiOptions options) {
         this.options = options;
@@ -66,6 +71,15 @@ public final class GuiContext implements AutoCloseable {
     public ObjectProperty<BoxPlacement> placementProperty() { return placement; }
     public BooleanProperty simulatedProperty() { return simulated; }
     public Feed feed() { return feed; }
+    public LiveLoop liveLoop() { return liveLoop; }
+    public ClassroomFaults faults() { return faults; }
+    /** Counts changes the Auto-ID chain must be shown again for (a fault switched, a new station). */
+    public javafx.beans.property.ReadOnlyLongProperty autoIdChangedProperty() { return autoIdChanged; }
+
+    /** The running station, if the source is one (null for the renderer-only feed). */
+    public org.autoid.pose.station.Station station() {
+        return feed instanceof StationFeed sf ? sf.station() : null;
+    }
 
     /**
      * The camera the simulated scenes are rendered through: the simulated station's own (the paper's
@@ -118,6 +132,7 @@ public final class GuiContext implements AutoCloseable {
             StationFeed f = new StationFeed(model, built, ss.camera()::truthOf, true, "simulator");
             switchTo(f, true);
             simStation = ss;
+            faults.attach(ss);
         } catch (IOException | FrameSourceException | RuntimeException e) {
             model.error("station: " + e.getMessage());
         }
@@ -187,7 +202,7 @@ public final class GuiContext implements AutoCloseable {
 
     /** Every station of the window is built here: the chosen source, the devices panel's reader and ONS, poses solved with {@code cam}. */
     private StationBuilder builder(CameraChoice source, CameraParams cam) {
-        return new StationBuilder(source).reader(reader).ons(ons).cameraParams(cam);
+        return new StationBuilder(source).reader(reader).ons(ons).cameraParams(cam).frames(liveLoop::gate);
     }
 
     private static Placement toPlacement(BoxPlacement p) {
@@ -197,10 +212,12 @@ public final class GuiContext implements AutoCloseable {
     private void switchTo(Feed f, boolean sim) {
         if (feed != null) feed.close();
         simStation = null;
+        faults.attach(null);
         restartLive = null;
         feed = f;
         simulated.set(sim);
         f.start();
+        autoIdChanged.set(autoIdChanged.get() + 1);
     }
 
     /** New camera parameters for the active feed and the views. */
