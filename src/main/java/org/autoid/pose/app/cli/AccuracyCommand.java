@@ -2,6 +2,7 @@ package org.autoid.pose.app.cli;
 
 import org.autoid.pose.adapter.image.RenderedScenes;
 import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.UsageErrors;
 import org.autoid.pose.core.geometry.ExactCamera;
 import org.autoid.pose.core.geometry.PaperCamera;
 import org.autoid.pose.core.geometry.PoseSolver;
@@ -16,7 +17,9 @@ import org.autoid.pose.core.sim.SceneSuites;
 import org.autoid.pose.core.vision.DetectionResult;
 import org.autoid.pose.core.vision.MarkerDetector;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
 
 import java.util.List;
 import java.util.concurrent.Callable;
@@ -34,6 +37,7 @@ public final class AccuracyCommand implements Callable<Integer> {
     @Option(names = "--seed", defaultValue = "2002") long seed;
     @Option(names = "--motion-px", description = "Override the motion blur length (px) of every scene.") Double motionPx;
     @Option(names = "--verbose", description = "Print every miss and wrong side.") boolean verbose;
+    @Spec CommandSpec spec;
 
     static final class Suites extends java.util.ArrayList<String> {
         Suites() { super(SceneSuites.names()); }
@@ -42,6 +46,8 @@ public final class AccuracyCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         List<String> names = suites != null ? suites : SceneSuites.names().stream().filter(s -> !s.equals(SceneSuites.EMPTY_TABLE)).toList();
+        for (String n : names) if (!SceneSuites.names().contains(n)) throw UsageErrors.of(spec, "--suite: no suite '" + n + "' (known: " + String.join(", ", SceneSuites.names()) + ")");
+        if (count < 1) throw UsageErrors.of(spec, "--count must be >= 1, was " + count);
         System.out.println(ErrorTable.header());
         for (String name : names) {
             ErrorTable exact = new ErrorTable(), paper = new ErrorTable();

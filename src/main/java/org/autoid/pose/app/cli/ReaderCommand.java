@@ -98,23 +98,16 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
                 done.countDown();
             }
         });
-        Thread hook = new Thread(() -> {
+        try (ShutdownHook h = ShutdownHook.install("reader-shutdown", () -> {
             poller.stop();
             reader.close();
-        }, "reader-shutdown");
-        Runtime.getRuntime().addShutdownHook(hook);
-        try {
+        })) {
             poller.start();
             stop.await(done);
         } finally {
             poller.stop();
             reader.close();
             owned.close();
-            try {
-                Runtime.getRuntime().removeShutdownHook(hook);
-            } catch (IllegalStateException ignored) {
-                // already shutting down
-            }
         }
         return count != null && printed.get() < count ? ExitCodes.SOME_FAILED : ExitCodes.OK;
     }

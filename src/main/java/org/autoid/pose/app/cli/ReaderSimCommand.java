@@ -93,9 +93,7 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
         }
         sim.faults().dropEvery(dropEvery).corruptEvery(corruptEvery).replyDelayMs(delayMs).disconnectAfter(disconnectAfter);
         CountDownLatch stop = new CountDownLatch(1);
-        Thread hook = new Thread(stop::countDown, "reader-sim-shutdown");
-        Runtime.getRuntime().addShutdownHook(hook);
-        try {
+        try (ShutdownHook h = ShutdownHook.install("reader-sim-shutdown", stop::countDown)) {
             if (front.tcp != null) {
                 SimTcpServer server = sim.listenTcp(InetAddress.getByName(bind), front.tcp);
                 out.println("reader-sim: BRI on " + bind + ":" + server.port() + ", " + field(sim) + " tags");
@@ -108,11 +106,6 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
             }
         } finally {
             sim.close();
-            try {
-                Runtime.getRuntime().removeShutdownHook(hook);
-            } catch (IllegalStateException ignored) {
-                // shutting down
-            }
         }
         return ExitCodes.OK;
     }

@@ -7,13 +7,16 @@ import org.autoid.pose.adapter.files.CameraFile;
 import org.autoid.pose.adapter.image.ImageFiles;
 import org.autoid.pose.adapter.image.RenderedScenes;
 import org.autoid.pose.app.cli.options.ExitCodes;
+import org.autoid.pose.app.cli.options.UsageErrors;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.sim.GroundTruth;
 import org.autoid.pose.core.sim.RenderedScene;
 import org.autoid.pose.core.sim.SceneSpec;
 import org.autoid.pose.core.sim.SceneSuites;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -33,9 +36,15 @@ public final class RenderCommand implements Callable<Integer> {
     List<String> suites;
     @Option(names = "--out", required = true, paramLabel = "DIR") Path out;
     @Option(names = "--seed", defaultValue = "1") long seed;
+    @Spec CommandSpec cmd;
 
     @Override
     public Integer call() throws Exception {
+        for (String s : suites) {
+            String[] p = s.split(":");
+            if (!SceneSuites.names().contains(p[0])) throw UsageErrors.of(cmd, "--suite: no suite '" + p[0] + "' (known: " + String.join(", ", SceneSuites.names()) + ")");
+            if (p.length > 2 || (p.length == 2 && !p[1].matches("[1-9][0-9]{0,6}"))) throw UsageErrors.of(cmd, "--suite: '" + s + "' is not NAME[:COUNT]");
+        }
         Files.createDirectories(out);
         ObjectMapper json = new ObjectMapper();
         StringBuilder truth = new StringBuilder();
@@ -47,7 +56,7 @@ public final class RenderCommand implements Callable<Integer> {
             for (SceneSpec spec : SceneSuites.suite(p[0], count, seed)) {
                 if (camera == null) camera = spec.camera();
                 else if (!camera.equals(spec.camera()))
-                    throw new IllegalArgumentException("suite " + p[0] + " uses another camera than the first suite; render it into its own folder");
+                    throw UsageErrors.of(cmd, "--suite: " + p[0] + " uses another camera than the first suite; render it into its own folder");
                 RenderedScene scene = RenderedScenes.renderWithJpeg(spec);
                 String name = String.format(Locale.ROOT, "scene_%03d_%s.png", n++, p[0]);
                 ImageFiles.write(scene.image(), out.resolve(name));

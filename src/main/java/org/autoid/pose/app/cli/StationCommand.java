@@ -160,9 +160,7 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
                 }
             }
         });
-        Thread hook = new Thread(st::stop, "station-shutdown");
-        Runtime.getRuntime().addShutdownHook(hook);
-        try {
+        try (ShutdownHook h = ShutdownHook.install("station-shutdown", st::stop)) {
             st.start();
             stop.await(done);
         } finally {
@@ -170,11 +168,6 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
             if (ew != null) {
                 ew.close();
                 epcisOut.close();
-            }
-            try {
-                Runtime.getRuntime().removeShutdownHook(hook);
-            } catch (IllegalStateException ignored) {
-                // shutting down
             }
         }
         if (ew != null && ew.failure() != null) {

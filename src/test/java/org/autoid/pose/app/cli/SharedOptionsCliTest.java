@@ -73,6 +73,11 @@ class SharedOptionsCliTest {
         assertUsageError("pose ons resolve: ", "not a valid ONS root", "ons", "resolve", "urn:epc:id:gid:1.1.1", "--root", "a..b");
         assertUsageError("pose ons resolve: ", "mutually exclusive", "ons", "resolve", "urn:epc:id:gid:1.1.1", "--server", "127.0.0.1", "--table", "t");
         assertUsageError("pose epc: ", "give a subcommand", "epc");
+        assertUsageError("pose bench: ", "'abc' is not an int", "bench", "--frames", "abc");
+        assertUsageError("pose render: ", "no suite 'nope'", "render", "--suite", "nope:2", "--out", dir.resolve("r").toString());
+        assertUsageError("pose render: ", "is not NAME[:COUNT]", "render", "--suite", "nominal:x", "--out", dir.resolve("r").toString());
+        assertUsageError("pose accuracy: ", "no suite 'nope'", "accuracy", "--suite", "nope");
+        assertUsageError("pose accuracy: ", "--count must be >= 1", "accuracy", "--count", "0");
         assertUsageError("pose reader-sim: ", "30X", "reader-sim", "--tcp", "0", "--tag", "30X");
     }
 
