@@ -18,8 +18,8 @@ import java.util.concurrent.Callable;
                 "With a subcommand (or --batch): runs that mode without any window."})
 public final class PoseCommand implements Callable<Integer> {
 
-    /** The exit codes, as {@link ExitCodes} defines them (kept for callers of these names). */
-    public static final int EXIT_OK = ExitCodes.OK, EXIT_SOME_FAILED = ExitCodes.SOME_FAILED, EXIT_USAGE = ExitCodes.USAGE;
+    /** Use {@link ExitCodes}; these names stay for code written against them before. */
+    @Deprecated public static final int EXIT_OK = ExitCodes.OK, EXIT_SOME_FAILED = ExitCodes.SOME_FAILED, EXIT_USAGE = ExitCodes.USAGE;
 
     /** No subcommand and no option: the operator's window (the only path that loads JavaFX classes). */
     @Override

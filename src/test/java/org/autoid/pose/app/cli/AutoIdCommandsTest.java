@@ -2,6 +2,7 @@ package org.autoid.pose.app.cli;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
+import org.autoid.pose.app.cli.options.ExitCodes;
 import org.autoid.pose.testing.Dnsmasq;
 import org.junit.jupiter.api.Test;
 import picocli.CommandLine;
@@ -50,7 +51,7 @@ class AutoIdCommandsTest {
     @Test
     void badEpcIsOneLineAndExit2() {
         Run r = run("epc", "decode", "99FFFFFFFFFFFFFFFFFFFFFF");
-        assertThat(r.exit()).isEqualTo(PoseCommand.EXIT_USAGE);
+        assertThat(r.exit()).isEqualTo(ExitCodes.USAGE);
         assertThat(r.err().strip().lines()).hasSize(1).first().asString().contains("unknown EPC header 0x99");
         assertThat(run("epc", "encode", "--filter", "9", "urn:epc:id:sgtin:0614141.812345.6789").exit()).isEqualTo(2);
         assertThat(run("epc", "decode").exit()).isEqualTo(2);
@@ -73,7 +74,7 @@ class AutoIdCommandsTest {
             assertThat(run("ons", "resolve", "urn:epc:id:gid:95100000.12345.1", "--server", server, "--root", "ons.test",
                     "--service", "EPC+epcis").out().strip()).isEqualTo("http://127.0.0.1/epcis");
             Run nx = run("ons", "resolve", "urn:epc:id:gid:95100000.1.1", "--server", server, "--root", "ons.test");
-            assertThat(nx.exit()).isEqualTo(PoseCommand.EXIT_SOME_FAILED);
+            assertThat(nx.exit()).isEqualTo(ExitCodes.SOME_FAILED);
             assertThat(nx.err().strip().lines()).hasSize(1).first().asString().contains("1.95100000.gid.id.ons.test", "no such domain");
         }
         assertThat(run("ons", "resolve", "urn:epc:id:gid:1.1.1", "--server", "127.0.0.1:99999").exit()).isEqualTo(2);

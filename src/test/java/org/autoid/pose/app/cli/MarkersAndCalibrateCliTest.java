@@ -4,6 +4,7 @@ import org.apache.pdfbox.Loader;
 import org.apache.pdfbox.pdmodel.PDDocument;
 import org.autoid.pose.adapter.files.CameraFile;
 import org.autoid.pose.adapter.image.ImageFiles;
+import org.autoid.pose.app.cli.options.ExitCodes;
 import org.autoid.pose.core.calib.CalibrationViews;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.sim.SheetRenderer;
@@ -12,7 +13,6 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import picocli.CommandLine;
 
-import javax.imageio.ImageIO;
 import java.awt.image.BufferedImage;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -20,6 +20,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import javax.imageio.ImageIO;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
@@ -86,11 +87,11 @@ class MarkersAndCalibrateCliTest {
     @Test
     void markersRefusesWhatCannotBePrintedWithExitTwo() {
         Run big = run("markers", "--pml", bigPml.toString(), "--out", dir.resolve("big.pdf").toString());
-        assertThat(big.exit()).isEqualTo(PoseCommand.EXIT_USAGE);
+        assertThat(big.exit()).isEqualTo(ExitCodes.USAGE);
         assertThat(big.err()).contains("does not fit").contains("--side");
         assertThat(Files.exists(dir.resolve("big.pdf"))).isFalse();
         assertThat(run("markers", "--pml", pml.toString(), "--out", dir.resolve("box.txt").toString()).err()).contains(".pdf or .svg");
-        assertThat(run("markers", "--side", "7", "--module", "5", "--out", dir.resolve("x.svg").toString()).exit()).isEqualTo(PoseCommand.EXIT_USAGE);
+        assertThat(run("markers", "--side", "7", "--module", "5", "--out", dir.resolve("x.svg").toString()).exit()).isEqualTo(ExitCodes.USAGE);
         assertThat(run("markers", "--side", "2", "--out", dir.resolve("x.svg").toString()).err()).contains("--module");
         assertThat(run("markers", "--calibration", "--page", "legal", "--out", dir.resolve("x.svg").toString()).err()).contains("letter or a4");
     }
@@ -114,14 +115,14 @@ class MarkersAndCalibrateCliTest {
     void calibrateRefusesWithAReason() {
         Path out = dir.resolve("refused.json");
         Run one = run("calibrate", "--sheet", "letter", "--out", out.toString(), "--images", views.get(0));
-        assertThat(one.exit()).isEqualTo(PoseCommand.EXIT_SOME_FAILED);
+        assertThat(one.exit()).isEqualTo(ExitCodes.SOME_FAILED);
         assertThat(one.err()).contains("refused").contains("one view");
         assertThat(Files.exists(out)).isFalse();
         // All flat views of a camera tilted 5°: height and field of view cannot be told apart.
         Run flat = run("calibrate", "--sheet", "letter", "--out", out.toString(), "--images", views.get(0), views.get(1), views.get(3));
-        assertThat(flat.exit()).isEqualTo(PoseCommand.EXIT_SOME_FAILED);
+        assertThat(flat.exit()).isEqualTo(ExitCodes.SOME_FAILED);
         assertThat(flat.err()).contains("do not constrain").contains("height_m");
-        assertThat(run("calibrate", "--sheet", "b5", "--out", out.toString(), "--images", views.get(0)).exit()).isEqualTo(PoseCommand.EXIT_USAGE);
+        assertThat(run("calibrate", "--sheet", "b5", "--out", out.toString(), "--images", views.get(0)).exit()).isEqualTo(ExitCodes.USAGE);
         assertThat(run("calibrate", "--sheet", "letter", "--width", "640", "--out", out.toString(), "--images", views.get(0)).err()).contains("expected 640");
     }
 }

@@ -10,6 +10,7 @@ import org.autoid.pose.adapter.reader.TagRead;
 import org.autoid.pose.adapter.reader.sim.BriSimulator;
 import org.autoid.pose.adapter.reader.sim.SimTag;
 import org.autoid.pose.adapter.reader.sim.SimTcpServer;
+import org.autoid.pose.app.cli.options.ExitCodes;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
@@ -101,7 +102,7 @@ class ReaderCliTest {
             mover.start();
             Run r = run(out, "reader", "--tcp", "127.0.0.1:" + server.port(), "--period", "20", "--misses", "2",
                     "--timeout", "300", "--count", "2", "--duration", "10s");
-            assertThat(r.exit()).as(r.err()).isEqualTo(PoseCommand.EXIT_OK);
+            assertThat(r.exit()).as(r.err()).isEqualTo(ExitCodes.OK);
             List<String> lines = r.out().lines().toList();
             assertThat(lines).hasSize(2);
             ObjectMapper json = new ObjectMapper();
@@ -118,18 +119,18 @@ class ReaderCliTest {
     @Test
     void readerExitsWithOneWhenTheCountIsNotReachedInTime() throws Exception {
         Run r = run("reader", "--tcp", "127.0.0.1:" + freePort(), "--count", "1", "--duration", "300ms", "--timeout", "100");
-        assertThat(r.exit()).isEqualTo(PoseCommand.EXIT_SOME_FAILED);
+        assertThat(r.exit()).isEqualTo(ExitCodes.SOME_FAILED);
         assertThat(r.out()).isEmpty();
     }
 
     @Test
     void usageErrors() {
-        assertThat(run("reader").exit()).isEqualTo(PoseCommand.EXIT_USAGE);
-        assertThat(run("reader", "--port", "/dev/null", "--tcp", "x").exit()).isEqualTo(PoseCommand.EXIT_USAGE);
-        assertThat(run("reader", "--tcp", "x", "--period", "0").exit()).isEqualTo(PoseCommand.EXIT_USAGE);
-        assertThat(run("reader", "--tcp", "x", "--duration", "soon").exit()).isEqualTo(PoseCommand.EXIT_USAGE);
-        assertThat(run("reader-sim").exit()).isEqualTo(PoseCommand.EXIT_USAGE);
-        assertThat(run("reader-sim", "--tcp", "0", "--tag", "30X").exit()).isEqualTo(PoseCommand.EXIT_USAGE);
+        assertThat(run("reader").exit()).isEqualTo(ExitCodes.USAGE);
+        assertThat(run("reader", "--port", "/dev/null", "--tcp", "x").exit()).isEqualTo(ExitCodes.USAGE);
+        assertThat(run("reader", "--tcp", "x", "--period", "0").exit()).isEqualTo(ExitCodes.USAGE);
+        assertThat(run("reader", "--tcp", "x", "--duration", "soon").exit()).isEqualTo(ExitCodes.USAGE);
+        assertThat(run("reader-sim").exit()).isEqualTo(ExitCodes.USAGE);
+        assertThat(run("reader-sim", "--tcp", "0", "--tag", "30X").exit()).isEqualTo(ExitCodes.USAGE);
     }
 
     @Test
@@ -159,7 +160,7 @@ class ReaderCliTest {
         assertThat(seen).extracting(TagRead::epcHex, TagRead::antenna).containsExactlyInAnyOrder(
                 org.assertj.core.groups.Tuple.tuple(EPC, 2), org.assertj.core.groups.Tuple.tuple("35000000A0000000000004D2", 1));
         Run r = sim.get();
-        assertThat(r.exit()).isEqualTo(PoseCommand.EXIT_OK);
+        assertThat(r.exit()).isEqualTo(ExitCodes.OK);
         assertThat(r.out()).contains("BRI on 127.0.0.1:" + port, "2 tags");
     }
 
@@ -169,9 +170,9 @@ class ReaderCliTest {
             CompletableFuture<Run> sim = inThread(() ->
                     run("reader-sim", "--pty", pty.deviceEnd(), "--tag", EPC + ":1", "--duration", "6s"));
             Run r = run("reader", "--port", pty.hostEnd(), "--period", "20", "--timeout", "300", "--count", "1", "--duration", "5s"); // generous: CI machines are loaded
-            assertThat(r.exit()).as(r.err()).isEqualTo(PoseCommand.EXIT_OK);
+            assertThat(r.exit()).as(r.err()).isEqualTo(ExitCodes.OK);
             assertThat(r.out()).contains("\"event\":\"arrival\"", "\"epc\":\"" + EPC + "\"", "\"antenna\":1");
-            assertThat(sim.get().exit()).isEqualTo(PoseCommand.EXIT_OK);
+            assertThat(sim.get().exit()).isEqualTo(ExitCodes.OK);
         }
     }
 }
