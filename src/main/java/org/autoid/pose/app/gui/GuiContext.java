@@ -14,10 +14,10 @@ import org.autoid.pose.core.geometry.CameraParams;
 
 import javafx.application.Platform;
 import org.autoid.pose.adapter.camera.FrameSource;
+import org.autoid.pose.adapter.camera.FrameSourceException;
 import org.autoid.pose.adapter.camera.SimulatedCamera.Placement;
 import org.autoid.pose.adapter.camera.WebcamFrameSource;
 import org.autoid.pose.app.gui.feed.StationFeed;
-import org.autoid.pose.adapter.camera.FrameSourceException;
 import org.autoid.pose.station.BuiltStation;
 import org.autoid.pose.station.CameraChoice;
 import org.autoid.pose.station.OnsChoice;
@@ -109,16 +109,22 @@ public final class GuiContext implements AutoCloseable {
         CameraParams cam = camera.get();
         CameraChoice rig = CameraChoice.simulatedRig(cam.width(), cam.height(), options.fps())
                 .placed(SimulatedFeed.FIELD, toPlacement(placement.get()));
+        BuiltStation built;
         try {
             // The simulator renders through its own camera (the paper's rig: the "real" camera); poses
             // are solved with the camera settings, as on real hardware, so a calibration shows — and so
             // does a wrong camera.json.
-            BuiltStation built = builder(rig, cam).build();
-            SimulatedStation ss = built.simulated().orElseThrow();
-            StationFeed f = new StationFeed(model, built, ss.camera()::truthOf, true, "simulator");
-            switchTo(f, true);
-            simStation = ss;
+            built = builder(rig, cam).build();
         } catch (IOException | FrameSourceException | RuntimeException e) {
+            model.error("station: " + e.getMessage());
+            return;
+        }
+        try {
+            SimulatedStation ss = built.simulated().orElseThrow();
+            switchTo(new StationFeed(model, built, ss.camera()::truthOf, true, "simulator"), true);
+            simStation = ss;
+        } catch (RuntimeException e) {
+            built.close();
             model.error("station: " + e.getMessage());
         }
     }
@@ -181,8 +187,13 @@ public final class GuiContext implements AutoCloseable {
             model.error("station: " + e.getMessage());
             return;
         }
-        switchTo(new StationFeed(model, built, null, false, null), false);
-        restartLive = reopen;
+        try {
+            switchTo(new StationFeed(model, built, null, false, null), false);
+            restartLive = reopen;
+        } catch (RuntimeException e) {
+            built.close();
+            model.error("station: " + e.getMessage());
+        }
     }
 
     /** Every station of the window is built here: the chosen source, the devices panel's reader and ONS, poses solved with {@code cam}. */
