@@ -30,6 +30,7 @@ public final class StationBuilder {
     private OnsChoice ons = OnsChoice.embedded();
     private CameraParams cameraParams;
     private Consumer<StationConfig.Builder> settings = b -> { };
+    private java.util.function.UnaryOperator<FrameSource> frames = java.util.function.UnaryOperator.identity();
 
     public StationBuilder(CameraChoice camera) {
         this.camera = Objects.requireNonNull(camera, "camera");
@@ -62,6 +63,12 @@ public final class StationBuilder {
         return this;
     }
 
+    /** Wraps the opened camera before the station reads it (the window's pause and step, {@code FrameGate}). */
+    public StationBuilder frames(java.util.function.UnaryOperator<FrameSource> wrap) {
+        frames = Objects.requireNonNull(wrap, "frames");
+        return this;
+    }
+
     public CameraChoice camera() { return camera; }
     public ReaderChoice reader() { return reader; }
     public OnsChoice ons() { return ons; }
@@ -90,6 +97,7 @@ public final class StationBuilder {
                 if (solveWith == null) throw new IllegalStateException("camera parameters are needed for " + camera);
                 src = camera.open(owned);
             }
+            src = frames.apply(src);
             // The simulated reader on the simulated rig reads the rig's scene; anywhere else it has its tag always in the field.
             tr = sim != null && reader instanceof ReaderChoice.Simulator ? sim.newInProcessReader() : reader.open(owned);
             OnsResolver resolver = ons.open();

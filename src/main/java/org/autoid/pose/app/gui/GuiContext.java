@@ -14,10 +14,10 @@ import org.autoid.pose.core.geometry.CameraParams;
 
 import javafx.application.Platform;
 import org.autoid.pose.adapter.camera.FrameSource;
+import org.autoid.pose.adapter.camera.FrameSourceException;
 import org.autoid.pose.adapter.camera.SimulatedCamera.Placement;
 import org.autoid.pose.adapter.camera.WebcamFrameSource;
 import org.autoid.pose.app.gui.feed.StationFeed;
-import org.autoid.pose.adapter.camera.FrameSourceException;
 import org.autoid.pose.station.BuiltStation;
 import org.autoid.pose.station.CameraChoice;
 import org.autoid.pose.station.OnsChoice;
@@ -51,6 +51,11 @@ public final class GuiContext implements AutoCloseable {
     /** The reader and the ONS for the station sources that follow (the devices panel sets them). */
     private volatile ReaderChoice reader = ReaderChoice.simulator();
     private volatile OnsChoice ons = OnsChoice.embedded();
+    /** Pause and step (the live view's buttons) for every station source. */
+    private final LiveLoop liveLoop = new LiveLoop();
+    /** The classroom's faults (docs/teaching.md); the Auto-ID tab listens to {@link #autoIdChanged}. */
+    private final javafx.beans.property.LongProperty autoIdChanged = new javafx.beans.property.SimpleLongProperty(this, "autoIdChanged");
+    private final ClassroomFaults faults = new ClassroomFaults(() -> autoIdChanged.set(autoIdChanged.get() + 1));
 
     public GuiContext(GuiOptions options) {
         this.options = options;
@@ -66,6 +71,15 @@ public final class GuiContext implements AutoCloseable {
     public ObjectProperty<BoxPlacement> placementProperty() { return placement; }
     public BooleanProperty simulatedProperty() { return simulated; }
     public Feed feed() { return feed; }
+    public LiveLoop liveLoop() { return liveLoop; }
+    public ClassroomFaults faults() { return faults; }
+    /** Counts changes the Auto-ID chain must be shown again for (a fault switched, a new station). */
+    public javafx.beans.property.ReadOnlyLongProperty autoIdChangedProperty() { return autoIdChanged; }
+
+    /** The running station, if the source is one (null for the renderer-only feed). */
+    public org.autoid.pose.station.Station station() {
+        return feed instanceof StationFeed sf ? sf.station() : null;
+    }
 
     /**
      * The camera the simulated scenes are rendered through: the simulated station's own (the paper's
@@ -109,16 +123,23 @@ public final class GuiContext implements AutoCloseable {
         CameraParams cam = camera.get();
         CameraChoice rig = CameraChoice.simulatedRig(cam.width(), cam.height(), options.fps())
                 .placed(SimulatedFeed.FIELD, toPlacement(placement.get()));
+        BuiltStation built;
         try {
             // The simulator renders through its own camera (the paper's rig: the "real" camera); poses
             // are solved with the camera settings, as on real hardware, so a calibration shows — and so
             // does a wrong camera.json.
-            BuiltStation built = builder(rig, cam).build();
-            SimulatedStation ss = built.simulated().orElseThrow();
-            StationFeed f = new StationFeed(model, built, ss.camera()::truthOf, true, "simulator");
-            switchTo(f, true);
-            simStation = ss;
+            built = builder(rig, cam).build();
         } catch (IOException | FrameSourceException | RuntimeException e) {
+            model.error("station: " + e.getMessage());
+            return;
+        }
+        try {
+            SimulatedStation ss = built.simulated().orElseThrow();
+            switchTo(new StationFeed(model, built, ss.camera()::truthOf, true, "simulator"), true);
+            simStation = ss;
+            faults.attach(ss);
+        } catch (RuntimeException e) {
+            built.close();
             model.error("station: " + e.getMessage());
         }
     }
@@ -181,13 +202,18 @@ public final class GuiContext implements AutoCloseable {
             model.error("station: " + e.getMessage());
             return;
         }
-        switchTo(new StationFeed(model, built, null, false, null), false);
-        restartLive = reopen;
+        try {
+            switchTo(new StationFeed(model, built, null, false, null), false);
+            restartLive = reopen;
+        } catch (RuntimeException e) {
+            built.close();
+            model.error("station: " + e.getMessage());
+        }
     }
 
     /** Every station of the window is built here: the chosen source, the devices panel's reader and ONS, poses solved with {@code cam}. */
     private StationBuilder builder(CameraChoice source, CameraParams cam) {
-        return new StationBuilder(source).reader(reader).ons(ons).cameraParams(cam);
+        return new StationBuilder(source).reader(reader).ons(ons).cameraParams(cam).frames(liveLoop::gate);
     }
 
     private static Placement toPlacement(BoxPlacement p) {
@@ -197,10 +223,12 @@ public final class GuiContext implements AutoCloseable {
     private void switchTo(Feed f, boolean sim) {
         if (feed != null) feed.close();
         simStation = null;
+        faults.attach(null);
         restartLive = null;
         feed = f;
         simulated.set(sim);
         f.start();
+        autoIdChanged.set(autoIdChanged.get() + 1);
     }
 
     /** New camera parameters for the active feed and the views. */
