@@ -102,7 +102,7 @@ public final class FrameAnalyzer {
             }
             if (epc.isEmpty()) {
                 out[i] = new TagResult(hex, epc, Optional.empty(), TagResult.Status.LOOKUP_FAILED, null,
-                        hex + ": unknown scheme (this station decodes GID-96, SGTIN-96 and SSCC-96)");
+                        hex + ": unknown scheme, not an EPC this station decodes (GID-96, SGTIN-96, SSCC-96)");
                 continue;
             }
             LookupState s = lookups.state(epc.get(), hex);
