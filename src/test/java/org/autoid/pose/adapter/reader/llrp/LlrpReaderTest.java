@@ -55,7 +55,7 @@ class LlrpReaderTest {
 
     static LlrpReaderConfig fast() {
         return LlrpReaderConfig.defaults().withResponseTimeout(Duration.ofMillis(1500))
-                .withKeepalive(Duration.ofMillis(100), Duration.ofMillis(1000))
+                .withKeepalive(Duration.ofMillis(100), Duration.ofMillis(2000))
                 .withBackoff(Duration.ofMillis(20), Duration.ofMillis(200));
     }
 
