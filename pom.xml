@@ -47,6 +47,26 @@
 
   <build>
     <plugins>
+      <!-- (issue 19) "pose version": the build's version and commit, written to git.properties in the jar.
+           Without a git directory (a source tarball) the build goes on and the version line says "commit unknown". -->
+      <plugin>
+        <groupId>io.github.git-commit-id</groupId>
+        <artifactId>git-commit-id-maven-plugin</artifactId>
+        <version>9.2.0</version>
+        <executions><execution><id>git-properties</id><goals><goal>revision</goal></goals></execution></executions>
+        <configuration>
+          <generateGitPropertiesFile>true</generateGitPropertiesFile>
+          <generateGitPropertiesFilename>${project.build.outputDirectory}/org/autoid/pose/git.properties</generateGitPropertiesFilename>
+          <failOnNoGitDirectory>false</failOnNoGitDirectory>
+          <failOnUnableToExtractRepoInfo>false</failOnUnableToExtractRepoInfo>
+          <includeOnlyProperties>
+            <includeOnlyProperty>^git.build.version$</includeOnlyProperty>
+            <includeOnlyProperty>^git.commit.id(.abbrev)?$</includeOnlyProperty>
+            <includeOnlyProperty>^git.commit.time$</includeOnlyProperty>
+          </includeOnlyProperties>
+          <commitIdGenerationMode>flat</commitIdGenerationMode>
+        </configuration>
+      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
@@ -66,6 +86,7 @@
             <monocle.platform>Headless</monocle.platform>
             <prism.order>sw</prism.order>
             <prism.text>t2k</prism.text>
+            <pose.version>${project.version}</pose.version> <!-- (issue 19) BuildVersionTest -->
           </systemPropertyVariables>
         </configuration>
       </plugin>

@@ -10,7 +10,7 @@ import java.util.concurrent.Callable;
  * {@link #commandLine()}; {@code --batch} and {@code --station} are top-level flags that the
  * issues spell out, so they are rewritten to the matching subcommand before parsing.
  */
-@Command(name = "pose", mixinStandardHelpOptions = true, version = "pose 0.1.0",
+@Command(name = "pose", mixinStandardHelpOptions = true, versionProvider = BuildVersion.class,
         description = {"Pose identification of boxes: RFID (BRI) + ONS/PML + one overhead camera.",
                 "Without arguments: opens the operator's window (JavaFX GUI) on the simulated camera and reader.",
                 "With a subcommand (or --batch): runs that mode without any window."})
@@ -42,6 +42,9 @@ public final class PoseCommand implements Callable<Integer> {
 
         cl.addSubcommand(new MarkersCommand());   // (issue 8) markers
         cl.addSubcommand(new CalibrateCommand()); // (issue 8) calibrate
+        // (issue 19) --config FILE on every subcommand, and --version with the build's commit on each
+        org.autoid.pose.app.cli.config.ConfigArguments.declare(cl);
+        for (CommandLine sub : cl.getSubcommands().values()) sub.getCommandSpec().versionProvider(new BuildVersion());
         cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
             cmd.getErr().println("pose: " + ex.getMessage());
             return EXIT_SOME_FAILED;
@@ -50,7 +53,20 @@ public final class PoseCommand implements Callable<Integer> {
     }
 
     public static int run(String[] args) {
-        return commandLine().execute(rewriteModeFlags(args));
+        return run(commandLine(), args);
+    }
+
+    /** Runs {@code args} on {@code cl}: mode flags rewritten, {@code --config FILE} expanded (issue 19). */
+    public static int run(CommandLine cl, String[] args) {
+        String[] a = rewriteModeFlags(args);
+        try {
+            a = org.autoid.pose.app.cli.config.ConfigArguments.expand(cl, a);
+        } catch (org.autoid.pose.app.cli.config.ConfigException e) {
+            cl.getErr().println("pose" + (a.length > 0 && cl.getSubcommands().containsKey(a[0]) ? " " + a[0] : "") + ": " + e.getMessage());
+            cl.getErr().flush();
+            return EXIT_USAGE;
+        }
+        return cl.execute(a);
     }
 
     /** {@code --batch ...} → {@code batch ...}, {@code --station ...} → {@code station ...}. */
