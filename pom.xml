@@ -125,4 +125,51 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- (issue 19) mvn -B -P deb package: target/pose_VERSION-1_amd64.deb made by jpackage (src/deb/build-deb.sh);
+         mvn -B -P deb verify also runs the package's tests (*IT, failsafe) on it. Outside the default build so
+         that mvn package and mvn verify need no jpackage, fakeroot or dpkg-deb and stay as fast as before. -->
+    <profile>
+      <id>deb</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <version>3.6.4</version>
+            <executions>
+              <execution>
+                <id>deb</id>
+                <phase>package</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>bash</executable>
+                  <arguments>
+                    <argument>${project.basedir}/src/deb/build-deb.sh</argument>
+                    <argument>${project.version}</argument>
+                    <argument>${project.build.directory}</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-failsafe-plugin</artifactId>
+            <version>3.5.4</version>
+            <executions>
+              <execution><goals><goal>integration-test</goal><goal>verify</goal></goals></execution>
+            </executions>
+            <configuration>
+              <systemPropertyVariables>
+                <pose.version>${project.version}</pose.version>
+                <pose.target>${project.build.directory}</pose.target>
+              </systemPropertyVariables>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>
