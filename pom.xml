@@ -47,25 +47,33 @@
 
   <build>
     <plugins>
-      <!-- (issue 19) "pose version": the build's version and commit, written to git.properties in the jar.
-           Without a git directory (a source tarball) the build goes on and the version line says "commit unknown". -->
+      <!-- (issue 19) "pose version": the POM's version and the commit built, in org/autoid/pose/build.properties.
+           git itself, run in the project folder: git-commit-id-maven-plugin reads the main repository's commit
+           in a linked worktree (git worktree add; its issues 215, 882). No git or no checkout (a source tarball):
+           the build goes on and the version line says "commit unknown". -->
       <plugin>
-        <groupId>io.github.git-commit-id</groupId>
-        <artifactId>git-commit-id-maven-plugin</artifactId>
-        <version>9.2.0</version>
-        <executions><execution><id>git-properties</id><goals><goal>revision</goal></goals></execution></executions>
-        <configuration>
-          <generateGitPropertiesFile>true</generateGitPropertiesFile>
-          <generateGitPropertiesFilename>${project.build.outputDirectory}/org/autoid/pose/git.properties</generateGitPropertiesFilename>
-          <failOnNoGitDirectory>false</failOnNoGitDirectory>
-          <failOnUnableToExtractRepoInfo>false</failOnUnableToExtractRepoInfo>
-          <includeOnlyProperties>
-            <includeOnlyProperty>^git.build.version$</includeOnlyProperty>
-            <includeOnlyProperty>^git.commit.id(.abbrev)?$</includeOnlyProperty>
-            <includeOnlyProperty>^git.commit.time$</includeOnlyProperty>
-          </includeOnlyProperties>
-          <commitIdGenerationMode>flat</commitIdGenerationMode>
-        </configuration>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-antrun-plugin</artifactId>
+        <version>3.2.0</version>
+        <executions>
+          <execution>
+            <id>build-properties</id>
+            <phase>generate-resources</phase>
+            <goals><goal>run</goal></goals>
+            <configuration>
+              <target>
+                <exec executable="git" dir="${project.basedir}" outputproperty="pose.git.commit" errorproperty="pose.git.error"
+                      failonerror="false" failifexecutionfails="false">
+                  <arg value="log"/><arg value="-1"/><arg value="--format=%H %cI"/>
+                </exec>
+                <property name="pose.git.commit" value=""/>
+                <echo file="${project.build.outputDirectory}/org/autoid/pose/build.properties" encoding="UTF-8">version=${project.version}
+commit=${pose.git.commit}
+</echo>
+              </target>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -33,21 +33,23 @@ class BuildVersionTest {
     @Test
     void versionNamesThePomVersionAndTheCommitBuilt() {
         String v = run("--version");
-        assertThat(v).matches("pose \\d+\\.\\d+\\.\\d+\\S* \\(commit [0-9a-f]{40}, \\S+\\)");
         String pomVersion = System.getProperty("pose.version");
         if (pomVersion != null) assertThat(v).startsWith("pose " + pomVersion + " (commit ");
         String head = head();
-        if (head != null && head.matches("[0-9a-f]{40}")) assertThat(v).contains("commit " + head);
+        // the checkout's own commit: built and tested from the same HEAD (in CI a clean clone, here a linked worktree)
+        if (head != null && head.matches("[0-9a-f]{40}")) assertThat(v).matches("pose \\d+\\.\\d+\\.\\d+\\S* \\(commit " + head + ", \\S+\\)");
+        else assertThat(v).matches("pose \\S+ \\(commit (unknown: built outside a git checkout|[0-9a-f]{40}, \\S+)\\)");
         assertThat(run("station", "--version")).isEqualTo(v);
     }
 
     @Test
     void withoutAGitCheckoutTheVersionSaysTheCommitIsUnknown() {
         Properties p = new Properties();
-        p.setProperty("git.build.version", "1.2.3");
+        p.setProperty("version", "1.2.3");
         assertThat(BuildVersion.line(p)).isEqualTo("pose 1.2.3 (commit unknown: built outside a git checkout)");
-        p.setProperty("git.commit.id", "0123456789abcdef0123456789abcdef01234567");
-        p.setProperty("git.commit.time", "2026-12-18T08:00:00Z");
-        assertThat(BuildVersion.line(p)).isEqualTo("pose 1.2.3 (commit 0123456789abcdef0123456789abcdef01234567, 2026-12-18T08:00:00Z)");
+        p.setProperty("commit", "${pose.git.commit}"); // what the build writes when git found no checkout
+        assertThat(BuildVersion.line(p)).isEqualTo("pose 1.2.3 (commit unknown: built outside a git checkout)");
+        p.setProperty("commit", "0123456789abcdef0123456789abcdef01234567 2026-12-18T08:00:00+00:00");
+        assertThat(BuildVersion.line(p)).isEqualTo("pose 1.2.3 (commit 0123456789abcdef0123456789abcdef01234567, 2026-12-18T08:00:00+00:00)");
     }
 }

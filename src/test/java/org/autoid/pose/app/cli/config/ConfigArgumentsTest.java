@@ -177,7 +177,7 @@ class ConfigArgumentsTest {
 
     @Test
     void anMqttCredentialsFileThatOthersCanReadIsRefusedFromTheFileOrTheCommandLine() throws Exception {
-        Path creds = file("mqtt.credentials", "username=station7\npassword=s3cret\n", "rw-r--r--");
+        Path creds = file("mqtt.credentials", "station7\ns3cret\n", "rw-r--r--"); // issue 14's format: user, password
         Path conf = file("site.conf", "mqtt = tcp://127.0.0.1:1883\nmqtt-credentials = mqtt.credentials\n", "rw-r--r--");
         Run viaFile = run(withMqttDemo(), "mqtt-demo", "--config", conf.toString());
         assertThat(viaFile.code()).isEqualTo(2);
