@@ -10,7 +10,7 @@
 #    where the jar has always run it (linking JavaFX as modules would load it twice).
 # 2. jpackage 17 installs under /opt/pose only, so the package is unpacked and packed again with
 #    what Debian expects elsewhere: /usr/bin/pose, the systemd units in /lib/systemd/system, the
-#    README and example configs in /usr/share/doc/pose. Those files belong to the package (dpkg -S).
+#    README, docs/install.md and example configs in /usr/share/doc/pose. Those files belong to the package (dpkg -S).
 set -euo pipefail
 version=${1:?usage: build-deb.sh VERSION TARGET_DIR}
 target=$(cd "${2:?usage: build-deb.sh VERSION TARGET_DIR}" && pwd)
@@ -53,14 +53,14 @@ out="$target/$(basename "$jdeb")"
 root="$work/root"
 # One fakeroot session: files unpacked and packed again stay owned by root in the package.
 fakeroot -- bash -euo pipefail -c '
-  jdeb=$1 root=$2 here=$3 readme=$4 out=$5
+  jdeb=$1 root=$2 here=$3 docs=$4 out=$5
   dpkg-deb -R "$jdeb" "$root"
   cp -R "$here/root/." "$root/"
   mkdir -p "$root/usr/bin"
   ln -s /opt/pose/bin/pose "$root/usr/bin/pose"
-  install -m 0644 "$readme" "$root/usr/share/doc/pose/README.md"
+  install -m 0644 "$docs/README.md" "$docs/docs/install.md" "$root/usr/share/doc/pose/"
   chmod -R u=rwX,go=rX "$root/lib" "$root/usr"
   dpkg-deb --build -Z"${DPKG_DEB_COMPRESSOR_TYPE:-gzip}" "$root" "$out" >/dev/null
-' build-deb "$jdeb" "$root" "$here" "$here/../../README.md" "$out"
+' build-deb "$jdeb" "$root" "$here" "$(cd "$here/../.." && pwd)" "$out"
 rm -rf "$work/jpackage" "$work/input"
 echo "build-deb: $out ($(du -h "$out" | cut -f1))"

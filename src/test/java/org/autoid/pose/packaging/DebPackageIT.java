@@ -79,7 +79,7 @@ class DebPackageIT {
                 "./opt/pose/lib/pose-pose.desktop", "./opt/pose/lib/pose.png",
                 "./usr/bin/pose -> /opt/pose/bin/pose",
                 "./" + UNITS + "pose-station@.service", "./" + UNITS + "pose-site.service",
-                "./usr/share/doc/pose/examples/station-example.conf");
+                "./usr/share/doc/pose/examples/station-example.conf", "./usr/share/doc/pose/install.md");
         // the runtime is jlink's: JDK modules only (JavaFX runs from the jar), trimmed
         String release = Files.readString(root.resolve("opt/pose/lib/runtime/release"));
         assertThat(release).contains("java.base").contains("java.desktop").contains("jdk.unsupported").doesNotContain("jdk.compiler")
@@ -167,7 +167,8 @@ class DebPackageIT {
         }
         String station = Files.readString(root.resolve(UNITS + "pose-station@.service"));
         assertThat(station).contains("ExecStart=/opt/pose/bin/pose station --config /etc/pose/station-%i.conf\n").contains("User=pose\n")
-                .contains("SupplementaryGroups=dialout video\n").contains("Restart=on-failure\n").contains("RestartSec=")
+                .contains("SupplementaryGroups=dialout video\n").contains("Restart=on-failure\n").contains("RestartSec=15s\n")
+                .contains("StartLimitIntervalSec=0\n").contains("RestartPreventExitStatus=2\n")
                 .contains("StandardOutput=journal\n");
         assertThat(Files.readString(root.resolve(UNITS + "pose-site.service"), StandardCharsets.UTF_8))
                 .contains("ExecStart=/opt/pose/bin/pose site --config /etc/pose/site.conf\n").contains("User=pose\n");
