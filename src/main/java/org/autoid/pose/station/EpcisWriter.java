@@ -38,14 +38,19 @@ public final class EpcisWriter implements StationListener, Closeable {
     private final Writer out;
     private final String readPoint;
     private final String bizStep;
+    private final double moduleTolerance;
     private IOException failure;
     private long written;
 
-    /** @param bizStep e.g. {@code inspecting}; null leaves it out */
-    public EpcisWriter(Writer out, String readPoint, String bizStep) {
+    /**
+     * @param bizStep         e.g. {@code inspecting}; null leaves it out
+     * @param moduleTolerance the station's ({@link StationConfig#moduleTolerance()}), which {@code pose:quality} is scored against
+     */
+    public EpcisWriter(Writer out, String readPoint, String bizStep, double moduleTolerance) {
         this.out = out;
         this.readPoint = readPoint;
         this.bizStep = bizStep;
+        this.moduleTolerance = moduleTolerance;
     }
 
     @Override
@@ -54,7 +59,7 @@ public final class EpcisWriter implements StationListener, Closeable {
         for (TagResult r : f.results()) {
             if (r.status() != TagResult.Status.OK) continue;
             try {
-                out.write(MAPPER.writeValueAsString(objectEvent(r, f.frame(), readPoint, bizStep)));
+                out.write(MAPPER.writeValueAsString(objectEvent(r, f.frame(), readPoint, bizStep, moduleTolerance)));
                 out.write('\n');
                 out.flush();
                 written++;
@@ -73,7 +78,8 @@ public final class EpcisWriter implements StationListener, Closeable {
         return written;
     }
 
-    public static ObjectNode objectEvent(TagResult r, FrameInfo frame, String readPoint, String bizStep) {
+    public static ObjectNode objectEvent(TagResult r, FrameInfo frame, String readPoint, String bizStep,
+                                         double moduleTolerance) {
         ObjectNode o = MAPPER.createObjectNode();
         ArrayNode ctx = o.putArray("@context");
         ctx.add(EPCIS_CONTEXT);
@@ -100,7 +106,7 @@ public final class EpcisWriter implements StationListener, Closeable {
         qn.put("x", q[1]);
         qn.put("y", q[2]);
         qn.put("z", q[3]);
-        o.put("pose:quality", r.pose().quality(0.12));
+        o.put("pose:quality", r.pose().quality(moduleTolerance));
         o.put("pose:frameSeq", frame.seq());
         return o;
     }

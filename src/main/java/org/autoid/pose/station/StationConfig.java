@@ -6,6 +6,7 @@ import org.autoid.pose.adapter.ons.StaticOnsTable;
 import org.autoid.pose.adapter.pml.PmlClient;
 import org.autoid.pose.adapter.reader.TagReader;
 import org.autoid.pose.core.geometry.CameraParams;
+import org.autoid.pose.core.geometry.PoseSolver;
 import org.autoid.pose.core.vision.DetectorConfig;
 
 import java.time.Duration;
@@ -65,7 +66,7 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         private int misses = 3;
         private Duration lookupTimeout = Duration.ofSeconds(5);
         private Duration lookupRetry = Duration.ofSeconds(2);
-        private double moduleTolerance = 0.12;
+        private double moduleTolerance = PoseSolver.DEFAULT_MODULE_TOLERANCE;
         private Duration startupWait = Duration.ZERO;
 
         private Builder(FrameSource source, TagReader reader, CameraParams camera) {

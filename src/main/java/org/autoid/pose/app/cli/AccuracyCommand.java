@@ -52,8 +52,8 @@ public final class AccuracyCommand implements Callable<Integer> {
                 DetectionResult d = det.detect(scene.image());
                 GroundTruth gt = scene.truth();
                 if (gt == null) { if (d.found()) falsePositives++; continue; }
-                score(exact, new PoseFinder(new PoseSolver(new ExactCamera(spec.camera()), 0.12)).find(d, spec.box()), gt, d, "exact");
-                score(paper, new PoseFinder(new PoseSolver(new PaperCamera(spec.camera()), 0.12)).find(d, spec.box()), gt, d, null);
+                score(exact, new PoseFinder(new PoseSolver(new ExactCamera(spec.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE)).find(d, spec.box()), gt, d, "exact");
+                score(paper, new PoseFinder(new PoseSolver(new PaperCamera(spec.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE)).find(d, spec.box()), gt, d, null);
             }
             if (name.equals(SceneSuites.EMPTY_TABLE)) System.out.printf("| %s | %d | false positives: %d | | | | | | | |%n", name, count, falsePositives);
             else {

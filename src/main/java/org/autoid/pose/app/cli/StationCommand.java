@@ -205,7 +205,7 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
                 cfg.reader().close();
                 return PoseCommand.EXIT_USAGE;
             }
-            ew = new EpcisWriter(epcisOut, readPoint, bizStep);
+            ew = new EpcisWriter(epcisOut, readPoint, bizStep, cfg.moduleTolerance());
         }
         final EpcisWriter epcisWriter = ew; // fed below, so the file holds exactly the printed frames' poses
         PrintWriter out = spec.commandLine().getOut();

@@ -87,7 +87,7 @@ public final class BatchCommand implements Callable<Integer> {
         }
         List<Path> images = ImageList.expand(paths);
         CameraModel cm = model == Model.paper ? new PaperCamera(cam) : new ExactCamera(cam);
-        PoseFinder finder = new PoseFinder(new PoseSolver(cm, 0.12));
+        PoseFinder finder = new PoseFinder(new PoseSolver(cm, PoseSolver.DEFAULT_MODULE_TOLERANCE));
         DetectorConfig dc = DetectorConfig.defaults().withPolarity(pol);
         ThreadLocal<MarkerDetector> detectors = ThreadLocal.withInitial(() -> new MarkerDetector(dc));
 
