@@ -18,7 +18,7 @@ public final class MainWindow {
         this.context = context; this.controller = controller; this.stage = stage;
     }
 
-    /** Loads the views, shows the stage and starts the simulated feed. FX thread. */
+    /** Loads the views, shows the stage and starts the station on the simulated rig. FX thread. */
     public static MainWindow open(Stage stage, GuiOptions options) {
         GuiContext ctx = new GuiContext(options);
         FXMLLoader loader = new FXMLLoader(MainWindow.class.getResource("MainView.fxml"));

@@ -6,7 +6,8 @@ import java.util.List;
  * What the detector found in one frame: markers ranked by quality (best first), how the frame
  * was thresholded, what was rejected and why, and the time each stage took.
  *
- * @param stageNanos gray+histogram, threshold, labelling, localization+reading (nanoseconds)
+ * @param stageNanos gray+histogram, threshold, labelling, localization+reading (nanoseconds); the
+ *                   record keeps its own copy and hands out copies, so a result never changes
  */
 public record DetectionResult(List<MarkerObservation> markers, ThresholdSelector.Choice threshold, boolean usedLocal,
                               int candidates, List<Rejection> rejections, long[] stageNanos) {
@@ -20,6 +21,9 @@ public record DetectionResult(List<MarkerObservation> markers, ThresholdSelector
         rejections = List.copyOf(rejections);
         stageNanos = stageNanos.clone();
     }
+
+    @Override
+    public long[] stageNanos() { return stageNanos.clone(); }
 
     public boolean found() { return !markers.isEmpty(); }
 

@@ -164,8 +164,9 @@ class TagPollerTest {
             Recorder rec = new Recorder();
             TagPoller p = new TagPoller(reader, Duration.ofMillis(20), 2, rec);
             p.start();
-            Thread.sleep(100);
-            assertThat(rec.failures.get()).isPositive();
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(5);
+            while (rec.failures.get() == 0 && System.nanoTime() < deadline) Thread.sleep(5);
+            assertThat(rec.failures.get()).as("a failed read while the simulator is down").isPositive();
             up[0] = true;
             sim.addTag(SimTag.of(A, 1));
             assertThat(rec.next()).isEqualTo("arrival " + A);

@@ -4,7 +4,8 @@ import org.autoid.pose.core.geometry.CameraParams;
 
 /**
  * A source of processed frames running on its own thread and posting to a
- * {@link org.autoid.pose.app.gui.model.FrameSink}: the station ({@link StationFeed}), the renderer, a folder.
+ * {@link org.autoid.pose.app.gui.model.FrameSink}: the station ({@link StationFeed}: the simulated rig, a folder
+ * of frames, MJPEG, a webcam) or the renderer alone ({@link SimulatedFeed}).
  */
 public interface Feed extends AutoCloseable {
     /** Starts the feed's thread; returns at once. */

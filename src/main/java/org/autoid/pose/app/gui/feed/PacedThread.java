@@ -3,7 +3,7 @@ package org.autoid.pose.app.gui.feed;
 import java.util.function.BooleanSupplier;
 
 /**
- * The loop the renderer and folder feeds share: one daemon thread that runs a setup once, then a
+ * The renderer-only feed's loop: one daemon thread that runs a setup once, then a
  * step at most {@code maxFps} times a second, until {@link #close()}.
  */
 final class PacedThread {

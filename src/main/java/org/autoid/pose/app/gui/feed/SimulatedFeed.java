@@ -14,7 +14,7 @@ import org.autoid.pose.station.AntennaField;
 import java.util.List;
 
 /**
- * The simulator: one background thread that renders the box at its current pose
+ * The renderer alone ("renderer only", no station): one background thread that renders the box at its current pose
  * ({@link #setBoxPose}, set by the table view), detects, solves and posts each frame to the sink,
  * at most {@code maxFps} frames a second. Also plays a simulated reader: the box's EPC is in the
  * field while its centre is inside the station's antenna field ({@link #FIELD}).

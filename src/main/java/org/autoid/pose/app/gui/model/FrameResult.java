@@ -11,7 +11,7 @@ import java.util.Objects;
 
 /**
  * Everything the window shows about one processed frame. Built off the FX thread by a feed (the
- * simulator, a folder of frames, later the station) and handed to {@link FrameSink#accept}.
+ * station on any source, or the renderer alone) and handed to {@link FrameSink#accept}.
  * The frame's pixels must not be changed after it is handed over.
  *
  * @param frame     the camera image (raw, distorted pixels)

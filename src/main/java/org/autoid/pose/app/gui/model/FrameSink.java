@@ -5,7 +5,7 @@ import org.autoid.pose.core.autoid.ObjectInfo;
 import java.util.List;
 
 /**
- * The narrow interface through which any feed (simulator, folder, and later the station of issue 6)
+ * The narrow interface through which any feed (the station on any source, or the renderer alone)
  * drives the window. Every method may be called from any thread, as often as the feed likes: the
  * model coalesces calls into at most one pending FX-thread update, latest value wins.
  */
@@ -13,7 +13,7 @@ public interface FrameSink {
     /** A processed frame. */
     void accept(FrameResult result);
 
-    /** The camera's state in words ("simulator 15 fps", "folder samples/ (12 frames)", "error: ..."). */
+    /** The camera's state in words ("camera: simulator 640x480", "camera: streaming — folder samples", ...). */
     void cameraState(String state);
 
     /** The reader's state in words ("none", "simulated", "connected tcp://..."). */
