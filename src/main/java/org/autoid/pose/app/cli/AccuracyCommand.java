@@ -18,6 +18,7 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
 import java.util.List;
+import java.util.Locale;
 import java.util.concurrent.Callable;
 
 /**
@@ -55,7 +56,7 @@ public final class AccuracyCommand implements Callable<Integer> {
                 score(exact, new PoseFinder(new PoseSolver(new ExactCamera(spec.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE)).find(d, spec.box()), gt, d, "exact");
                 score(paper, new PoseFinder(new PoseSolver(new PaperCamera(spec.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE)).find(d, spec.box()), gt, d, null);
             }
-            if (name.equals(SceneSuites.EMPTY_TABLE)) System.out.printf("| %s | %d | false positives: %d | | | | | | | |%n", name, count, falsePositives);
+            if (name.equals(SceneSuites.EMPTY_TABLE)) System.out.printf(Locale.ROOT, "| %s | %d | false positives: %d | | | | | | | |%n", name, count, falsePositives);
             else {
                 System.out.println(exact.row(name + " (exact)"));
                 System.out.println(paper.row(name + " (paper)"));

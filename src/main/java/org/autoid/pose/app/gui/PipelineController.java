@@ -19,6 +19,7 @@ import org.autoid.pose.app.gui.view.PipelineTrace;
 import org.autoid.pose.core.vision.FilledBar;
 import org.autoid.pose.core.vision.MarkerObservation;
 
+import java.util.Locale;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.atomic.AtomicBoolean;
@@ -92,10 +93,10 @@ public final class PipelineController {
         showHistogram(t);
         var th = t.threshold();
         StringBuilder sb = new StringBuilder();
-        sb.append(String.format("Figures 4–8: threshold %d (%s%s), %s foreground; %d collections", th.value(), th.method().name().toLowerCase(),
+        sb.append(String.format(Locale.ROOT, "Figures 4–8: threshold %d (%s%s), %s foreground; %d collections", th.value(), th.method().name().toLowerCase(Locale.ROOT),
                 th.peakLow() >= 0 ? ", peaks " + th.peakLow() + " and " + th.peakHigh() : "", t.light() ? "light" : "dark", t.collectionCount()));
         if (t.local()) sb.append("; local (tile) thresholds used for binary and collections");
-        if (t.bar() != null) sb.append(String.format("; bar centre (%.1f, %.1f) px, axis %.1f°, %.1f × %.1f px, %d holes filled",
+        if (t.bar() != null) sb.append(String.format(Locale.ROOT, "; bar centre (%.1f, %.1f) px, axis %.1f°, %.1f × %.1f px, %d holes filled",
                 t.bar().cx(), t.bar().cy(), Math.toDegrees(t.bar().theta()), t.bar().length(), t.bar().width(), t.bar().holes()));
         if (t.marker() != null) sb.append("; bits ").append(bits(t.marker())).append(" → side ").append(t.marker().side());
         else sb.append("; no marker in this frame");
@@ -148,7 +149,7 @@ public final class PipelineController {
         g.strokeLine(x, y - 8, x, y + 8);
         g.setFill(Color.rgb(255, 220, 0));
         g.setFont(Font.font(12));
-        g.fillText(String.format("centre (%.1f, %.1f)  θ %.1f°", b.cx(), b.cy(), Math.toDegrees(b.theta())), x + 10, y - 10);
+        g.fillText(String.format(Locale.ROOT, "centre (%.1f, %.1f)  θ %.1f°", b.cx(), b.cy(), Math.toDegrees(b.theta())), x + 10, y - 10);
     }
 
     private void paintBits(GraphicsContext g, ImageFit fit) {

@@ -25,6 +25,7 @@ import org.autoid.pose.core.pose.FrameStatus;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
+import java.util.Locale;
 
 /**
  * Top-down plan of the table (x right, y up, metres): the camera's view on the table, the
@@ -52,7 +53,7 @@ public final class TablePlanController {
         sideChoice.getItems().setAll(Side.values());
         sideChoice.setValue(ctx.placementProperty().get().sideUp());
         sideChoice.setConverter(new javafx.util.StringConverter<>() {
-            @Override public String toString(Side v) { return v == null ? "" : v.number + " " + v.name().toLowerCase(); }
+            @Override public String toString(Side v) { return v == null ? "" : v.number + " " + v.name().toLowerCase(Locale.ROOT); }
             @Override public Side fromString(String t) { return null; }
         });
         sideChoice.setOnAction(e -> {

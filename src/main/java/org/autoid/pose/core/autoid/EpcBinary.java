@@ -1,6 +1,7 @@
 package org.autoid.pose.core.autoid;
 
 import java.math.BigInteger;
+import java.util.Locale;
 
 /** Decodes the 96-bit binary encodings (TDS §14.5) from hex. */
 final class EpcBinary {
@@ -20,7 +21,7 @@ final class EpcBinary {
         Bits96 bits = Bits96.reader(new BigInteger(hex, 16));
         int header = (int) bits.next(8);
         EpcScheme scheme = EpcScheme.byHeader(header).orElseThrow(() -> new EpcFormatException(
-                String.format("unknown EPC header 0x%02X (supported: GID-96 0x35, SGTIN-96 0x30, SSCC-96 0x31)", header), text));
+                String.format(Locale.ROOT, "unknown EPC header 0x%02X (supported: GID-96 0x35, SGTIN-96 0x30, SSCC-96 0x31)", header), text));
         try {
             return switch (scheme) {
                 case GID_96 -> new Gid96(bits.next(Gid96.MANAGER_BITS), bits.next(Gid96.CLASS_BITS), bits.next(Gid96.SERIAL_BITS));
@@ -30,7 +31,7 @@ final class EpcBinary {
         } catch (EpcFormatException e) {
             throw e;
         } catch (IllegalArgumentException e) {
-            throw new EpcFormatException(scheme.tagName().toUpperCase() + ": " + e.getMessage(), text);
+            throw new EpcFormatException(scheme.tagName().toUpperCase(Locale.ROOT) + ": " + e.getMessage(), text);
         }
     }
 

@@ -3,6 +3,7 @@ package org.autoid.pose.core.vision;
 import org.autoid.pose.core.vision.image.GrayU8;
 
 import java.util.Arrays;
+import java.util.Locale;
 
 /**
  * Side identification through a blur model, for frames the cell sampler ({@link SideReader})
@@ -87,7 +88,7 @@ public final class BlurModelReader {
         // Nothing marker-like even at the best blur: not worth refining (clutter, mostly).
         double coarseResidual = Math.sqrt(bestSse[first] / ((n + 1) / 2)) / Math.max(1e-9, Math.abs(bestContrast[first]));
         if (bestContrast[first] == 0 || coarseResidual > 2.5 * MAX_RESIDUAL) {
-            failure = String.format("blur model does not fit (residual %.2f of the contrast)", coarseResidual);
+            failure = String.format(Locale.ROOT, "blur model does not fit (residual %.2f of the contrast)", coarseResidual);
             return null;
         }
         // 2. Refine corners and blur for the winner.
@@ -119,11 +120,11 @@ public final class BlurModelReader {
         for (int i = 0; i < 5; i++) bits[i] = (p >> (reversed ? 4 - i : i)) & 1;
         int side = bits[1] * 4 + bits[2] * 2 + bits[3];
         double c = Math.abs(c1);
-        if (c < minContrast) { failure = String.format("blur model: contrast %.0f too low", c); return null; }
+        if (c < minContrast) { failure = String.format(Locale.ROOT, "blur model: contrast %.0f too low", c); return null; }
         double residual = Math.sqrt(sse1 / n) / c;
-        if (residual > MAX_RESIDUAL) { failure = String.format("blur model does not fit (residual %.2f of the contrast)", residual); return null; }
+        if (residual > MAX_RESIDUAL) { failure = String.format(Locale.ROOT, "blur model does not fit (residual %.2f of the contrast)", residual); return null; }
         double ratio = sse2 / Math.max(sse1, 1e-9);
-        if (ratio < MIN_RATIO) { failure = String.format("blur model: patterns %s and %s fit almost equally (ratio %.2f)", bits(p), bits(rival), ratio); contradicts = true; return null; }
+        if (ratio < MIN_RATIO) { failure = String.format(Locale.ROOT, "blur model: patterns %s and %s fit almost equally (ratio %.2f)", bits(p), bits(rival), ratio); contradicts = true; return null; }
         return new Reading(side, reversed, bits, Math.min(1, (ratio - 1) / 9), Arrays.copyOf(q, 8), Math.hypot(q[8], q[9]),
                 (Math.toDegrees(Math.atan2(-q[9], q[8])) % 180 + 180) % 180, residual);
     }

@@ -8,6 +8,7 @@ import org.autoid.pose.core.vision.DetectionResult.Rejection;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
+import java.util.Locale;
 
 /**
  * Finds side markers (marker.md) in a frame with the paper's pipeline (§4): gray + histogram,
@@ -182,9 +183,9 @@ public final class MarkerDetector {
                 : new FilledBar(bar.area() * 4, bar.holes(), 2 * bar.cx() - 0.5, 2 * bar.cy() - 0.5, bar.theta(), 2 * bar.length(), 2 * bar.width());
         // A marker has 1 or 2 holes; blur can close them, so 0 is allowed and the cells decide.
         if (bar.holes() > 3) return reject(rej, fine, bar.holes() + " holes (a marker has 1 or 2)");
-        if (Math.abs(bar.aspect() / ASPECT - 1) > 1.6 * tol) return reject(rej, fine, String.format("filled aspect %.2f, not 7:3", bar.aspect()));
-        if (bar.rectangularity() < 0.85 || bar.rectangularity() > 1.1) return reject(rej, fine, String.format("filled bar is not a rectangle (%.2f)", bar.rectangularity()));
-        if (fine.length() / 7 < cfg.minModulePx()) return reject(rej, fine, String.format("module %.1f px too small", fine.length() / 7));
+        if (Math.abs(bar.aspect() / ASPECT - 1) > 1.6 * tol) return reject(rej, fine, String.format(Locale.ROOT, "filled aspect %.2f, not 7:3", bar.aspect()));
+        if (bar.rectangularity() < 0.85 || bar.rectangularity() > 1.1) return reject(rej, fine, String.format(Locale.ROOT, "filled bar is not a rectangle (%.2f)", bar.rectangularity()));
+        if (fine.length() / 7 < cfg.minModulePx()) return reject(rej, fine, String.format(Locale.ROOT, "module %.1f px too small", fine.length() / 7));
         bar = fine;
         if (fineFrame != null) {
             g = gray;
@@ -204,7 +205,7 @@ public final class MarkerDetector {
             if (h == null) return reject(rej, bar, "degenerate corners");
             r = reader.read(g, h, minContrast, light);
             why = reader.lastFailure();
-        } else why = String.format("refined aspect %.2f, not 7:3", refinedAspect);
+        } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
         if (!blurred(edges, bar)) {
             if (r == null) return reject(rej, bar, why);
         } else {
@@ -222,13 +223,13 @@ public final class MarkerDetector {
                 // The model could not fit at all (a shadow edge across the marker, the frame's edge): the cells stand.
             } else {
                 if (r != null && (r.side() != b.side() || r.reversed() != b.reversed()))
-                    return reject(rej, bar, String.format("cells read side %d, the blur model side %d", r.side(), b.side()));
+                    return reject(rej, bar, String.format(Locale.ROOT, "cells read side %d, the blur model side %d", r.side(), b.side()));
                 double a2 = MarkerCorners.aspect(b.corners());
                 if (Math.abs(a2 / ASPECT - 1) <= tol) {
                     k = b.corners();
                     refinedAspect = a2;
                     r = new SideReader.Reading(b.side(), b.reversed(), b.bits(), b.margin());
-                } else if (r == null) return reject(rej, bar, String.format("%s; blur model's corners have aspect %.2f, not 7:3", why, a2));
+                } else if (r == null) return reject(rej, bar, String.format(Locale.ROOT, "%s; blur model's corners have aspect %.2f, not 7:3", why, a2));
             }
         }
         double[] corners = r.reversed() ? new double[] {k[4], k[5], k[6], k[7], k[0], k[1], k[2], k[3]} : k;

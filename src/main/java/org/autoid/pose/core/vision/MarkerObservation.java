@@ -1,6 +1,7 @@
 package org.autoid.pose.core.vision;
 
 import java.util.Arrays;
+import java.util.Locale;
 
 /**
  * One side marker found in a frame, in raw (distorted) image pixels.
@@ -40,7 +41,7 @@ public record MarkerObservation(int side, double u, double v, double angleImgDeg
 
     @Override
     public String toString() {
-        return String.format("Marker[side=%d u=%.2f v=%.2f angle=%.2f° module=%.2fpx q=%.2f %s %s corners=%s]",
+        return String.format(Locale.ROOT, "Marker[side=%d u=%.2f v=%.2f angle=%.2f° module=%.2fpx q=%.2f %s %s corners=%s]",
                 side, u, v, angleImgDeg, modulePx, quality, polarity, threshold, Arrays.toString(corners));
     }
 }

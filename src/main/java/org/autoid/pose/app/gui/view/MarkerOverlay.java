@@ -8,6 +8,8 @@ import org.autoid.pose.core.geometry.Pose;
 import org.autoid.pose.core.pose.FrameStatus;
 import org.autoid.pose.core.vision.MarkerObservation;
 
+import java.util.Locale;
+
 /** Draws a marker observation and the pose over a fitted camera image. */
 public final class MarkerOverlay {
     /** Colour of the outline and the centre cross (tests look for it in snapshots). */
@@ -19,7 +21,7 @@ public final class MarkerOverlay {
 
     /** Pose label text: x, y, z in mm, yaw in degrees, EPC. */
     public static String poseText(Pose p, String epc) {
-        return String.format("side %d up   x %.1f  y %.1f  z %.1f mm   yaw %.1f°   EPC %s", p.sideUp().number,
+        return String.format(Locale.ROOT, "side %d up   x %.1f  y %.1f  z %.1f mm   yaw %.1f°   EPC %s", p.sideUp().number,
                 p.centre().x() * 1000, p.centre().y() * 1000, p.centre().z() * 1000, p.yawDeg(), epc == null ? "—" : epc);
     }
 
