@@ -86,7 +86,7 @@ public final class CalibrateCommand implements Callable<Integer> {
             try {
                 r = CameraCalibrator.calibrate(iw, ih, views, o);
             } catch (CalibrationException e) {
-                spec.commandLine().getErr().println("pose calibrate: refused: " + e.getMessage());
+                spec.commandLine().getErr().println("pose calibrate: refused: " + e.message(CalibrateCommand::option));
                 return PoseCommand.EXIT_SOME_FAILED;
             }
             report(w, r);
@@ -94,6 +94,17 @@ public final class CalibrateCommand implements Callable<Integer> {
             w.println("wrote " + out);
             return PoseCommand.EXIT_OK;
         });
+    }
+
+    /** A setting a refusal advises changing, as this command's option. */
+    static String option(CalibrationException.Setting s) {
+        return switch (s) {
+            case SHEET -> "--sheet";
+            case SHEET_Z -> "--sheet-z";
+            case HEIGHT -> "--height-m";
+            case FOV -> "--fov";
+            case LENS_K -> "--lens-k";
+        };
     }
 
     static void report(PrintWriter w, CameraCalibrator.Result r) {

@@ -9,6 +9,7 @@ import org.autoid.pose.core.geometry.BoxDimensions;
 import org.autoid.pose.core.print.BoxNet;
 import org.autoid.pose.core.print.Drawing;
 import org.autoid.pose.core.print.PageSize;
+import org.autoid.pose.core.print.PrintRefusal;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -77,7 +78,7 @@ public final class MarkersCommand implements Callable<Integer> {
         else throw new BadArgument("--polarity must be light or dark, was " + polarity);
         if (calibration) {
             if (pml != null || side != null || moduleMm != null) throw new BadArgument("--calibration takes no --pml, --side or --module");
-            return CalibrationSheet.of(p).draw(light);
+            return CalibrationSheet.of(p).draw(light, "pose calibrate --sheet " + p.label());
         }
         if (side != null) {
             if (side < 1 || side > 6) throw new BadArgument("--side must be 1..6, was " + side);
@@ -105,6 +106,13 @@ public final class MarkersCommand implements Callable<Integer> {
     private static Drawing fit(java.util.function.Supplier<Drawing> s) {
         try {
             return s.get();
+        } catch (PrintRefusal e) {
+            // the drawing's advice, plus this command's way of printing single markers
+            throw new BadArgument(e.getMessage() + switch (e.reason()) {
+                case MODULE_TOO_LARGE_FOR_FACE -> " with --side N --module MM";
+                case NET_TOO_LARGE_FOR_PAGE -> " with --side N";
+                case MARKER_TOO_LARGE_FOR_PAGE -> "";
+            });
         } catch (IllegalArgumentException e) {
             throw new BadArgument(e.getMessage());
         }

@@ -22,7 +22,6 @@ import javafx.stage.Stage;
 import javafx.stage.Window;
 import org.autoid.pose.adapter.files.CameraFile;
 import org.autoid.pose.app.gui.calib.CalibrationSession;
-import org.autoid.pose.app.gui.calib.CalibrationTerms;
 import org.autoid.pose.app.gui.calib.CalibrationWorker;
 import org.autoid.pose.app.gui.calib.CapturedView;
 import org.autoid.pose.app.gui.model.FrameResult;
@@ -235,7 +234,7 @@ public final class CalibrationController {
         resultLabel.setText("fitting " + views.size() + " views…");
         worker.run(() -> CameraCalibrator.calibrate(w, h, views, o),
                 r -> { session.busyProperty().set(false); session.succeeded(r); },
-                why -> { session.busyProperty().set(false); session.refused(CalibrationTerms.inWindowTerms(why)); });
+                why -> { session.busyProperty().set(false); session.refused(why); });
         return true;
     }
 

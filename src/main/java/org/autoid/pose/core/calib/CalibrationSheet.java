@@ -61,6 +61,14 @@ public final class CalibrationSheet {
      * the white paper; true: white markers on a black panel that leaves a 1u quiet zone round the grid.
      */
     public Drawing draw(boolean lightPrint) {
+        return draw(lightPrint, "fit the camera to them (the " + page.label() + " sheet)");
+    }
+
+    /**
+     * The printable page, its how-to line ending in {@code fitWith}: how the front end that prints
+     * it fits the camera to the views (the command line: its calibrate command).
+     */
+    public Drawing draw(boolean lightPrint, String fitWith) {
         double[] g = gridSize();
         double gw = g[0] * 1000, gh = g[1] * 1000;
         double availH = page.heightMm - 2 * PageSize.MARGIN_MM - BoxNet.FOOTER_MM;
@@ -76,7 +84,7 @@ public final class CalibrationSheet {
         d.text(PageSize.MARGIN_MM, foot + 3, 3.0, 0, String.format(Locale.ROOT,
                 "pose calibration sheet (%s): %d markers, module %.0f mm, pitch %.0f x %.0f mm. Print at 100 %% (actual size).",
                 page.label(), markers.size(), MODULE_M * 1000, PITCH_X_M * 1000, PITCH_Y_M * 1000));
-        d.text(PageSize.MARGIN_MM, foot + 7, 2.6, 0, "Lay it flat on the table, take several views with the sheet in different places: pose calibrate --sheet " + page.label());
+        d.text(PageSize.MARGIN_MM, foot + 7, 2.6, 0, "Lay it flat on the table, take several views with the sheet in different places: " + fitWith);
         d.rect(PageSize.MARGIN_MM, foot + 9.5, 50, 1.5, 0, "scalebar", 0);
         d.text(PageSize.MARGIN_MM + 52, foot + 11, 2.6, 0, "50 mm: measure it to check the scale");
         d.title("pose calibration sheet (" + page.label() + ")");

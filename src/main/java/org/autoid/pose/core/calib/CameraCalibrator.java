@@ -10,6 +10,8 @@ import org.apache.commons.math3.linear.SingularValueDecomposition;
 import org.apache.commons.math3.linear.RealMatrix;
 import org.apache.commons.math3.linear.RealVector;
 import org.apache.commons.math3.util.Pair;
+import org.autoid.pose.core.calib.CalibrationException.Reason;
+import org.autoid.pose.core.calib.CalibrationException.Setting;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.geometry.ExactCamera;
 import org.autoid.pose.core.geometry.Vec3;
@@ -115,19 +117,20 @@ public final class CameraCalibrator {
     static final double[] STEP = {1e-6, 1e-5, 1e-5, 1e-5, 1e-6, 1e-4, 1e-4};
 
     public static Result calibrate(int width, int height, List<View> views, Options o) {
-        if (views.isEmpty()) throw new CalibrationException("no views");
+        if (views.isEmpty()) throw new CalibrationException(Reason.NO_VIEWS, "no views");
         int total = 0;
         for (View v : views) {
             if (v.markers().size() < MIN_MARKERS_PER_VIEW)
-                throw new CalibrationException(String.format(Locale.ROOT, "%s: only %d sheet marker(s) identified, need at least %d: the sheet must be in view, flat and sharp",
+                throw new CalibrationException(Reason.TOO_FEW_MARKERS_IN_VIEW, String.format(Locale.ROOT, "%s: only %d sheet marker(s) identified, need at least %d: the sheet must be in view, flat and sharp",
                         v.name(), v.markers().size(), MIN_MARKERS_PER_VIEW));
             total += v.markers().size();
         }
         if (total < MIN_MARKERS)
-            throw new CalibrationException(String.format(Locale.ROOT, "only %d sheet markers identified in all, need at least %d: take more views", total, MIN_MARKERS));
+            throw new CalibrationException(Reason.TOO_FEW_MARKERS, String.format(Locale.ROOT, "only %d sheet markers identified in all, need at least %d: take more views", total, MIN_MARKERS));
         if (o.fixedK() == null && views.size() < 2)
-            throw new CalibrationException("one view cannot fix the lens k: it trades off against the sheet's place and the field of view;"
-                    + " take at least two views with the sheet in different places (better: one near each corner of the image), or keep k fixed with --lens-k");
+            throw CalibrationException.of(Reason.ONE_VIEW_FOR_LENS_K, "one view cannot fix the lens k: it trades off against the sheet's place and the field of view;"
+                    + " take at least two views with the sheet in different places (better: one near each corner of the image), or keep k fixed with ",
+                    Setting.LENS_K);
         Model m = new Model(width, height, views, o);
         // Start at a 50° field of view; only if that fit is poor, also from 30° and 70° (the fov is
         // the least well conditioned parameter), keeping the best.
@@ -138,7 +141,8 @@ public final class CameraCalibrator {
             if (f != null && (best == null || f.cost < best.cost)) best = f;
             if (best != null && m.rms(best) <= o.maxRmsPx()) break;
         }
-        if (best == null) throw new CalibrationException("the fit did not converge: are these views of the calibration sheet for this --sheet?");
+        if (best == null)
+            throw CalibrationException.of(Reason.NOT_CONVERGED, "the fit did not converge: are these views of the calibration sheet for this ", Setting.SHEET, "?");
         return m.result(best);
     }
 
@@ -324,7 +328,7 @@ public final class CameraCalibrator {
             }
             double rms = Math.sqrt(ss / (nObs / 2.0));
             if (rms > o.maxRmsPx())
-                throw new CalibrationException(String.format(Locale.ROOT,
+                throw new CalibrationException(Reason.RMS_TOO_HIGH, String.format(Locale.ROOT,
                         "reprojection RMS %.2f px exceeds %.2f px (worst corner %.2f px in %s): the sheet is not flat (lay it on a flat surface, weigh the corners down) or markers were misread",
                         rms, o.maxRmsPx(), maxE, worst));
             // Covariance: σ² (JᵀJ)⁻¹ with σ² = Σr² / (m − n), but at least the detector's corner noise
@@ -342,10 +346,11 @@ public final class CameraCalibrator {
             check(sigma, "fov_x_deg", o.maxSigmaDeg(), 1, "°", loose);
             check(sigma, "lens_k", o.maxSigmaK(), 1, "", loose);
             if (!loose.isEmpty())
-                throw new CalibrationException("the views do not constrain the model: " + String.join(", ", loose)
+                throw CalibrationException.of(Reason.UNCONSTRAINED, "the views do not constrain the model: " + String.join(", ", loose)
                         + (rms > 2 * NOISE_FLOOR_PX ? String.format(Locale.ROOT, " (with a reprojection RMS of %.2f px, high for a flat sheet: is it flat?)", rms) : "")
                         + ". A camera looking almost straight down sees the same image for a wider lens higher up:"
-                        + " fix the height (--height-m, measured) or the field of view (--fov), or add views with the sheet raised by a known height (--sheet-z);"
+                        + " fix the height (", Setting.HEIGHT, ", measured) or the field of view (", Setting.FOV,
+                        "), or add views with the sheet raised by a known height (", Setting.SHEET_Z, ");"
                         + " spread the views over the whole image for k");
             List<double[]> poses = new ArrayList<>();
             for (int v = 0; v < views.size(); v++)

@@ -64,7 +64,7 @@ public final class BoxNet {
      * Lays the net out on the page.
      *
      * @param lightPrint true: light markers on dark faces (the paper's polarity); false: dark markers on light faces
-     * @throws IllegalArgumentException when the net does not fit the page, saying by how much
+     * @throws PrintRefusal when the net does not fit the page, saying by how much
      */
     public static Drawing draw(BoxDimensions box, PageSize page, boolean lightPrint) {
         double l = box.length() * 1000, w = box.width() * 1000, h = box.height() * 1000, u = box.module() * 1000;
@@ -72,11 +72,11 @@ public final class BoxNet {
         for (Side s : Side.values()) {
             double[] e = s.faceEdges(box);
             if (9 * box.module() > e[0] + 1e-12 || 5 * box.module() > e[1] + 1e-12)
-                throw new IllegalArgumentException(String.format(Locale.ROOT,
+                throw new PrintRefusal(PrintRefusal.Reason.MODULE_TOO_LARGE_FOR_FACE, String.format(Locale.ROOT,
                         "a module of %.3f mm does not fit side %d's face with its 1-module quiet zone: the marker needs %.1f mm along its axis"
                                 + " (marker.md's table) and %.1f mm across, the face has %.1f × %.1f mm. (The default rule assumes each marker along its"
                                 + " face's longer edge, which the table's fixed axes do not always give.) State a Module of at most %.3f mm in the PML,"
-                                + " or print single markers with --side N --module MM",
+                                + " or print single markers",
                         u, s.number, 9 * u, 5 * u, e[0] * 1000, e[1] * 1000, fitsAll * 1000));
         }
         double[] sz = size(box);
@@ -84,9 +84,9 @@ public final class BoxNet {
         boolean turned;
         if (sz[0] <= availW + 1e-9 && sz[1] <= availH + 1e-9) turned = false;
         else if (sz[1] <= availW + 1e-9 && sz[0] <= availH + 1e-9) turned = true;
-        else throw new IllegalArgumentException(String.format(Locale.ROOT,
+        else throw new PrintRefusal(PrintRefusal.Reason.NET_TOO_LARGE_FOR_PAGE, String.format(Locale.ROOT,
                 "the net of a %.1f × %.1f × %.1f mm box does not fit a %s page: it is %.1f × %.1f mm, the page has %.1f × %.1f mm inside its %.0f mm margins"
-                        + " (less %.0f mm for the legend), in either orientation: print the sides one by one with --side N, or use a larger page",
+                        + " (less %.0f mm for the legend), in either orientation: use a larger page, or print the sides one by one",
                 l, w, h, page.label(), sz[0], sz[1], availW, page.heightMm - 2 * PageSize.MARGIN_MM, PageSize.MARGIN_MM, FOOTER_MM));
         double netW = turned ? sz[1] : sz[0], netH = turned ? sz[0] : sz[1];
         // Page position of the net's bounding box: centred across, at the top margin.
@@ -198,7 +198,7 @@ public final class BoxNet {
         boolean turned = false;
         if (w > availW + 1e-9 || h > availH + 1e-9) {
             if (h <= availW + 1e-9 && w <= availH + 1e-9) turned = true;
-            else throw new IllegalArgumentException(String.format(Locale.ROOT,
+            else throw new PrintRefusal(PrintRefusal.Reason.MARKER_TOO_LARGE_FOR_PAGE, String.format(Locale.ROOT,
                     "a marker of module %.2f mm with its quiet zone is %.1f × %.1f mm; it does not fit a %s page (%.1f × %.1f mm inside the margins)",
                     moduleMm, w, h, page.label(), availW, availH));
         }

@@ -14,6 +14,7 @@ import org.autoid.pose.core.geometry.Vec3;
 import org.autoid.pose.core.print.BoxNet;
 import org.autoid.pose.core.print.Drawing;
 import org.autoid.pose.core.print.PageSize;
+import org.autoid.pose.core.print.PrintRefusal;
 import org.autoid.pose.core.vision.DetectionResult;
 import org.autoid.pose.core.vision.MarkerDetector;
 import org.autoid.pose.core.vision.MarkerObservation;
@@ -302,7 +303,8 @@ class MarkerSheetTest {
     void refusesANetThatDoesNotFitThePage() {
         assertThatThrownBy(() -> BoxNet.draw(BoxDimensions.of(0.30, 0.20, 0.10), PageSize.LETTER, true))
                 .isInstanceOf(IllegalArgumentException.class)
-                .hasMessageContaining("500.0 × 600.0 mm").hasMessageContaining("letter").hasMessageContaining("--side");
+                .hasMessageContaining("500.0 × 600.0 mm").hasMessageContaining("letter").hasMessageContaining("print the sides one by one")
+                .satisfies(e -> assertThat(((PrintRefusal) e).reason()).isEqualTo(PrintRefusal.Reason.NET_TOO_LARGE_FOR_PAGE));
         // The paper's box fits both papers (A4 only just: its net is 200 mm wide, A4 has 200 mm inside the margins).
         BoxNet.draw(PAPER_BOX, PageSize.A4, true);
         assertThatThrownBy(() -> BoxNet.draw(new BoxDimensions(0.10, 0.05, 0.06, 0.005), PageSize.A4, true)).hasMessageContaining("a4");

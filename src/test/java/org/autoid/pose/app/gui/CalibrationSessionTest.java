@@ -3,6 +3,9 @@ package org.autoid.pose.app.gui;
 import org.autoid.pose.app.gui.calib.CalibrationSession;
 import org.autoid.pose.app.gui.calib.CalibrationTerms;
 import org.autoid.pose.app.gui.calib.CapturedView;
+import org.autoid.pose.core.calib.CalibrationException;
+import org.autoid.pose.core.calib.CalibrationException.Reason;
+import org.autoid.pose.core.calib.CalibrationException.Setting;
 import org.autoid.pose.core.calib.CameraCalibrator;
 import org.autoid.pose.core.calib.SheetView;
 import org.autoid.pose.core.geometry.CameraParams;
@@ -57,10 +60,12 @@ class CalibrationSessionTest {
 
     @Test
     void refusalsNameTheWizardsControlsInsteadOfTheCommandLine() {
-        assertThat(CalibrationTerms.inWindowTerms("keep k fixed with --lens-k"))
+        assertThat(CalibrationTerms.inWindowTerms(CalibrationException.of(Reason.ONE_VIEW_FOR_LENS_K, "keep k fixed with ", Setting.LENS_K)))
                 .isEqualTo("keep k fixed with “fix lens k”");
-        assertThat(CalibrationTerms.inWindowTerms("fix the height (--height-m, measured) or the field of view (--fov), or add views with the sheet raised by a known height (--sheet-z); for this --sheet?"))
+        assertThat(CalibrationTerms.inWindowTerms(CalibrationException.of(Reason.UNCONSTRAINED, "fix the height (", Setting.HEIGHT,
+                ", measured) or the field of view (", Setting.FOV, "), or add views with the sheet raised by a known height (", Setting.SHEET_Z,
+                "); for this ", Setting.SHEET, "?")))
                 .isEqualTo("fix the height (“fix height”, measured) or the field of view (“fix fov”), or add views with the sheet raised by a known height (“sheet raised by”); for this “sheet”?");
-        assertThat(CalibrationTerms.inWindowTerms(null)).isNull();
+        assertThat(CalibrationTerms.inWindowTerms(new CalibrationException(Reason.NO_VIEWS, "no views"))).isEqualTo("no views");
     }
 }

@@ -190,7 +190,13 @@ class CameraCalibratorTest {
     void refusesOneViewWhenKIsFittedButNotWhenKIsGiven() {
         List<CameraCalibrator.View> one = synthetic(VGA_B, 1, 0);
         assertThatThrownBy(() -> CameraCalibrator.calibrate(640, 480, one, CameraCalibrator.Options.defaults()))
-                .isInstanceOf(CalibrationException.class).hasMessageContaining("one view").hasMessageContaining("--lens-k");
+                .isInstanceOf(CalibrationException.class).hasMessageContaining("one view").hasMessageContaining("keep k fixed")
+                .satisfies(e -> {
+                    // the advice is a typed setting, which each front end names (the command line: --lens-k)
+                    assertThat(((CalibrationException) e).reason()).isEqualTo(CalibrationException.Reason.ONE_VIEW_FOR_LENS_K);
+                    assertThat(((CalibrationException) e).settings()).containsExactly(CalibrationException.Setting.LENS_K);
+                    assertThat(e.getMessage()).doesNotContain("--");
+                });
         CameraCalibrator.Result r = CameraCalibrator.calibrate(640, 480, one, CameraCalibrator.Options.defaults().withFixedK(VGA_B.lensK()));
         assertThat(r.camera().lensK()).isEqualTo(VGA_B.lensK());
         assertThat(r.camera().heightM()).isCloseTo(VGA_B.heightM(), within(1e-5));

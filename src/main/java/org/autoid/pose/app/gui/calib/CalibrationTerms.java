@@ -1,26 +1,26 @@
 package org.autoid.pose.app.gui.calib;
 
+import org.autoid.pose.core.calib.CalibrationException;
+
 /**
- * The calibrator's refusals name the command line's options (docs/calibration.md); in the window
- * the same advice names the wizard's controls instead.
+ * The calibrator's refusals in the wizard's words: a setting the refusal advises changing is
+ * named by the wizard's control for it (the command line names its option instead).
  */
 public final class CalibrationTerms {
     private CalibrationTerms() {}
 
-    private static final String[][] OPTIONS = {
-            {"--sheet-origin", "(not available in the window: use pose calibrate)"},
-            {"--height-m", "“fix height”"},
-            {"--lens-k", "“fix lens k”"},
-            {"--sheet-z", "“sheet raised by”"},
-            {"--fov", "“fix fov”"},
-            {"--max-rms-px", "“max RMS”"},
-            {"--sheet", "“sheet”"},
-    };
+    /** The wizard's control for a setting. */
+    public static String control(CalibrationException.Setting s) {
+        return switch (s) {
+            case SHEET -> "“sheet”";
+            case SHEET_Z -> "“sheet raised by”";
+            case HEIGHT -> "“fix height”";
+            case FOV -> "“fix fov”";
+            case LENS_K -> "“fix lens k”";
+        };
+    }
 
-    public static String inWindowTerms(String message) {
-        if (message == null) return null;
-        String s = message;
-        for (String[] o : OPTIONS) s = s.replace(o[0], o[1]);
-        return s;
+    public static String inWindowTerms(CalibrationException refusal) {
+        return refusal.message(CalibrationTerms::control);
     }
 }

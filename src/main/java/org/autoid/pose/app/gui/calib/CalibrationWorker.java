@@ -12,7 +12,7 @@ import java.util.function.Consumer;
 /**
  * The wizard's one background thread: captures (render, detect, identify) and fits run here, one
  * at a time, never on the FX thread; the outcome comes back with {@code Platform.runLater}. A
- * {@link CalibrationException} is a refusal (its message, as is); anything else is reported as a
+ * {@link CalibrationException} is a refusal (its message in the wizard's terms); anything else is reported as a
  * failure in one line, never a stack trace in the window.
  */
 public final class CalibrationWorker implements AutoCloseable {
@@ -30,7 +30,7 @@ public final class CalibrationWorker implements AutoCloseable {
                     T v = job.call();
                     Platform.runLater(() -> done.accept(v));
                 } catch (CalibrationException e) {
-                    Platform.runLater(() -> failed.accept(e.getMessage()));
+                    Platform.runLater(() -> failed.accept(CalibrationTerms.inWindowTerms(e)));
                 } catch (Exception | Error e) { // a failed job must still end "busy", or the wizard would hang
                     String msg = e.getClass().getSimpleName() + (e.getMessage() == null ? "" : ": " + e.getMessage());
                     Platform.runLater(() -> failed.accept("failed (" + msg + ")"));
