@@ -34,11 +34,19 @@ import java.net.URI;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.RejectedExecutionException;
 
 /**
  * The controllers' shared application state (FX thread): the model, the active feed, the camera
  * parameters and the embedded PML's object. Switching the camera source closes the old feed and
  * starts the new one; the model stays.
+ *
+ * <p>The FX thread never waits for a device: stopping a feed (a station joins its threads and
+ * closes its camera and reader, seconds at worst) and starting the next one run on one background
+ * thread, in the order asked, so a new source is opened only after the old one has let go; the
+ * view says "stopping…" meanwhile.
  */
 public final class GuiContext implements AutoCloseable {
     /** The embedded PML of the paper's box (the GUI's own feeds; station sources get it through ONS → PML). */
@@ -53,6 +61,12 @@ public final class GuiContext implements AutoCloseable {
     private final ObjectProperty<BoxPlacement> placement = new SimpleObjectProperty<>(this, "placement");
     private final BooleanProperty simulated = new SimpleBooleanProperty(this, "simulated");
     private Feed feed;
+    /** Stops and starts feeds off the FX thread, one at a time, in the order asked. */
+    private final ExecutorService devices = Executors.newSingleThreadExecutor(r -> {
+        Thread t = new Thread(r, "gui-devices");
+        t.setDaemon(true);
+        return t;
+    });
     private SimulatedStation simStation;
     /** Reader choice for station sources: "simulator", "tcp", "serial"; its argument (host[:port], port name). */
     private volatile String readerKind = "simulator", readerArg = "";
@@ -107,10 +121,7 @@ public final class GuiContext implements AutoCloseable {
             src = FolderFrameSource.of(folder, Math.min(options.fps(), 8), true);
         } catch (IOException e) {
             // A refused choice stops a running live source, as for a refused MJPEG URL.
-            if (feed != null && !simulated.get()) {
-                feed.close();
-                feed = null;
-            }
+            if (!simulated.get()) stopFeed();
             model.error("camera source: " + e.getMessage());
             model.cameraState("camera: none");
             return;
@@ -154,8 +165,7 @@ public final class GuiContext implements AutoCloseable {
             // The choice replaces a running stream even when it is refused: a failing stream left
             // running would keep overwriting this message with its own reconnect errors.
             if (feed != null && !simulated.get()) {
-                feed.close();
-                feed = null;
+                stopFeed();
                 model.cameraState("camera: none");
             }
             model.error("camera source: '" + url + "' is not an MJPEG URL (" + e.getMessage() + ")");
@@ -221,12 +231,40 @@ public final class GuiContext implements AutoCloseable {
     }
 
     private void switchTo(Feed f, boolean sim) {
-        if (feed != null) feed.close();
+        stopFeed();
         simStation = null;
         restartLive = null;
         feed = f;
         simulated.set(sim);
-        f.start();
+        onDevices(f::start, "starting the source");
+    }
+
+    /** A feed built elsewhere becomes the active one (tests: a station on an instrumented source). FX thread. */
+    void useFeed(Feed f, boolean sim) {
+        switchTo(f, sim);
+    }
+
+    /** Hands the active feed to the device thread to stop; the view says so until the next feed starts. FX thread. */
+    private void stopFeed() {
+        Feed old = feed;
+        feed = null;
+        if (old == null) return;
+        model.cameraState("camera: stopping…");
+        onDevices(old::close, "stopping the source");
+    }
+
+    private void onDevices(Runnable r, String what) {
+        try {
+            devices.execute(() -> {
+                try {
+                    r.run();
+                } catch (RuntimeException e) {
+                    model.error(what + ": " + e.getMessage());
+                }
+            });
+        } catch (RejectedExecutionException e) {
+            // the window is closed: nothing is started any more
+        }
     }
 
     /** New camera parameters for the active feed and the views. */
@@ -246,9 +284,10 @@ public final class GuiContext implements AutoCloseable {
         if (simStation != null) simStation.place(toPlacement(p));
     }
 
+    /** Stops the active feed off the FX thread; the device thread ends once it has stopped. */
     @Override
     public void close() {
-        if (feed != null) feed.close();
-        feed = null;
+        stopFeed();
+        devices.shutdown();
     }
 }

@@ -32,7 +32,9 @@ import java.util.function.LongFunction;
  * coalesces onto the FX thread, so the event thread never blocks). Frame events become
  * {@link FrameResult}s (the first tag's pose, or why there is none), arrivals/departures the reader
  * field, lookups the object's PML data or an error, camera/reader events the state texts.
- * {@link #close()} stops the station (which closes its source and reader) and then {@code owned}.
+ * {@link #close()} stops the station (which closes its source and reader) and then {@code owned};
+ * from its first moment the feed no longer posts to the sink (the window has moved on to the next
+ * source while this one stops, off the FX thread).
  */
 public final class StationFeed implements Feed {
     private final FrameSink sink;
@@ -44,6 +46,8 @@ public final class StationFeed implements Feed {
     /** epc hex → shown text, in arrival order; only touched on the station's event thread. */
     private final Map<String, String> fieldEpcs = new LinkedHashMap<>();
     private boolean started;
+    /** Set when closing starts: the window has moved on, so what the stopping station still says is not shown. */
+    private volatile boolean closing;
 
     /**
      * @param truth     the simulator's ground truth of a frame seq, or null for real sources
@@ -81,6 +85,7 @@ public final class StationFeed implements Feed {
     }
 
     private void onEvent(StationEvent e) {
+        if (closing) return;
         try {
             if (e instanceof FrameEvent fe) {
                 sink.accept(result(fe));
@@ -150,6 +155,7 @@ public final class StationFeed implements Feed {
 
     @Override
     public void close() {
+        closing = true;
         station.stop();
         if (owned != null) {
             try { owned.close(); } catch (Exception ignored) { }
