@@ -5,9 +5,11 @@ import javafx.stage.Stage;
 import org.autoid.pose.adapter.camera.Frame;
 import org.autoid.pose.adapter.camera.FrameSource;
 import org.autoid.pose.adapter.camera.FrameSourceException;
+import org.autoid.pose.app.gui.feed.Feed;
 import org.autoid.pose.app.gui.feed.SimulatedFeed;
-import org.autoid.pose.app.gui.feed.StationFeed;
+import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.station.SimulatedStation;
+import org.autoid.pose.station.Station;
 import org.autoid.pose.station.StationConfig;
 import org.junit.jupiter.api.Test;
 import org.testfx.framework.junit5.Start;
@@ -50,15 +52,26 @@ class GuiStopOffFxThreadTest extends GuiTestSupport {
         }
     }
 
+    /** The window's view of a running station, reduced to what this test needs: start it, stop it. */
+    record StationOnly(Station station, AutoCloseable owned) implements Feed {
+        @Override public void start() { station.start(); }
+        @Override public void setCamera(CameraParams camera) { }
+
+        @Override
+        public void close() {
+            station.stop();
+            try { owned.close(); } catch (Exception ignored) { }
+        }
+    }
+
     @Test
     void switchingWhileTheStationStopsKeepsTheWindowAnsweringAndSaysStopping() throws Exception {
         SimulatedStation ss = SimulatedStation.paperRig(320, 240, 8);
         SlowToClose cam = new SlowToClose(ss.camera());
         try {
-            StationConfig cfg = StationConfig.builder(cam, ss.newInProcessReader(), ss.cameraParams()).build();
-            StationFeed slow = new StationFeed(window.context().model(), cfg, null, false, ss, "slow station");
-            fxRun(() -> window.context().useFeed(slow, false));
-            waitForFrame("a frame from the slow station", 20, f -> f.source().equals("slow station"));
+            Station station = new Station(StationConfig.builder(cam, ss.newInProcessReader(), ss.cameraParams()).build());
+            fxRun(() -> window.context().useFeed(new StationOnly(station, ss), false));
+            waitUntil("the slow station processing frames", 20, () -> station.stats().processed() > 0);
 
             // The operator picks the renderer: the call returns while the station is still stopping.
             fxRun(() -> window.context().useRendererOnly());
