@@ -34,7 +34,6 @@ public final class StatusBarController {
     void note(String text) { note.set(text); }
 
     public Label errorLabel() { return errorLabel; }
-    public Label cameraLabel() { return cameraLabel; }
     public Label fpsLabel() { return fpsLabel; }
     public Label stagesLabel() { return stagesLabel; }
 }

@@ -85,14 +85,15 @@ class GuiStopOffFxThreadTest extends GuiTestSupport {
                 answers.add(cam.closed.getCount());
             }
             assertThat(answers).as("all while the camera was still closing").containsOnly(1L);
-            waitUntil("the status bar says stopping…", 10, () -> window.controller().status().cameraLabel().getText().contains("stopping…"));
+            // the camera state the status bar and the devices panel show
+            waitUntil("the camera state says stopping…", 10, () -> window.context().model().cameraStateProperty().get().contains("stopping…"));
             assertThat(cam.closed.getCount()).isEqualTo(1);
 
             cam.release.countDown();
             assertThat(cam.closed.await(20, TimeUnit.SECONDS)).as("the station finished stopping").isTrue();
             // then the renderer starts: its frames replace the station's
             waitForFrame("a frame from the renderer", 20, f -> f.source().equals("simulator") && f.truth() != null);
-            waitUntil("the stopping note gone", 10, () -> !window.controller().status().cameraLabel().getText().contains("stopping"));
+            waitUntil("the stopping note gone", 10, () -> !window.context().model().cameraStateProperty().get().contains("stopping"));
         } finally {
             cam.release.countDown();
         }
