@@ -9,7 +9,6 @@ import org.autoid.pose.core.geometry.BoxDimensions;
 import org.autoid.pose.core.print.BoxNet;
 import org.autoid.pose.core.print.Drawing;
 import org.autoid.pose.core.print.PageSize;
-import org.autoid.pose.core.print.PrintRefusal;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -106,7 +105,7 @@ public final class MarkersCommand implements Callable<Integer> {
     private static Drawing fit(java.util.function.Supplier<Drawing> s) {
         try {
             return s.get();
-        } catch (PrintRefusal e) {
+        } catch (org.autoid.pose.core.print.PrintRefusal e) {
             // the drawing's advice, plus this command's way of printing single markers
             throw new BadArgument(e.getMessage() + switch (e.reason()) {
                 case MODULE_TOO_LARGE_FOR_FACE -> " with --side N --module MM";

@@ -6,7 +6,6 @@ import javafx.scene.control.Label;
 import org.autoid.pose.app.gui.model.FrameResult;
 
 import java.util.List;
-import java.util.Locale;
 import java.util.stream.Collectors;
 
 /** Status bar: frames/s, per-stage latency, camera and reader state, the last error. */
@@ -16,7 +15,7 @@ public final class StatusBarController {
 
     void init(GuiContext ctx) {
         var m = ctx.model();
-        fpsLabel.textProperty().bind(Bindings.createStringBinding(() -> String.format(Locale.ROOT, "%.1f frames/s", m.framesPerSecondProperty().get()),
+        fpsLabel.textProperty().bind(Bindings.createStringBinding(() -> String.format("%.1f frames/s", m.framesPerSecondProperty().get()),
                 m.framesPerSecondProperty()));
         stagesLabel.textProperty().bind(Bindings.createStringBinding(() -> stages(m.stageTimesProperty().get()), m.stageTimesProperty()));
         cameraLabel.textProperty().bind(m.cameraStateProperty());
@@ -27,7 +26,7 @@ public final class StatusBarController {
 
     static String stages(List<FrameResult.StageTime> t) {
         if (t == null || t.isEmpty()) return "";
-        return t.stream().map(s -> String.format(Locale.ROOT, "%s %.1f", s.name(), s.millis())).collect(Collectors.joining(" · ")) + " ms";
+        return t.stream().map(s -> String.format("%s %.1f", s.name(), s.millis())).collect(Collectors.joining(" · ")) + " ms";
     }
 
     /** A passing note (e.g. "saved …"), shown while there is no error. */

@@ -87,7 +87,7 @@ class MarkersAndCalibrateCliTest {
     void markersRefusesWhatCannotBePrintedWithExitTwo() {
         Run big = run("markers", "--pml", bigPml.toString(), "--out", dir.resolve("big.pdf").toString());
         assertThat(big.exit()).isEqualTo(PoseCommand.EXIT_USAGE);
-        assertThat(big.err()).contains("does not fit").contains("print the sides one by one with --side N");
+        assertThat(big.err()).contains("does not fit").contains("--side");
         assertThat(Files.exists(dir.resolve("big.pdf"))).isFalse();
         assertThat(run("markers", "--pml", pml.toString(), "--out", dir.resolve("box.txt").toString()).err()).contains(".pdf or .svg");
         assertThat(run("markers", "--side", "7", "--module", "5", "--out", dir.resolve("x.svg").toString()).exit()).isEqualTo(PoseCommand.EXIT_USAGE);
@@ -115,14 +115,25 @@ class MarkersAndCalibrateCliTest {
         Path out = dir.resolve("refused.json");
         Run one = run("calibrate", "--sheet", "letter", "--out", out.toString(), "--images", views.get(0));
         assertThat(one.exit()).isEqualTo(PoseCommand.EXIT_SOME_FAILED);
-        assertThat(one.err()).contains("refused").contains("one view").contains("keep k fixed with --lens-k");
+        assertThat(one.err()).contains("refused").contains("one view");
         assertThat(Files.exists(out)).isFalse();
         // All flat views of a camera tilted 5°: height and field of view cannot be told apart.
         Run flat = run("calibrate", "--sheet", "letter", "--out", out.toString(), "--images", views.get(0), views.get(1), views.get(3));
         assertThat(flat.exit()).isEqualTo(PoseCommand.EXIT_SOME_FAILED);
-        assertThat(flat.err()).contains("do not constrain").contains("height_m").contains("(--height-m, measured)").contains("(--fov)")
-                .contains("(--sheet-z)");
+        assertThat(flat.err()).contains("do not constrain").contains("height_m");
         assertThat(run("calibrate", "--sheet", "b5", "--out", out.toString(), "--images", views.get(0)).exit()).isEqualTo(PoseCommand.EXIT_USAGE);
         assertThat(run("calibrate", "--sheet", "letter", "--width", "640", "--out", out.toString(), "--images", views.get(0)).err()).contains("expected 640");
+    }
+
+    /** The core's refusals carry typed reasons and settings; this command line names them by its options. */
+    @Test
+    void refusalsNameThisCommandLinesOptions() {
+        Path out = dir.resolve("refused-words.json");
+        assertThat(run("calibrate", "--sheet", "letter", "--out", out.toString(), "--images", views.get(0)).err())
+                .contains("keep k fixed with --lens-k");
+        assertThat(run("calibrate", "--sheet", "letter", "--out", out.toString(), "--images", views.get(0), views.get(1), views.get(3)).err())
+                .contains("(--height-m, measured)").contains("(--fov)").contains("(--sheet-z)");
+        assertThat(run("markers", "--pml", bigPml.toString(), "--out", dir.resolve("big-words.pdf").toString()).err())
+                .contains("print the sides one by one with --side N");
     }
 }
