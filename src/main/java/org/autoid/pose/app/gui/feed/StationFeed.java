@@ -32,9 +32,7 @@ import java.util.function.LongFunction;
  * coalesces onto the FX thread, so the event thread never blocks). Frame events become
  * {@link FrameResult}s (the first tag's pose, or why there is none), arrivals/departures the reader
  * field, lookups the object's PML data or an error, camera/reader events the state texts.
- * {@link #close()} stops the station (which closes its source and reader) and then {@code owned};
- * from its first moment the feed no longer posts to the sink (the window has moved on to the next
- * source while this one stops, off the FX thread).
+ * {@link #close()} stops the station (which closes its source and reader) and then {@code owned}.
  */
 public final class StationFeed implements Feed {
     private final FrameSink sink;
@@ -46,7 +44,10 @@ public final class StationFeed implements Feed {
     /** epc hex → shown text, in arrival order; only touched on the station's event thread. */
     private final Map<String, String> fieldEpcs = new LinkedHashMap<>();
     private boolean started;
-    /** Set when closing starts: the window has moved on, so what the stopping station still says is not shown. */
+    /**
+     * Set when {@link #close()} starts: the window has moved on to the next source while this one
+     * stops (off the FX thread), so what the stopping station still says is not posted.
+     */
     private volatile boolean closing;
 
     /**
