@@ -125,4 +125,16 @@ class MarkersAndCalibrateCliTest {
         assertThat(run("calibrate", "--sheet", "b5", "--out", out.toString(), "--images", views.get(0)).exit()).isEqualTo(ExitCodes.USAGE);
         assertThat(run("calibrate", "--sheet", "letter", "--width", "640", "--out", out.toString(), "--images", views.get(0)).err()).contains("expected 640");
     }
+
+    /** The core's refusals carry typed reasons and settings; this command line names them by its options. */
+    @Test
+    void refusalsNameThisCommandLinesOptions() {
+        Path out = dir.resolve("refused-words.json");
+        assertThat(run("calibrate", "--sheet", "letter", "--out", out.toString(), "--images", views.get(0)).err())
+                .contains("keep k fixed with --lens-k");
+        assertThat(run("calibrate", "--sheet", "letter", "--out", out.toString(), "--images", views.get(0), views.get(1), views.get(3)).err())
+                .contains("(--height-m, measured)").contains("(--fov)").contains("(--sheet-z)");
+        assertThat(run("markers", "--pml", bigPml.toString(), "--out", dir.resolve("big-words.pdf").toString()).err())
+                .contains("print the sides one by one with --side N");
+    }
 }
