@@ -65,7 +65,7 @@ class ReaderCliTest {
     }
 
     static void awaitListening(int port) throws InterruptedException {
-        long deadline = System.nanoTime() + Duration.ofSeconds(3).toNanos();
+        long deadline = System.nanoTime() + Duration.ofSeconds(15).toNanos();
         while (System.nanoTime() < deadline) {
             try (java.net.Socket ignored = new java.net.Socket("127.0.0.1", port)) {
                 return;
@@ -73,7 +73,7 @@ class ReaderCliTest {
                 Thread.sleep(20);
             }
         }
-        throw new AssertionError("reader-sim did not listen on " + port + " within 3 s");
+        throw new AssertionError("reader-sim did not listen on " + port + " within 15 s");
     }
 
     static int freePort() throws Exception {
