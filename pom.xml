@@ -32,6 +32,8 @@
     <dependency><groupId>com.fazecast</groupId><artifactId>jSerialComm</artifactId><version>2.11.4</version></dependency>
     <!-- Real cameras (station, issue 6). Its default driver needs Debian's libv4l-0 at run time; loaded only when a camera device is chosen. -->
     <dependency><groupId>com.github.sarxos</groupId><artifactId>webcam-capture</artifactId><version>0.3.12</version></dependency>
+    <!-- (issue 20) RTSP / H.264 / H.265 and GStreamer pipelines through the system GStreamer 1.22 (JNA bindings; loaded only for rtsp:// and camera pipelines) -->
+    <dependency><groupId>org.freedesktop.gstreamer</groupId><artifactId>gst1-java-core</artifactId><version>1.4.0</version></dependency>
     <!-- (issue 7) the operator's window; only the no-argument path touches these classes -->
     <dependency><groupId>org.openjfx</groupId><artifactId>javafx-controls</artifactId><version>${javafx.version}</version></dependency>
     <dependency><groupId>org.openjfx</groupId><artifactId>javafx-fxml</artifactId><version>${javafx.version}</version></dependency>
