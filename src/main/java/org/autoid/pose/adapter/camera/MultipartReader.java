@@ -26,6 +26,7 @@ final class MultipartReader {
     private final String declared; // the header's boundary parameter, or null
     private byte[] boundary;       // "--" + boundary, as found in the body
     private boolean boundaryConsumed;
+    private boolean ended;
     private long bytesRead;
 
     /** @param declaredBoundary the Content-Type's {@code boundary} parameter, or null to find it in the body */
@@ -46,6 +47,7 @@ final class MultipartReader {
 
     /** The next part's body; {@link EOFException} at the closing boundary or the end of the stream. */
     byte[] nextPart() throws IOException {
+        if (ended) throw new EOFException("stream ended (closing boundary)");
         if (!boundaryConsumed) findBoundaryLine();
         boundaryConsumed = false;
         int length = -1;
@@ -121,7 +123,7 @@ final class MultipartReader {
             if (out.size() > MAX_PART) throw new IOException("part larger than " + MAX_PART + " bytes");
         }
         String rest = readLine().trim(); // "" or "--" (the closing boundary)
-        if (rest.equals("--")) throw new EOFException("stream ended (closing boundary)");
+        if (rest.equals("--")) ended = true; // this part is whole; the next call ends
         boundaryConsumed = true;
         byte[] b = out.toByteArray();
         int n = b.length > 0 && b[b.length - 1] == '\r' ? b.length - 1 : b.length;
