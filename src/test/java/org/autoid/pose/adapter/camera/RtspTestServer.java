@@ -15,8 +15,55 @@ import com.sun.jna.Pointer;
  * {@code pay0}); with a user and password, RTSP Basic authentication is required. Prints {@code READY}
  * once listening, then runs until killed.
  */
-public final class RtspTestServer {
+public final class RtspTestServer implements AutoCloseable {
     static final long G_TYPE_BOOLEAN = 5 << 2, G_TYPE_STRING = 16 << 2;
+
+    private final Process process;
+    public final int port;
+    public final String mount;
+
+    private RtspTestServer(Process process, int port, String mount) {
+        this.process = process;
+        this.port = port;
+        this.mount = mount;
+    }
+
+    /**
+     * Starts a server process on 127.0.0.1:port and waits (up to 60 s) until it listens.
+     *
+     * @param credentials {@code {user, password}} to require RTSP Basic authentication, or null
+     */
+    public static RtspTestServer start(int port, String mount, String launch, String[] credentials, java.nio.file.Path log) throws Exception {
+        java.util.List<String> cmd = new java.util.ArrayList<>(java.util.List.of(
+                java.nio.file.Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", System.getProperty("java.class.path"), RtspTestServer.class.getName(), Integer.toString(port), mount, launch));
+        if (credentials != null) cmd.addAll(java.util.List.of(credentials));
+        Process p = new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(log.toFile()).start();
+        long deadline = System.nanoTime() + 60_000_000_000L;
+        while (System.nanoTime() < deadline) {
+            String out = java.nio.file.Files.exists(log) ? java.nio.file.Files.readString(log) : "";
+            if (out.contains("READY")) return new RtspTestServer(p, port, mount);
+            if (!p.isAlive() || out.contains("FAILED")) break;
+            Thread.sleep(50);
+        }
+        p.destroyForcibly();
+        throw new IllegalStateException("RTSP test server did not start: " + java.nio.file.Files.readString(log));
+    }
+
+    public java.net.URI uri() {
+        return java.net.URI.create("rtsp://127.0.0.1:" + port + mount);
+    }
+
+    /** SIGKILL: the stream is cut as by a camera losing power. */
+    public void kill() throws InterruptedException {
+        process.destroyForcibly();
+        process.waitFor(30, java.util.concurrent.TimeUnit.SECONDS);
+    }
+
+    @Override
+    public void close() throws InterruptedException {
+        kill();
+    }
 
     interface GstLib extends Library {
         void gst_init(Pointer argc, Pointer argv);
