@@ -1,6 +1,7 @@
 package org.autoid.pose.adapter.camera;
 
 import org.autoid.pose.core.vision.image.RgbU8;
+import org.freedesktop.gstreamer.Bin;
 import org.freedesktop.gstreamer.Buffer;
 import org.freedesktop.gstreamer.Bus;
 import org.freedesktop.gstreamer.Element;
@@ -11,6 +12,7 @@ import org.freedesktop.gstreamer.Sample;
 import org.freedesktop.gstreamer.StateChangeReturn;
 import org.freedesktop.gstreamer.Structure;
 import org.freedesktop.gstreamer.elements.AppSink;
+import org.freedesktop.gstreamer.query.LatencyQuery;
 import org.freedesktop.gstreamer.glib.GError;
 
 import java.net.URI;
@@ -72,7 +74,8 @@ public final class GstFrameSource implements FrameSource {
     private FrameSourceException failure; // guarded by lock: what the bus said went wrong
     private long generation;              // guarded by lock: bumps at each (re)build, so a dying pipeline's callbacks are ignored
     private boolean gotFrame;
-    private long liveClockOffset;         // System.nanoTime() - pipeline clock, for live pipelines; Long.MIN_VALUE = not live
+    private long liveBase = Long.MIN_VALUE; // guarded by lock: base time + (System.nanoTime() - pipeline clock) of a live pipeline; MIN_VALUE = not (yet) known live
+    private boolean liveChecked;
     private long seq;
     private Duration backoff = Duration.ZERO;
     private long retryAtNanos;
@@ -171,6 +174,7 @@ public final class GstFrameSource implements FrameSource {
             lose();
             throw f;
         }
+        if (!liveChecked) checkLive();
         gotFrame = true;
         backoff = Duration.ZERO;
         long arrival = h.arrivalNanos;
@@ -234,11 +238,13 @@ public final class GstFrameSource implements FrameSource {
         long gen;
         synchronized (lock) {
             gen = ++generation;
+            liveBase = Long.MIN_VALUE;
             latest = null;
             failure = null;
             pipeline = p;
         }
         gotFrame = false;
+        liveChecked = false;
         sink.connect((AppSink.NEW_SAMPLE) s -> onSample(s, gen));
         Bus bus = p.getBus();
         bus.connect((Bus.ERROR) (source, code, message) -> onError(gen, source == null ? "?" : source.getName(), code, message));
@@ -250,14 +256,6 @@ public final class GstFrameSource implements FrameSource {
             FrameSourceException f = awaitFailure(gen, 2000);
             lose();
             throw f != null ? f : new FrameSourceException(FrameSourceException.Kind.LOST, description + ": the pipeline would not start; retrying");
-        }
-        long offset = Long.MIN_VALUE;
-        if (r == StateChangeReturn.NO_PREROLL) { // a live source: its timestamps are on the pipeline clock
-            org.freedesktop.gstreamer.Clock c = p.getClock();
-            if (c != null) offset = System.nanoTime() - c.getTime();
-        }
-        synchronized (lock) {
-            if (generation == gen) liveClockOffset = offset;
         }
         if (closed) lose();
     }
@@ -299,8 +297,8 @@ public final class GstFrameSource implements FrameSource {
             synchronized (lock) {
                 if (gen != generation) return FlowReturn.OK;
                 long arrival = got;
-                if (liveClockOffset != Long.MIN_VALUE && pts >= 0) {
-                    long t = pipelineBaseTime() + pts + liveClockOffset;
+                if (liveBase != Long.MIN_VALUE && pts >= 0) {
+                    long t = liveBase + pts;
                     if (t <= got && got - t < 10_000_000_000L) arrival = t;
                 }
                 latest = new Handoff(img, arrival, copied, (copied - got) / 1e6);
@@ -315,9 +313,43 @@ public final class GstFrameSource implements FrameSource {
         }
     }
 
-    private long pipelineBaseTime() {
-        Pipeline p = pipeline; // under lock
-        return p == null ? 0 : p.getBaseTime();
+    /**
+     * Whether a source element of the pipeline is live (a camera, not a file). Asked of the sources
+     * themselves: the pipeline's own answer comes from its sinks, and an appsink that does not sync
+     * to the clock always says "not live". (rtspsrc is always live.)
+     */
+    private static boolean anySourceLive(Pipeline p) {
+        for (Element e : p.getSources()) {
+            if (e instanceof Bin) continue;
+            LatencyQuery q = new LatencyQuery();
+            if (e.query(q) && q.isLive()) return true;
+        }
+        return false;
+    }
+
+    /**
+     * Once per pipeline, after its first frame (it is playing then): a live pipeline's buffer timestamps are
+     * running times on its clock, so base time + timestamp is the clock time of capture; mapped once onto
+     * {@link System#nanoTime()}. Not from a streaming thread (a query there could wait on itself).
+     */
+    private void checkLive() {
+        liveChecked = true;
+        Pipeline p;
+        synchronized (lock) {
+            p = pipeline;
+        }
+        if (p == null) return;
+        try {
+            if (!(rtspLocation != null || anySourceLive(p))) return;
+            org.freedesktop.gstreamer.Clock c = p.getClock();
+            if (c == null) return;
+            long base = p.getBaseTime() + (System.nanoTime() - c.getTime());
+            synchronized (lock) {
+                if (pipeline == p) liveBase = base;
+            }
+        } catch (RuntimeException notAnswered) {
+            // arrival stays the sink's own time
+        }
     }
 
     private void onError(long gen, String element, int code, String message) {
