@@ -38,9 +38,8 @@ import java.util.Locale;
  * </ul>
  * Each frame's buffer is copied into a fresh {@link RgbU8} in one bulk copy (GStreamer's RGB rows are
  * 4-byte aligned: the row stride is kept, not repacked). Its {@code captureNanos} is the frame's arrival:
- * for a live pipeline the buffer's timestamp on the pipeline clock (for RTSP, when the first packet of the
- * frame came off the network, before the jitter buffer, depayloader and decoder), mapped onto
- * {@link System#nanoTime()}; otherwise the moment the sink got it. A lost stream (error, end of stream, no
+ * for a pipeline with a live source (a camera) the buffer's capture timestamp on the pipeline clock, mapped
+ * onto {@link System#nanoTime()}; for RTSP and other pipelines the moment the decoded frame reached the sink. A lost stream (error, end of stream, no
  * frame for {@code frameTimeout}) is {@link FrameSourceException.Kind#LOST}; the next grab rebuilds the
  * pipeline after a back-off doubling from {@code backoffInitial} to {@code backoffMax}. A refused password,
  * a missing element or plugin is {@link FrameSourceException.Kind#UNAVAILABLE}: one line, no retries.
@@ -316,7 +315,7 @@ public final class GstFrameSource implements FrameSource {
     /**
      * Whether a source element of the pipeline is live (a camera, not a file). Asked of the sources
      * themselves: the pipeline's own answer comes from its sinks, and an appsink that does not sync
-     * to the clock always says "not live". (rtspsrc is always live.)
+     * to the clock always says "not live".
      */
     private static boolean anySourceLive(Pipeline p) {
         for (Element e : p.getSources()) {
@@ -328,9 +327,12 @@ public final class GstFrameSource implements FrameSource {
     }
 
     /**
-     * Once per pipeline, after its first frame (it is playing then): a live pipeline's buffer timestamps are
-     * running times on its clock, so base time + timestamp is the clock time of capture; mapped once onto
-     * {@link System#nanoTime()}. Not from a streaming thread (a query there could wait on itself).
+     * Once per pipeline, after its first frame (it is playing then): a live source's buffer timestamps are
+     * running times on the pipeline clock (v4l2src: the driver's capture time), so base time + timestamp
+     * is the clock time of capture; mapped once onto {@link System#nanoTime()}. Not for RTSP: there the
+     * timestamps are the jitter buffer's estimate of the sender's timing, measured here to run up to
+     * 0.85 s behind and 35 ms ahead of the real arrival, so the sink's own time is the honest one.
+     * Not from a streaming thread (a query there could wait on itself).
      */
     private void checkLive() {
         liveChecked = true;
@@ -340,7 +342,7 @@ public final class GstFrameSource implements FrameSource {
         }
         if (p == null) return;
         try {
-            if (!(rtspLocation != null || anySourceLive(p))) return;
+            if (rtspLocation != null || !anySourceLive(p)) return;
             org.freedesktop.gstreamer.Clock c = p.getClock();
             if (c == null) return;
             long base = p.getBaseTime() + (System.nanoTime() - c.getTime());

@@ -5,7 +5,6 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.autoid.pose.adapter.camera.FolderFrameSource;
 import org.autoid.pose.adapter.camera.FrameSource;
 import org.autoid.pose.adapter.camera.FrameSourceException;
-import org.autoid.pose.adapter.camera.MjpegFrameSource;
 import org.autoid.pose.adapter.camera.SimulatedCamera;
 import org.autoid.pose.adapter.camera.WebcamFrameSource;
 import org.autoid.pose.adapter.files.CameraFile;
@@ -72,12 +71,15 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
     static final class SourceChoice {
         @Option(names = "--camera-device", paramLabel = "N", description = "Webcam N (webcam-capture; needs libv4l-0 on Linux).") Integer device;
         @Option(names = "--frames", paramLabel = "DIR", description = "Image files (a folder, in name order, looping unless --once).") Path frames;
-        @Option(names = "--mjpeg", paramLabel = "URL", description = "MJPEG stream over HTTP (multipart/x-mixed-replace).") URI mjpeg;
+        @Option(names = {"--camera-url", "--mjpeg"}, paramLabel = "URL", description = "IP camera: http(s)://... MJPEG, rtsp://... H.264/H.265/MJPEG (GStreamer).") URI mjpeg;
+        @Option(names = "--camera-pipeline", paramLabel = "PIPELINE", description = "GStreamer pipeline giving the frames, e.g. \"v4l2src device=/dev/video0 ! image/jpeg,width=1280,height=720 ! jpegdec\".") String pipeline;
         @Option(names = "--sim", description = "Simulated camera and reader sharing one scene (the default).") boolean sim;
         @Option(names = "--list-cameras", description = "List the webcams and exit.") boolean listCameras;
     }
 
     @ArgGroup(exclusive = true) SourceChoice source = new SourceChoice();
+    @Option(names = "--camera-credentials", paramLabel = "FILE", description = "IP camera user:password file (chmod 600); else the URL's user-info or POSE_CAMERA_USERNAME/POSE_CAMERA_PASSWORD.") Path cameraCredentials;
+    @Option(names = "--rtsp-transport", defaultValue = "tcp", paramLabel = "tcp|udp", description = "RTSP transport (default ${DEFAULT-VALUE}).") String rtspTransport;
 
     @Option(names = "--reader", paramLabel = "PORT|sim", description = "BRI reader on a serial port, or 'sim' (the default).") String reader;
     @Option(names = "--reader-tcp", paramLabel = "HOST[:PORT]", description = "BRI reader over TCP (port 2189 by default).") String readerTcp;
@@ -135,7 +137,7 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
         }
         if (bench) return bench(w, h, err);
 
-        boolean simCamera = source.device == null && source.frames == null && source.mjpeg == null;
+        boolean simCamera = source.device == null && source.frames == null && source.mjpeg == null && source.pipeline == null;
         boolean simReader = readerTcp == null && (reader == null || reader.equalsIgnoreCase("sim"));
         List<AutoCloseable> owned = new ArrayList<>();
         StationConfig cfg;
@@ -159,7 +161,9 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
                     if (!quiet) err.println("pose station: no --camera file: assuming the paper's rig at " + w + "x" + h);
                 }
                 if (source.frames != null) src = FolderFrameSource.of(source.frames, fps, !once);
-                else if (source.mjpeg != null) src = new MjpegFrameSource(source.mjpeg);
+                else if (source.mjpeg != null) src = org.autoid.pose.adapter.camera.CameraUrl.open(source.mjpeg, cameraCredentials,
+                        org.autoid.pose.adapter.camera.GstFrameSource.Transport.valueOf(rtspTransport.toUpperCase(java.util.Locale.ROOT)));
+                else if (source.pipeline != null) src = org.autoid.pose.adapter.camera.GstFrameSource.pipeline(source.pipeline);
                 else src = WebcamFrameSource.open(source.device, w, h);
             }
             TagReader tr;
