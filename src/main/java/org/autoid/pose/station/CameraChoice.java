@@ -1,8 +1,11 @@
 package org.autoid.pose.station;
 
+import org.autoid.pose.adapter.camera.CameraCredentials;
+import org.autoid.pose.adapter.camera.CameraUrl;
 import org.autoid.pose.adapter.camera.FolderFrameSource;
 import org.autoid.pose.adapter.camera.FrameSource;
 import org.autoid.pose.adapter.camera.FrameSourceException;
+import org.autoid.pose.adapter.camera.GstFrameSource;
 import org.autoid.pose.adapter.camera.MjpegFrameSource;
 import org.autoid.pose.adapter.camera.SimulatedCamera.Placement;
 import org.autoid.pose.adapter.camera.WebcamFrameSource;
@@ -89,7 +92,7 @@ public interface CameraChoice {
         }
     }
 
-    /** An MJPEG stream over HTTP (multipart/x-mixed-replace). */
+    /** An MJPEG stream over HTTP (multipart/x-mixed-replace); credentials from the URL's user-info or the environment. */
     record Mjpeg(URI url) implements CameraChoice {
         public Mjpeg {
             Objects.requireNonNull(url, "url");
@@ -98,6 +101,49 @@ public interface CameraChoice {
         @Override
         public FrameSource open(Owned owned) {
             return new MjpegFrameSource(url);
+        }
+
+        @Override
+        public String toString() {
+            return "Mjpeg[" + CameraCredentials.withoutUserInfo(url) + "]"; // never the password
+        }
+    }
+
+    /**
+     * An IP camera by its URL (issue 20): {@code http(s)://} MJPEG, {@code rtsp(s)://} H.264/H.265/MJPEG
+     * through GStreamer ({@link CameraUrl}); credentials from the URL's user-info, the {@code credentials}
+     * file (mode 0600; may be null) or {@code POSE_CAMERA_USERNAME}/{@code POSE_CAMERA_PASSWORD}.
+     *
+     * @param transport RTSP over TCP or UDP (ignored for MJPEG)
+     */
+    record Url(URI url, Path credentials, GstFrameSource.Transport transport) implements CameraChoice {
+        public Url {
+            Objects.requireNonNull(url, "url");
+            Objects.requireNonNull(transport, "transport");
+        }
+
+        /** @throws IllegalArgumentException another scheme, or a credentials file that is unreadable, malformed or readable by others */
+        @Override
+        public FrameSource open(Owned owned) {
+            return CameraUrl.open(url, credentials, transport);
+        }
+
+        @Override
+        public String toString() {
+            return "Url[" + CameraCredentials.withoutUserInfo(url) + ", " + transport + "]"; // never the password
+        }
+    }
+
+    /** Any GStreamer pipeline giving the frames; the station's sink is appended unless the text names it ({@link GstFrameSource#pipeline}). */
+    record Pipeline(String pipeline) implements CameraChoice {
+        public Pipeline {
+            Objects.requireNonNull(pipeline, "pipeline");
+            if (pipeline.isBlank()) throw new IllegalArgumentException("empty camera pipeline");
+        }
+
+        @Override
+        public FrameSource open(Owned owned) {
+            return GstFrameSource.pipeline(pipeline);
         }
     }
 

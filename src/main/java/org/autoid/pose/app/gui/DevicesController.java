@@ -30,8 +30,8 @@ public final class DevicesController {
     static final String READER_SIM = "simulator", READER_TCP = "TCP host[:port]", READER_SERIAL = "serial port";
     static final String ONS_EMBEDDED = "embedded table", ONS_DNS = "DNS server host:port";
 
-    @FXML private RadioButton simRadio, rendererRadio, folderRadio, mjpegRadio, webcamRadio;
-    @FXML private TextField folderField, mjpegField, webcamField, onsField;
+    @FXML private RadioButton simRadio, rendererRadio, folderRadio, mjpegRadio, webcamRadio, pipelineRadio;
+    @FXML private TextField folderField, mjpegField, webcamField, pipelineField, onsField;
     @FXML private ComboBox<String> readerChoice, readerField, onsChoice;
     @FXML private Button useButton, findWebcamsButton, browseButton;
     @FXML private javafx.scene.layout.HBox webcamBox;
@@ -45,10 +45,11 @@ public final class DevicesController {
         sourceState.textProperty().bind(ctx.model().cameraStateProperty());
         sourceError.textProperty().bind(ctx.model().errorProperty());
         // one field row: the chosen source's field is shown (the folder's, disabled, for the simulators)
-        folderField.visibleProperty().bind(mjpegRadio.selectedProperty().or(webcamRadio.selectedProperty()).not());
+        folderField.visibleProperty().bind(mjpegRadio.selectedProperty().or(webcamRadio.selectedProperty()).or(pipelineRadio.selectedProperty()).not());
         folderField.disableProperty().bind(folderRadio.selectedProperty().not());
         browseButton.disableProperty().bind(folderRadio.selectedProperty().not());
         mjpegField.visibleProperty().bind(mjpegRadio.selectedProperty());
+        pipelineField.visibleProperty().bind(pipelineRadio.selectedProperty());
         webcamBox.visibleProperty().bind(webcamRadio.selectedProperty());
         simRadio.setOnAction(e -> ctx.useSimulator());
         readerChoice.getItems().setAll(READER_SIM, READER_TCP, READER_SERIAL);
@@ -67,6 +68,8 @@ public final class DevicesController {
     public RadioButton rendererRadio() { return rendererRadio; }
     public RadioButton mjpegRadio() { return mjpegRadio; }
     public RadioButton webcamRadio() { return webcamRadio; }
+    public RadioButton pipelineRadio() { return pipelineRadio; }
+    public TextField pipelineField() { return pipelineField; }
     public ComboBox<String> readerChoice() { return readerChoice; }
     public ComboBox<String> onsChoice() { return onsChoice; }
     public Button useButton() { return useButton; }
@@ -128,10 +131,11 @@ public final class DevicesController {
         if (rendererRadio.isSelected()) { ctx.model().error(null); ctx.useRendererOnly(); return; }
         if (mjpegRadio.isSelected()) {
             String url = text(mjpegField);
-            if (url.isEmpty()) { ctx.model().error("camera source: type an MJPEG URL first"); return; }
+            if (url.isEmpty()) { ctx.model().error("camera source: type a camera URL (rtsp:// or http://) first"); return; }
             ctx.useMjpeg(url);
             return;
         }
+        if (pipelineRadio.isSelected()) { ctx.usePipeline(text(pipelineField)); return; }
         if (webcamRadio.isSelected()) {
             try {
                 int i = Integer.parseInt(text(webcamField));

@@ -19,6 +19,8 @@ import org.autoid.pose.adapter.camera.SimulatedCamera.Placement;
 import org.autoid.pose.adapter.camera.WebcamFrameSource;
 import org.autoid.pose.app.gui.feed.StationFeed;
 import org.autoid.pose.station.BuiltStation;
+import org.autoid.pose.adapter.camera.CameraCredentials;
+import org.autoid.pose.adapter.camera.GstFrameSource;
 import org.autoid.pose.station.CameraChoice;
 import org.autoid.pose.station.OnsChoice;
 import org.autoid.pose.station.ReaderChoice;
@@ -144,13 +146,18 @@ public final class GuiContext implements AutoCloseable {
         }
     }
 
-    /** The station on an MJPEG stream (the reader chosen in the devices panel). */
+    /**
+     * The station on an IP camera (the reader chosen in the devices panel): {@code http(s)://} MJPEG or
+     * {@code rtsp(s)://} through GStreamer (TCP); credentials from the URL or the environment. Connecting
+     * happens on the station's capture thread.
+     */
     public void useMjpeg(String url) {
         URI uri;
         try {
             uri = URI.create(url.trim());
-            if (uri.getScheme() == null || !uri.getScheme().startsWith("http") || uri.getHost() == null)
-                throw new IllegalArgumentException("not an http:// URL");
+            String scheme = uri.getScheme() == null ? "" : uri.getScheme().toLowerCase(java.util.Locale.ROOT);
+            if (!java.util.List.of("http", "https", "rtsp", "rtsps").contains(scheme) || uri.getHost() == null)
+                throw new IllegalArgumentException("not an http(s):// or rtsp:// URL");
         } catch (IllegalArgumentException e) {
             // The choice replaces a running stream even when it is refused: a failing stream left
             // running would keep overwriting this message with its own reconnect errors.
@@ -159,12 +166,24 @@ public final class GuiContext implements AutoCloseable {
                 feed = null;
                 model.cameraState("camera: none");
             }
-            model.error("camera source: '" + url + "' is not an MJPEG URL (" + e.getMessage() + ")");
+            model.error("camera source: '" + (url.contains("@") ? "…" + url.substring(url.lastIndexOf('@')) : url)
+                    + "' is not an MJPEG URL or RTSP URL (" + e.getMessage() + ")");
             return;
         }
         model.error(null);
-        model.cameraState("camera: connecting to " + uri);
-        useStationOn(new CameraChoice.Mjpeg(uri), () -> useMjpeg(url));
+        model.cameraState("camera: connecting to " + CameraCredentials.withoutUserInfo(uri));
+        useStationOn(new CameraChoice.Url(uri, null, GstFrameSource.Transport.TCP), () -> useMjpeg(url));
+    }
+
+    /** The station on a GStreamer pipeline (the station's sink appended unless the text names it). */
+    public void usePipeline(String pipeline) {
+        if (pipeline == null || pipeline.isBlank()) {
+            model.error("camera source: type a GStreamer pipeline first, e.g. v4l2src device=/dev/video0 ! jpegdec");
+            return;
+        }
+        model.error(null);
+        model.cameraState("camera: starting gstreamer " + pipeline.strip());
+        useStationOn(new CameraChoice.Pipeline(pipeline), () -> usePipeline(pipeline));
     }
 
     /** The station on webcam {@code index}; opening it (and its driver's discovery) runs off the FX thread. */

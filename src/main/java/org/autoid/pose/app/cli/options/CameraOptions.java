@@ -1,5 +1,6 @@
 package org.autoid.pose.app.cli.options;
 
+import org.autoid.pose.adapter.camera.GstFrameSource;
 import org.autoid.pose.adapter.files.CameraFile;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.station.CameraChoice;
@@ -13,8 +14,9 @@ import java.net.URI;
 import java.nio.file.Path;
 
 /**
- * The camera: a webcam, a folder of frames, an MJPEG stream or the simulated rig (one of them),
- * the camera parameters file, the frame size and the frame rate.
+ * The camera: a webcam, a folder of frames, an IP camera by URL (MJPEG or RTSP), a GStreamer
+ * pipeline or the simulated rig (one of them), the camera parameters file, the frame size and the
+ * frame rate.
  */
 public final class CameraOptions {
     @Spec(Spec.Target.MIXEE) CommandSpec mixee;
@@ -22,7 +24,10 @@ public final class CameraOptions {
     static final class Source {
         @Option(names = "--camera-device", paramLabel = "N", description = "Webcam N (webcam-capture; needs libv4l-0 on Linux).") Integer device;
         @Option(names = "--frames", paramLabel = "DIR", description = "Image files (a folder, in name order, looping unless --once).") Path frames;
-        @Option(names = "--mjpeg", paramLabel = "URL", description = "MJPEG stream over HTTP (multipart/x-mixed-replace).") URI mjpeg;
+        @Option(names = {"--camera-url", "--mjpeg"}, paramLabel = "URL", description = {"IP camera: http(s)://... MJPEG, or rtsp://... H.264/H.265/MJPEG "
+                + "(GStreamer). Password: user:password@ in the URL, --camera-credentials, or POSE_CAMERA_USERNAME / POSE_CAMERA_PASSWORD."}) URI url;
+        @Option(names = "--camera-pipeline", paramLabel = "PIPELINE", description = {"GStreamer pipeline giving the frames, e.g. "
+                + "\"v4l2src device=/dev/video0 ! image/jpeg,width=1280,height=720,framerate=30/1 ! jpegdec\" (the station's sink is appended)."}) String pipeline;
         @Option(names = "--sim", description = "Simulated camera and reader sharing one scene (the default).") boolean sim;
         @Option(names = "--list-cameras", description = "List the webcams and exit.") boolean listCameras;
     }
@@ -32,6 +37,14 @@ public final class CameraOptions {
 
     @Option(names = "--camera", paramLabel = "FILE", description = "Camera JSON (geometry.md). Default: the paper's rig at --size.")
     Path cameraFile;
+
+    @Option(names = "--camera-credentials", paramLabel = "FILE",
+            description = "--camera-url: a file 'user:password' (or user and password on two lines), chmod 600.")
+    Path credentials;
+
+    @Option(names = "--rtsp-transport", paramLabel = "tcp|udp", defaultValue = "tcp",
+            description = "--camera-url rtsp://: RTP over the RTSP connection (tcp, the default) or over UDP.")
+    String rtspTransport;
 
     @Option(names = "--size", paramLabel = "WxH", defaultValue = "320x240", converter = FrameSize.Converter.class,
             description = "Simulated / webcam frame size (default ${DEFAULT-VALUE}).")
@@ -55,12 +68,20 @@ public final class CameraOptions {
 
     /** True for the simulated rig (the default when no camera is named). */
     public boolean simulated() {
-        return source == null || (source.device == null && source.frames == null && source.mjpeg == null);
+        return source == null || (source.device == null && source.frames == null && source.url == null && source.pipeline == null);
     }
 
     /** A folder played once (the station then waits for its tag before the first frame). */
     public boolean folderOnce() {
         return source != null && source.frames != null && once;
+    }
+
+    private GstFrameSource.Transport transport() {
+        return switch (rtspTransport.toLowerCase(java.util.Locale.ROOT)) {
+            case "tcp" -> GstFrameSource.Transport.TCP;
+            case "udp" -> GstFrameSource.Transport.UDP;
+            default -> throw UsageErrors.of(mixee, "--rtsp-transport is tcp or udp, not " + rtspTransport);
+        };
     }
 
     public FrameSize size() {
@@ -93,7 +114,11 @@ public final class CameraOptions {
     public CameraChoice choice(CameraParams params) {
         FrameSize s = size;
         if (source != null && source.frames != null) return new CameraChoice.Folder(source.frames, fps, !once);
-        if (source != null && source.mjpeg != null) return new CameraChoice.Mjpeg(source.mjpeg);
+        if (source != null && source.url != null) return new CameraChoice.Url(source.url, credentials, transport());
+        if (source != null && source.pipeline != null) {
+            if (source.pipeline.isBlank()) throw UsageErrors.of(mixee, "--camera-pipeline is empty");
+            return new CameraChoice.Pipeline(source.pipeline);
+        }
         if (source != null && source.device != null) return new CameraChoice.Webcam(source.device, s.width(), s.height());
         return CameraChoice.simulatedRig(s.width(), s.height(), fps).withCamera(params);
     }
