@@ -24,8 +24,12 @@ public final class CameraOptions {
     static final class Source {
         @Option(names = "--camera-device", paramLabel = "N", description = "Webcam N (webcam-capture; needs libv4l-0 on Linux).") Integer device;
         @Option(names = "--frames", paramLabel = "DIR", description = "Image files (a folder, in name order, looping unless --once).") Path frames;
-        @Option(names = {"--camera-url", "--mjpeg"}, paramLabel = "URL", description = {"IP camera: http(s)://... MJPEG, or rtsp://... H.264/H.265/MJPEG "
+        @Option(names = "--camera-url", paramLabel = "URL", description = {"IP camera: http(s)://... MJPEG, or rtsp://... H.264/H.265/MJPEG "
                 + "(GStreamer). Password: user:password@ in the URL, --camera-credentials, or POSE_CAMERA_USERNAME / POSE_CAMERA_PASSWORD."}) URI url;
+        @Option(names = "--mjpeg", paramLabel = "URL", description = "The same as --camera-url (the older name).")
+        void mjpeg(URI u) {
+            url = u;
+        }
         @Option(names = "--camera-pipeline", paramLabel = "PIPELINE", description = {"GStreamer pipeline giving the frames, e.g. "
                 + "\"v4l2src device=/dev/video0 ! image/jpeg,width=1280,height=720,framerate=30/1 ! jpegdec\" (the station's sink is appended)."}) String pipeline;
         @Option(names = "--sim", description = "Simulated camera and reader sharing one scene (the default).") boolean sim;
