@@ -45,10 +45,40 @@
     <dependency><groupId>org.testfx</groupId><artifactId>testfx-core</artifactId><version>4.0.18</version><scope>test</scope></dependency>
     <dependency><groupId>org.testfx</groupId><artifactId>testfx-junit5</artifactId><version>4.0.18</version><scope>test</scope></dependency>
     <dependency><groupId>org.testfx</groupId><artifactId>openjfx-monocle</artifactId><version>17.0.10</version><scope>test</scope></dependency>
+    <!-- the architecture as a test: core pure, adapters never reach up, no package cycles -->
+    <dependency><groupId>com.tngtech.archunit</groupId><artifactId>archunit-junit5</artifactId><version>1.5.0</version><scope>test</scope></dependency>
   </dependencies>
 
   <build>
     <plugins>
+      <!-- (issue 19) "pose version": the POM's version and the commit built, in org/autoid/pose/build.properties.
+           git itself, run in the project folder: git-commit-id-maven-plugin reads the main repository's commit
+           in a linked worktree (git worktree add; its issues 215, 882). No git or no checkout (a source tarball):
+           the build goes on and the version line says "commit unknown". -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-antrun-plugin</artifactId>
+        <version>3.2.0</version>
+        <executions>
+          <execution>
+            <id>build-properties</id>
+            <phase>generate-resources</phase>
+            <goals><goal>run</goal></goals>
+            <configuration>
+              <target>
+                <exec executable="git" dir="${project.basedir}" outputproperty="pose.git.commit" errorproperty="pose.git.error"
+                      failonerror="false" failifexecutionfails="false">
+                  <arg value="log"/><arg value="-1"/><arg value="--format=%H %cI"/>
+                </exec>
+                <property name="pose.git.commit" value=""/>
+                <echo file="${project.build.outputDirectory}/org/autoid/pose/build.properties" encoding="UTF-8">version=${project.version}
+commit=${pose.git.commit}
+</echo>
+              </target>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
@@ -71,6 +101,7 @@
             <!-- opening the window takes long on a loaded 2-core machine (TestFX's default is 60 s) -->
             <testfx.setup.timeout>180000</testfx.setup.timeout>
             <testfx.launch.timeout>180000</testfx.launch.timeout>
+            <pose.version>${project.version}</pose.version> <!-- (issue 19) BuildVersionTest -->
           </systemPropertyVariables>
         </configuration>
       </plugin>
@@ -109,4 +140,51 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- (issue 19) mvn -B -P deb package: target/pose_VERSION-1_amd64.deb made by jpackage (src/deb/build-deb.sh);
+         mvn -B -P deb verify also runs the package's tests (*IT, failsafe) on it. Outside the default build so
+         that mvn package and mvn verify need no jpackage, fakeroot or dpkg-deb and stay as fast as before. -->
+    <profile>
+      <id>deb</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <version>3.6.4</version>
+            <executions>
+              <execution>
+                <id>deb</id>
+                <phase>package</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>bash</executable>
+                  <arguments>
+                    <argument>${project.basedir}/src/deb/build-deb.sh</argument>
+                    <argument>${project.version}</argument>
+                    <argument>${project.build.directory}</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-failsafe-plugin</artifactId>
+            <version>3.5.4</version>
+            <executions>
+              <execution><goals><goal>integration-test</goal><goal>verify</goal></goals></execution>
+            </executions>
+            <configuration>
+              <systemPropertyVariables>
+                <pose.version>${project.version}</pose.version>
+                <pose.target>${project.build.directory}</pose.target>
+              </systemPropertyVariables>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

@@ -133,7 +133,7 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
             } catch (IOException e) {
                 throw UsageErrors.of(spec, "cannot write --epcis " + epcis + ": " + e.getMessage());
             }
-            ew = new EpcisWriter(epcisOut, readPoint, bizStep);
+            ew = new EpcisWriter(epcisOut, readPoint, bizStep, st.config().moduleTolerance());
         }
         final EpcisWriter epcisWriter = ew; // fed below, so the file holds exactly the printed frames' poses
         PrintWriter out = spec.commandLine().getOut();

@@ -44,6 +44,11 @@ public final class StationFeed implements Feed {
     /** epc hex → shown text, in arrival order; only touched on the station's event thread. */
     private final Map<String, String> fieldEpcs = new LinkedHashMap<>();
     private boolean started;
+    /**
+     * Set when {@link #close()} starts: the window has moved on to the next source while this one
+     * stops (off the FX thread), so what the stopping station still says is not posted.
+     */
+    private volatile boolean closing;
 
     /**
      * @param truth     the simulator's ground truth of a frame seq, or null for real sources
@@ -80,6 +85,7 @@ public final class StationFeed implements Feed {
     }
 
     private void onEvent(StationEvent e) {
+        if (closing) return;
         try {
             if (e instanceof FrameEvent fe) {
                 sink.accept(result(fe));
@@ -157,6 +163,7 @@ public final class StationFeed implements Feed {
 
     @Override
     public void close() {
+        closing = true;
         built.close();
     }
 }
