@@ -7,6 +7,7 @@ import org.autoid.pose.adapter.reader.ConnectionStatus;
 import org.autoid.pose.adapter.reader.TagPoller;
 import org.autoid.pose.adapter.reader.TagRead;
 import org.autoid.pose.adapter.reader.TagReader;
+import org.autoid.pose.adapter.reader.llrp.LlrpReaderConfig;
 import org.autoid.pose.app.cli.options.ExitCodes;
 import org.autoid.pose.app.cli.options.ReaderOptions;
 import org.autoid.pose.app.cli.options.StopOptions;
@@ -26,12 +27,13 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /**
- * {@code pose reader}: polls an Intermec BRI reader and prints arrivals and departures of EPCs
- * as JSON lines, until killed (or {@code --count} events / {@code --duration}).
+ * {@code pose reader}: polls an Intermec BRI reader or an LLRP reader and prints arrivals and
+ * departures of EPCs as JSON lines, until killed (or {@code --count} events / {@code --duration}).
  */
 @Command(name = "reader", mixinStandardHelpOptions = true,
-        description = {"Poll an Intermec BRI reader; print EPC arrivals/departures as JSON lines.",
-                "Example: pose reader --port /dev/ttyUSB0   |   pose reader --tcp 192.168.1.50:2189"})
+        description = {"Poll an Intermec BRI reader or an LLRP reader; print EPC arrivals/departures as JSON lines.",
+                "Example: pose reader --port /dev/ttyUSB0   |   pose reader --tcp 192.168.1.50:2189",
+                "         pose reader --llrp 192.168.1.60 --antennas 1,2   (Impinj, Zebra: LLRP on port 5084)"})
 public final class ReaderCommand implements java.util.concurrent.Callable<Integer> {
 
     @Mixin ReaderOptions readerOptions;
@@ -40,13 +42,14 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
             description = "Missed reads before a tag counts as departed (default ${DEFAULT-VALUE}).")
     int misses;
 
-    @Option(names = "--antennas", split = ",", defaultValue = "1", description = "Antennas to read (ATTRIB ANTS), e.g. 1,2.")
+    @Option(names = "--antennas", split = ",", defaultValue = "1", description = "Antennas to read (BRI ATTRIB ANTS, LLRP AntennaIDs), e.g. 1,2.")
     List<Integer> antennas;
 
-    @Option(names = "--timeout", paramLabel = "MS", defaultValue = "1000", description = "Reply timeout in ms (default ${DEFAULT-VALUE}).")
+    @Option(names = "--timeout", paramLabel = "MS", defaultValue = "1000",
+            description = "Reply timeout in ms (default ${DEFAULT-VALUE}; LLRP: 5000, a factory reset takes a reader a while).")
     long timeoutMs;
 
-    @Option(names = "--events", description = "Also turn on the reader's EVT:TAG reports (READ ... REPORT=EVENT).")
+    @Option(names = "--events", description = "BRI: also turn on the reader's EVT:TAG reports (READ ... REPORT=EVENT); LLRP reports anyway.")
     boolean eventReports;
 
     @Option(names = "--status", description = "Also print connection state changes as JSON lines.")
@@ -64,14 +67,17 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
     @Override
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
-        if (!readerOptions.given()) throw UsageErrors.of(spec, "give the reader: --port PORT (serial) or --tcp HOST[:PORT]");
+        if (!readerOptions.given()) throw UsageErrors.of(spec, "give the reader: --port PORT (serial), --tcp HOST[:PORT] (BRI) or --llrp HOST[:PORT] (LLRP)");
         if (misses < 1) throw UsageErrors.of(spec, "--misses must be >= 1, was " + misses);
         if (timeoutMs <= 0) throw UsageErrors.of(spec, "--timeout must be positive, was " + timeoutMs);
         BriReaderConfig config = BriReaderConfig.defaults().withAntennas(antennas)
                 .withReplyTimeout(Duration.ofMillis(timeoutMs)).withEventReports(eventReports);
         TagReader reader;
         try {
-            reader = readerOptions.choice(config, SimulatedStation.SAMPLE_EPC_HEX).open(owned);
+            // LLRP keeps its own longer response timeout unless --timeout is given
+            LlrpReaderConfig llrp = readerOptions.llrpConfig(config);
+            if (spec.commandLine().getParseResult().hasMatchedOption("--timeout")) llrp = llrp.withResponseTimeout(Duration.ofMillis(timeoutMs));
+            reader = readerOptions.choice(config, llrp, SimulatedStation.SAMPLE_EPC_HEX).open(owned);
         } catch (IllegalArgumentException e) {
             owned.close();
             throw UsageErrors.of(spec, e.getMessage());
@@ -117,6 +123,7 @@ public final class ReaderCommand implements java.util.concurrent.Callable<Intege
         n.put("event", event);
         n.put("epc", tag.epcHex());
         n.put("antenna", tag.antenna());
+        if (tag.peakRssi().isPresent()) n.put("rssi", tag.peakRssi().getAsInt());
         n.put("time", tag.time().toString());
         return n;
     }

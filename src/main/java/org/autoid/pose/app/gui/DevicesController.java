@@ -22,12 +22,14 @@ import java.util.List;
  * The devices panel. Camera: the simulator (the live station on the simulated rig), the GUI's own
  * renderer without the station, a folder of PNG frames, an MJPEG URL or a webcam (the last two through the station). Reader for the
  * station sources: the simulator, a BRI reader over TCP (host[:port]) or a serial port (the ports
- * jSerialComm finds are listed); ONS: the embedded table or a DNS server. Every failure is shown in
+ * jSerialComm finds are listed), or an LLRP reader over TCP (host[:port]); ONS: the embedded table or a DNS server. Every failure is shown in
  * the error label (and the status bar), never as a stack trace; slow device discovery runs off the
  * FX thread.
  */
 public final class DevicesController {
     static final String READER_SIM = "simulator", READER_TCP = "TCP host[:port]", READER_SERIAL = "serial port";
+    /** An LLRP reader (Impinj, Zebra, ...) at host[:port], port 5084 by default (issue 15). */
+    static final String READER_LLRP = "LLRP over TCP";
     static final String ONS_EMBEDDED = "embedded table", ONS_DNS = "DNS server host:port";
 
     @FXML private RadioButton simRadio, rendererRadio, folderRadio, mjpegRadio, webcamRadio, pipelineRadio;
@@ -52,7 +54,7 @@ public final class DevicesController {
         pipelineField.visibleProperty().bind(pipelineRadio.selectedProperty());
         webcamBox.visibleProperty().bind(webcamRadio.selectedProperty());
         simRadio.setOnAction(e -> ctx.useSimulator());
-        readerChoice.getItems().setAll(READER_SIM, READER_TCP, READER_SERIAL);
+        readerChoice.getItems().setAll(READER_SIM, READER_TCP, READER_SERIAL, READER_LLRP);
         readerChoice.getSelectionModel().select(READER_SIM);
         readerField.disableProperty().bind(readerChoice.valueProperty().isEqualTo(READER_SIM));
         readerChoice.valueProperty().addListener((o, a, b) -> { if (READER_SERIAL.equals(b)) listSerialPorts(); else readerField.getItems().clear(); });
@@ -71,6 +73,7 @@ public final class DevicesController {
     public RadioButton pipelineRadio() { return pipelineRadio; }
     public TextField pipelineField() { return pipelineField; }
     public ComboBox<String> readerChoice() { return readerChoice; }
+    public ComboBox<String> readerField() { return readerField; }
     public ComboBox<String> onsChoice() { return onsChoice; }
     public Button useButton() { return useButton; }
     public Label sourceError() { return sourceError; }
@@ -124,7 +127,8 @@ public final class DevicesController {
     @FXML private void onUse() {
         String rc = readerChoice.getValue();
         String arg = readerField.getEditor().getText();
-        ctx.setReader(READER_TCP.equals(rc) ? ReaderChoice.tcp(arg) : READER_SERIAL.equals(rc) ? ReaderChoice.serial(arg) : ReaderChoice.simulator());
+        ctx.setReader(READER_TCP.equals(rc) ? ReaderChoice.tcp(arg) : READER_SERIAL.equals(rc) ? ReaderChoice.serial(arg)
+                : READER_LLRP.equals(rc) ? ReaderChoice.llrp(arg) : ReaderChoice.simulator());
         ctx.setOns(ONS_DNS.equals(onsChoice.getValue()) && !text(onsField).isEmpty() ? OnsChoice.dns(text(onsField)) : OnsChoice.embedded());
         if (ONS_DNS.equals(onsChoice.getValue()) && text(onsField).isEmpty()) { ctx.model().error("ONS: give the DNS server as host:port"); return; }
         if (simRadio.isSelected()) { ctx.model().error(null); ctx.useSimulator(); return; }

@@ -90,7 +90,7 @@ public final class StationFeed implements Feed {
             if (e instanceof FrameEvent fe) {
                 sink.accept(result(fe));
             } else if (e instanceof TagArrivedEvent a) {
-                fieldEpcs.put(a.tag().epcHex(), a.epc().map(Epc::toPureUri).orElse(a.tag().epcHex()));
+                fieldEpcs.put(a.tag().epcHex(), a.epc().map(Epc::toPureUri).orElse(a.tag().epcHex() + " (unknown scheme)"));
                 sink.readerField(List.copyOf(fieldEpcs.values()));
             } else if (e instanceof TagDepartedEvent d) {
                 fieldEpcs.remove(d.lastSeen().epcHex());
