@@ -78,6 +78,8 @@ public final class LlrpReader implements TagReader {
     private final List<ConnectionListener> connectionListeners = new CopyOnWriteArrayList<>();
 
     private LlrpChannel channel;
+    /** The last report as it came (the teaching view shows it as XML, {@link #lastReply()}). */
+    private volatile RO_ACCESS_REPORT lastReport;
     private volatile ConnectionStatus status = new ConnectionStatus(ConnectionState.DISCONNECTED, "", Instant.now());
     private String identity = "";
     private int failedAttempts;
@@ -156,6 +158,18 @@ public final class LlrpReader implements TagReader {
 
     public String name() {
         return name;
+    }
+
+    /** The last RO_ACCESS_REPORT in LTK's XML form (the window's Auto-ID tab, step 1). */
+    @Override
+    public Optional<String> lastReply() {
+        RO_ACCESS_REPORT r = lastReport;
+        if (r == null) return Optional.empty();
+        try {
+            return Optional.of("RO_ACCESS_REPORT\n" + r.toXMLString());
+        } catch (org.llrp.ltk.exceptions.InvalidLLRPMessageException e) {
+            return Optional.of("RO_ACCESS_REPORT (not shown as XML: " + e.getMessage() + ")");
+        }
     }
 
     @Override
@@ -302,6 +316,7 @@ public final class LlrpReader implements TagReader {
     private void onAsync(LLRPMessage m) {
         if (m instanceof RO_ACCESS_REPORT r) {
             reports++;
+            lastReport = r;
             Instant now = Instant.now();
             if (r.getTagReportDataList() == null) return;
             for (TagReportData d : r.getTagReportDataList()) {

@@ -109,6 +109,17 @@ class LlrpReaderTest {
     }
 
     @Test
+    void theLastReportIsShownAsItCame() throws Exception {
+        sim.setTags(List.of(SimTag.of(A, 1)));
+        LlrpReader r = reader(fast());
+        assertThat(r.lastReply()).isEmpty();
+        r.connect();
+        readUntil(r, m -> m.containsKey(A));
+        // the teaching view's first step: the RO_ACCESS_REPORT in LTK's XML, with the EPC's bits
+        assertThat(r.lastReply()).get().asString().startsWith("RO_ACCESS_REPORT").containsIgnoringCase(A);
+    }
+
+    @Test
     void anEmptyFieldReadsEmpty() throws Exception {
         LlrpReader r = reader(fast());
         r.connect();
