@@ -17,6 +17,13 @@
     <javafx.version>21.0.12</javafx.version>
   </properties>
 
+  <!-- (issue 14) one netty for the MQTT client and the embedded broker (moquette 0.17 asks for 4.1.93) -->
+  <dependencyManagement>
+    <dependencies>
+      <dependency><groupId>io.netty</groupId><artifactId>netty-bom</artifactId><version>4.1.141.Final</version><type>pom</type><scope>import</scope></dependency>
+    </dependencies>
+  </dependencyManagement>
+
   <dependencies>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId><version>4.7.7</version></dependency>
     <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId><version>${jackson.version}</version></dependency>
@@ -35,6 +42,22 @@
     <!-- (issue 7) the operator's window; only the no-argument path touches these classes -->
     <dependency><groupId>org.openjfx</groupId><artifactId>javafx-controls</artifactId><version>${javafx.version}</version></dependency>
     <dependency><groupId>org.openjfx</groupId><artifactId>javafx-fxml</artifactId><version>${javafx.version}</version></dependency>
+    <!-- (issue 14) the site over MQTT: client (MQTT 5, automatic reconnect) and the embedded demo broker -->
+    <dependency><groupId>com.hivemq</groupId><artifactId>hivemq-mqtt-client</artifactId><version>1.4.2</version></dependency>
+    <!-- moquette: only its in-memory broker is used (no persistence, metrics, error reporting, websockets over TLS); its
+         netty is aligned with the client's by the netty-bom below, its log4j binding dropped (Logback is the binding) -->
+    <dependency><groupId>io.moquette</groupId><artifactId>moquette-broker</artifactId><version>0.17</version>
+      <exclusions>
+        <exclusion><groupId>org.slf4j</groupId><artifactId>slf4j-reload4j</artifactId></exclusion>
+        <exclusion><groupId>com.h2database</groupId><artifactId>h2-mvstore</artifactId></exclusion>
+        <exclusion><groupId>com.zaxxer</groupId><artifactId>HikariCP</artifactId></exclusion>
+        <exclusion><groupId>io.dropwizard.metrics</groupId><artifactId>*</artifactId></exclusion>
+        <exclusion><groupId>com.librato.metrics</groupId><artifactId>*</artifactId></exclusion>
+        <exclusion><groupId>com.bugsnag</groupId><artifactId>bugsnag</artifactId></exclusion>
+        <exclusion><groupId>commons-codec</groupId><artifactId>commons-codec</artifactId></exclusion>
+        <exclusion><groupId>io.netty</groupId><artifactId>netty-transport-native-epoll</artifactId></exclusion>
+      </exclusions>
+    </dependency>
 
     <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><version>${junit.version}</version><scope>test</scope></dependency>
     <dependency><groupId>org.assertj</groupId><artifactId>assertj-core</artifactId><version>3.27.7</version><scope>test</scope></dependency>
