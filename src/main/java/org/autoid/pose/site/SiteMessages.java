@@ -25,6 +25,11 @@ public final class SiteMessages {
 
     private SiteMessages() {}
 
+    /** An empty JSON object (for report lines). */
+    public static ObjectNode newObject() {
+        return MAPPER.createObjectNode();
+    }
+
     /** The station's JSON line plus {@code station}, {@code seq}, {@code site_x_m}, {@code site_y_m}, {@code site_yaw_deg} (null without a pose). */
     public static ObjectNode event(ObjectNode line, String station, long seq, SiteTransform t) {
         ObjectNode o = line.deepCopy();

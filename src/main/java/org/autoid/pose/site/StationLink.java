@@ -49,6 +49,8 @@ public final class StationLink implements AutoCloseable {
     private final MqttLink link;
     private final Outbox outbox;
     private final Consumer<String> log;
+    private final java.util.concurrent.atomic.AtomicLong firstSeq = new java.util.concurrent.atomic.AtomicLong(-1),
+            lastSeq = new java.util.concurrent.atomic.AtomicLong(-1), published = new java.util.concurrent.atomic.AtomicLong();
     private long reportedOverflow;
     private long lastOverflowReport;
 
@@ -99,16 +101,37 @@ public final class StationLink implements AutoCloseable {
 
     /** Sends a frame outcome (the station's JSON line) on {@code events}; returns its seq. */
     public long publishEvent(ObjectNode line) {
-        long seq = cfg.seq().next();
+        long seq = nextSeq();
         offer(topics.events(cfg.station()), SiteMessages.event(line, cfg.station(), seq, cfg.sitePose()));
         return seq;
     }
 
     /** Sends an arrival/departure on {@code tags}; returns its seq. */
     public long publishTag(String event, String epcHex, int antenna, Instant time) {
-        long seq = cfg.seq().next();
+        long seq = nextSeq();
         offer(topics.tags(cfg.station()), SiteMessages.tag(event, epcHex, antenna, time, cfg.station(), seq));
         return seq;
+    }
+
+    private long nextSeq() {
+        long seq = cfg.seq().next();
+        firstSeq.compareAndSet(-1, seq);
+        lastSeq.set(seq);
+        published.incrementAndGet();
+        return seq;
+    }
+
+    /** Messages given to {@link #publishEvent}/{@link #publishTag} so far, and their first and last seq (-1 before any). */
+    public long published() {
+        return published.get();
+    }
+
+    public long firstSeq() {
+        return firstSeq.get();
+    }
+
+    public long lastSeq() {
+        return lastSeq.get();
     }
 
     private void offer(String topic, ObjectNode msg) {

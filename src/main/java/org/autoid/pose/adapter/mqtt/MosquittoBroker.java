@@ -32,6 +32,8 @@ public final class MosquittoBroker implements AutoCloseable {
         Files.createDirectories(dir);
         String conf = String.join("\n", List.of(
                 "listener " + port + " 127.0.0.1",
+                // run as whoever started it (as root mosquitto would switch to user 'mosquitto', who cannot read a private temp folder)
+                "user " + System.getProperty("user.name"),
                 passwordFile == null ? "allow_anonymous true" : "allow_anonymous false\npassword_file " + passwordFile.toAbsolutePath(),
                 "persistence true",
                 "persistence_location " + dir.toAbsolutePath() + "/",

@@ -174,7 +174,7 @@ public final class MqttLink implements AutoCloseable {
         boolean was = connected;
         connected = false;
         lastFailure = cause;
-        if (was || !closed) for (Consumer<Throwable> c : onDisconnected) c.accept(cause);
+        if (!closed) for (Consumer<Throwable> c : onDisconnected) c.accept(cause);
     }
 
     private CompletableFuture<?> sendSubscribe(String filter) {

@@ -34,12 +34,15 @@ public final class Outbox implements AutoCloseable {
     private final Condition changed = lock.newCondition();
     private final Deque<Item> pending = new ArrayDeque<>();
     private final Deque<Item> history = new ArrayDeque<>();
-    private final Thread sender;
+    private final java.util.concurrent.atomic.AtomicInteger pumping = new java.util.concurrent.atomic.AtomicInteger();
     private int inFlight;
     private long offered, acked, overflowed, replayed, failures;
     private volatile boolean closed;
 
     /**
+     * No thread of its own: whoever offers a message, an acknowledgement or a (re)connection
+     * sends what the in-flight window allows, so a site of many stations costs no thread per station.
+     *
      * @param capacity     most messages waiting (not counting those in flight)
      * @param maxInFlight  most unacknowledged publishes at once
      * @param replayWindow how long acknowledged messages are kept to be sent again after a reconnect (zero: never)
@@ -50,49 +53,53 @@ public final class Outbox implements AutoCloseable {
         this.capacity = capacity;
         this.maxInFlight = maxInFlight;
         this.replayNanos = replayWindow.toNanos();
-        link.onConnected(this::replay);
-        sender = new Thread(this::run, "mqtt-outbox-" + name);
-        sender.setDaemon(true);
-        sender.start();
+        link.onConnected(() -> {
+            replay();
+            pump();
+        });
     }
 
     /** Queues a QoS 1 message. Returns false when the queue was full and its oldest message was dropped for it. */
     public boolean offer(String topic, byte[] payload) {
+        boolean dropped = false;
         lock.lock();
         try {
             offered++;
-            boolean dropped = false;
             if (pending.size() >= capacity) {
                 pending.pollFirst();
                 overflowed++;
                 dropped = true;
             }
             pending.addLast(new Item(topic, payload, 0));
-            changed.signalAll();
-            return !dropped;
         } finally {
             lock.unlock();
         }
+        pump();
+        return !dropped;
     }
 
-    private void run() {
-        while (true) {
+    /** Sends while connected, something waits and the window has room; one thread at a time, the others leave it a note. */
+    private void pump() {
+        if (pumping.getAndIncrement() != 0) return;
+        int missed = 1;
+        do {
             Item it;
-            lock.lock();
-            try {
-                while (!closed && (!link.isConnected() || pending.isEmpty() || inFlight >= maxInFlight)) {
-                    changed.awaitNanos(100_000_000L); // also re-checks the link's state, which changes on its own thread
-                }
-                if (closed) return;
-                it = pending.pollFirst();
-                inFlight++;
-            } catch (InterruptedException e) {
-                return;
-            } finally {
-                lock.unlock();
+            while ((it = takeOne()) != null) {
+                final Item item = it;
+                link.publish(item.topic(), item.payload(), 1, false).whenComplete((v, ex) -> done(item, ex));
             }
-            final Item item = it;
-            link.publish(item.topic(), item.payload(), 1, false).whenComplete((v, ex) -> done(item, ex));
+            missed = pumping.addAndGet(-missed);
+        } while (missed != 0);
+    }
+
+    private Item takeOne() {
+        lock.lock();
+        try {
+            if (closed || !link.isConnected() || pending.isEmpty() || inFlight >= maxInFlight) return null;
+            inFlight++;
+            return pending.pollFirst();
+        } finally {
+            lock.unlock();
         }
     }
 
@@ -117,6 +124,11 @@ public final class Outbox implements AutoCloseable {
         } finally {
             lock.unlock();
         }
+        if (ex != null && link.isConnected()) {
+            // a publish refused while connected: do not spin on it; the next offer, ack or connection sends it again
+            return;
+        }
+        pump();
     }
 
     /** On every connection: what the broker acknowledged within the replay window goes out again, ahead of the rest. */
@@ -182,11 +194,6 @@ public final class Outbox implements AutoCloseable {
             changed.signalAll();
         } finally {
             lock.unlock();
-        }
-        try {
-            sender.join(2000);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
         }
     }
 }

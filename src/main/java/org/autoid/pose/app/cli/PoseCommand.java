@@ -42,6 +42,7 @@ public final class PoseCommand implements Callable<Integer> {
 
         cl.addSubcommand(new MarkersCommand());   // (issue 8) markers
         cl.addSubcommand(new CalibrateCommand()); // (issue 8) calibrate
+        cl.addSubcommand(new SiteCommand());      // (issue 14) site
         cl.setExecutionExceptionHandler((ex, cmd, parsed) -> {
             cmd.getErr().println("pose: " + ex.getMessage());
             return EXIT_SOME_FAILED;
