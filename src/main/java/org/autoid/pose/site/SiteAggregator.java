@@ -78,6 +78,8 @@ public final class SiteAggregator implements AutoCloseable {
     private final ObjectTracker tracker;
     private final Map<String, StationState> stations = new ConcurrentHashMap<>();
     private final Set<String> garbageTopics = new HashSet<>();
+    private final Map<String, SitePose> dirty = new java.util.LinkedHashMap<>();
+    private final java.util.concurrent.ScheduledExecutorService objectsClock;
     private final AtomicLong received = new AtomicLong(), events = new AtomicLong(), tags = new AtomicLong(),
             garbage = new AtomicLong(), updates = new AtomicLong(), conflicts = new AtomicLong(), notOk = new AtomicLong();
 
@@ -90,6 +92,13 @@ public final class SiteAggregator implements AutoCloseable {
                 .withSessionExpiry(Duration.ofDays(1)).withVersion(cfg.version());
         if (cfg.nettyExecutor() != null) o = o.withNetty(cfg.nettyExecutor(), cfg.nettyThreads());
         link = new MqttLink(o, this::handle);
+        objectsClock = java.util.concurrent.Executors.newSingleThreadScheduledExecutor(r -> {
+            Thread th = new Thread(r, "mqtt-in-objects-" + cfg.site());
+            th.setDaemon(true);
+            return th;
+        });
+        if (cfg.publishObjects()) objectsClock.scheduleWithFixedDelay(this::publishObjects, OBJECTS_PERIOD_MS, OBJECTS_PERIOD_MS,
+                java.util.concurrent.TimeUnit.MILLISECONDS);
         link.subscribe(topics.allStations());
         link.onConnected(() -> log.accept("subscribed to " + topics.allStations() + " on " + cfg.url()));
         link.onDisconnected(ex -> log.accept("broker " + cfg.url() + " unreachable (" + StationLink.reason(ex) + "); reconnecting"));
@@ -167,7 +176,7 @@ public final class SiteAggregator implements AutoCloseable {
         }
         updates.incrementAndGet();
         SitePose p = u.pose();
-        if (cfg.publishObjects()) link.publish(topics.object(p.epc()), SiteMessages.bytes(SiteMessages.object(p)), 1, true);
+        if (cfg.publishObjects()) dirty.put(p.epc(), p);
         for (SiteListener l : listeners) l.objectUpdated(p);
     }
 
@@ -192,6 +201,24 @@ public final class SiteAggregator implements AutoCloseable {
         for (SiteListener l : listeners) l.garbage(topic, reason, first);
     }
 
+    /**
+     * The retained {@code objects/{epc}} topics get each object's last pose at most every
+     * {@link #OBJECTS_PERIOD_MS} (the listeners and stdout get every update): two fused 30 frames/s
+     * stations update an object 60 times a second, and the retained topic is for whoever joins
+     * late, not a stream (that is {@code events}).
+     */
+    public static final long OBJECTS_PERIOD_MS = 100;
+
+    private void publishObjects() {
+        List<SitePose> out;
+        synchronized (this) {
+            if (dirty.isEmpty()) return;
+            out = List.copyOf(dirty.values());
+            dirty.clear();
+        }
+        for (SitePose p : out) link.publish(topics.object(p.epc()), SiteMessages.bytes(SiteMessages.object(p)), 1, true);
+    }
+
     public synchronized Stats stats() {
         return new Stats(received.get(), events.get(), tags.get(), dedup.duplicates(), garbage.get(), updates.get(), conflicts.get(),
                 notOk.get());
@@ -207,6 +234,8 @@ public final class SiteAggregator implements AutoCloseable {
 
     @Override
     public void close() {
+        objectsClock.shutdown();
+        publishObjects(); // the last poses are not held back
         link.close();
     }
 }

@@ -34,8 +34,8 @@ import java.util.function.Consumer;
  * broker (SIGKILL) half-way and starts it again.
  */
 public final class SiteBench {
-    /** Latencies of the first seconds (connections, JIT) are left out. */
-    public static final Duration WARM_UP = Duration.ofSeconds(2);
+    /** Latencies of the first 10 s are left out: on a loaded machine the JIT needs that long to compile the message path (every message is still counted). */
+    public static final Duration WARM_UP = Duration.ofSeconds(10);
 
     public record Result(int stations, double fps, double seconds, long sent, long receivedOnce, long lost, long duplicatesAfterDedup,
                          long duplicatesDropped, double msgsPerSecond, double latencyMedianMs, double latencyP95Ms, double latencyMaxMs,
@@ -110,10 +110,10 @@ public final class SiteBench {
         long deadline = System.nanoTime() + Duration.ofSeconds(60).toNanos();
         while (System.nanoTime() < deadline && countGot(got) < sent) Thread.sleep(20);
         double cpuSt = threadCpu(tmx, "mqtt-outbox-", "site-sim-clock", "bench-st-netty-");
-        double cpuAgg = threadCpu(tmx, "bench-agg-netty-");
+        double cpuAgg = threadCpu(tmx, "bench-agg-netty-", "mqtt-in-");
         if (System.getenv("POSE_BENCH_THREADS") != null) {
             for (var ti : tmx.getThreadInfo(tmx.getAllThreadIds())) {
-                if (ti != null && tmx.getThreadCpuTime(ti.getThreadId()) > 50_000_000L) {
+                if (ti != null && tmx.getThreadCpuTime(ti.getThreadId()) > 5_000_000L) {
                     log.accept(String.format(java.util.Locale.ROOT, "thread %-40s %.2f s", ti.getThreadName(), tmx.getThreadCpuTime(ti.getThreadId()) / 1e9));
                 }
             }

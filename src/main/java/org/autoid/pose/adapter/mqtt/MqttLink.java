@@ -80,6 +80,7 @@ public final class MqttLink implements AutoCloseable {
     private final List<String> subscriptions = new CopyOnWriteArrayList<>();
     private final List<Runnable> onConnected = new CopyOnWriteArrayList<>();
     private final List<Consumer<Throwable>> onDisconnected = new CopyOnWriteArrayList<>();
+    private final java.util.concurrent.ExecutorService inbound;
     private volatile boolean connected;
     private volatile boolean subscribed;
     private volatile boolean closed;
@@ -92,6 +93,13 @@ public final class MqttLink implements AutoCloseable {
                 .addConnectedListener(ctx -> connected())
                 .addDisconnectedListener(ctx -> disconnected(ctx.getCause()));
         if (o.url().tls()) b = b.sslWithDefaultConfig();
+        // incoming messages are handled on a thread of their own, in order: not on the client's shared
+        // scheduler, where they would queue behind every other client's acknowledgements
+        inbound = handler == null ? null : java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
+            Thread t = new Thread(r, "mqtt-in-" + o.clientId());
+            t.setDaemon(true);
+            return t;
+        });
         if (o.nettyExecutor() != null) {
             b = b.executorConfig(MqttClientExecutorConfig.builder().nettyExecutor(o.nettyExecutor())
                     .nettyThreads(Math.max(1, o.nettyThreads())).build());
@@ -109,7 +117,7 @@ public final class MqttLink implements AutoCloseable {
             v3 = null;
             if (handler != null) {
                 v5.publishes(MqttGlobalPublishFilter.ALL, p -> handler.accept(new Message(p.getTopic().toString(),
-                        p.getPayloadAsBytes(), p.isRetain())));
+                        p.getPayloadAsBytes(), p.isRetain())), inbound);
             }
         } else {
             Mqtt3ClientBuilder b3 = b.useMqttVersion3();
@@ -124,7 +132,7 @@ public final class MqttLink implements AutoCloseable {
             v5 = null;
             if (handler != null) {
                 v3.publishes(MqttGlobalPublishFilter.ALL, p -> handler.accept(new Message(p.getTopic().toString(),
-                        p.getPayloadAsBytes(), p.isRetain())));
+                        p.getPayloadAsBytes(), p.isRetain())), inbound);
             }
         }
     }
@@ -231,6 +239,7 @@ public final class MqttLink implements AutoCloseable {
             // not connected, or the broker went away: nothing left to tell it
         }
         connected = false;
+        if (inbound != null) inbound.shutdown();
     }
 
     @Override

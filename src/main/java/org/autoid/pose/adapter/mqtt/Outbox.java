@@ -35,13 +35,30 @@ public final class Outbox implements AutoCloseable {
     private final Deque<Item> pending = new ArrayDeque<>();
     private final Deque<Item> history = new ArrayDeque<>();
     private final java.util.concurrent.atomic.AtomicInteger pumping = new java.util.concurrent.atomic.AtomicInteger();
+    /**
+     * All outboxes publish from these few threads (one pass per outbox at a time, so each
+     * station's order holds): never from the client's own completion callbacks (publishing from
+     * inside them made the HiveMQ client hold messages back for seconds), and without a thread per
+     * station.
+     */
+    private static final java.util.concurrent.ExecutorService SENDER = java.util.concurrent.Executors.newFixedThreadPool(
+            Math.max(4, Runtime.getRuntime().availableProcessors()), new java.util.concurrent.ThreadFactory() {
+                private final java.util.concurrent.atomic.AtomicInteger n = new java.util.concurrent.atomic.AtomicInteger();
+
+                @Override
+                public Thread newThread(Runnable r) {
+                    Thread t = new Thread(r, "mqtt-outbox-" + n.incrementAndGet());
+                    t.setDaemon(true);
+                    return t;
+                }
+            });
     private int inFlight;
     private long offered, acked, overflowed, replayed, failures;
     private volatile boolean closed;
 
     /**
-     * No thread of its own: whoever offers a message, an acknowledgement or a (re)connection
-     * sends what the in-flight window allows, so a site of many stations costs no thread per station.
+     * No thread of its own: an offered message, an acknowledgement or a (re)connection schedules a
+     * pass on the one sender thread all outboxes share, which sends what the in-flight window allows.
      *
      * @param capacity     most messages waiting (not counting those in flight)
      * @param maxInFlight  most unacknowledged publishes at once
@@ -78,9 +95,13 @@ public final class Outbox implements AutoCloseable {
         return !dropped;
     }
 
-    /** Sends while connected, something waits and the window has room; one thread at a time, the others leave it a note. */
+    /** Sends, on the sender thread, while connected, something waits and the window has room. */
     private void pump() {
-        if (pumping.getAndIncrement() != 0) return;
+        if (pumping.getAndIncrement() != 0) return; // a pass is already scheduled or running: it will see this too
+        SENDER.execute(this::pumpPass);
+    }
+
+    private void pumpPass() {
         int missed = 1;
         do {
             Item it;
