@@ -52,6 +52,7 @@ public final class StationLink implements AutoCloseable {
     private final java.util.concurrent.atomic.AtomicLong firstSeq = new java.util.concurrent.atomic.AtomicLong(-1),
             lastSeq = new java.util.concurrent.atomic.AtomicLong(-1), published = new java.util.concurrent.atomic.AtomicLong();
     private long reportedOverflow;
+    private boolean closed;
     private long lastOverflowReport;
 
     /** @param log one line per notable thing (connection lost/back, queue overflow); never credentials */
@@ -155,7 +156,9 @@ public final class StationLink implements AutoCloseable {
     }
 
     /** Delivers what is queued (up to {@code timeout}), publishes {@code offline}, disconnects cleanly. */
-    public void close(Duration timeout) {
+    public synchronized void close(Duration timeout) {
+        if (closed) return;
+        closed = true;
         try {
             if (link.isConnected() && !outbox.drain(timeout)) {
                 log.accept(outbox.stats().waiting() + " messages not delivered before closing");

@@ -7,6 +7,8 @@ import org.autoid.pose.adapter.mqtt.MqttCredentials;
 import org.autoid.pose.adapter.mqtt.MqttLink;
 import org.autoid.pose.adapter.mqtt.MqttUrl;
 import org.autoid.pose.adapter.mqtt.SeqFile;
+import org.autoid.pose.app.cli.options.DurationConverter;
+import org.autoid.pose.app.cli.options.ExitCodes;
 import org.autoid.pose.app.cli.options.MqttOptions;
 import org.autoid.pose.core.site.Conflict;
 import org.autoid.pose.core.site.SiteLayout;
@@ -83,8 +85,7 @@ public final class SiteCommand implements java.util.concurrent.Callable<Integer>
             if (brokerRestart && !bench) throw new IllegalArgumentException("--broker-restart goes with --bench");
             if (brokerRestart && url != null) throw new IllegalArgumentException("--broker-restart needs the bench's own broker (leave out --mqtt)");
         } catch (IllegalArgumentException | IOException e) {
-            err.println("pose site: " + e.getMessage());
-            return PoseCommand.EXIT_USAGE;
+            throw org.autoid.pose.app.cli.options.UsageErrors.of(spec, e.getMessage());
         }
         Consumer<String> log = line -> {
             synchronized (err) {
@@ -110,7 +111,7 @@ public final class SiteCommand implements java.util.concurrent.Callable<Integer>
             } catch (IOException e) {
                 err.println("pose site: cannot write --epcis " + epcis + ": " + e.getMessage());
                 if (embedded != null) embedded.close();
-                return PoseCommand.EXIT_USAGE;
+                return ExitCodes.USAGE;
             }
             ew = new SiteEpcis(epcisOut, site);
         }
@@ -119,9 +120,7 @@ public final class SiteCommand implements java.util.concurrent.Callable<Integer>
         SimulatedSite simSite = null;
         Path simState = null;
         CountDownLatch stop = new CountDownLatch(1);
-        Thread hook = new Thread(stop::countDown, "site-shutdown");
-        Runtime.getRuntime().addShutdownHook(hook);
-        try {
+        try (ShutdownHook h = ShutdownHook.install("site-shutdown", stop::countDown)) {
             agg.start();
             if (sim) {
                 simState = Files.createTempDirectory("pose-site-sim");
@@ -142,20 +141,15 @@ public final class SiteCommand implements java.util.concurrent.Callable<Integer>
             agg.close();
             if (embedded != null) embedded.close();
             if (epcisOut != null) epcisOut.close();
-            try {
-                Runtime.getRuntime().removeShutdownHook(hook);
-            } catch (IllegalStateException ignored) {
-                // shutting down
-            }
         }
         SiteAggregator.Stats s = agg.stats();
         log.accept(String.format(Locale.ROOT, "%d messages: %d events, %d tag lines, %d duplicates dropped, %d garbage, %d object updates, %d conflicts, %d objects",
                 s.received(), s.events(), s.tags(), s.duplicates(), s.garbage(), s.objectUpdates(), s.conflicts(), agg.objects().size()));
         if (ew != null && ew.failure() != null) {
             err.println("pose site: writing " + epcis + " failed: " + ew.failure().getMessage());
-            return PoseCommand.EXIT_SOME_FAILED;
+            return ExitCodes.SOME_FAILED;
         }
-        return PoseCommand.EXIT_OK;
+        return ExitCodes.OK;
     }
 
     /** Object updates on stdout; conflicts and station states on stderr (conflicts of one pair at most once a second). */
@@ -242,7 +236,7 @@ public final class SiteCommand implements java.util.concurrent.Callable<Integer>
                 } else {
                     if (brokerRestart) {
                         err.println("pose site: --broker-restart needs mosquitto (Debian package mosquitto), not installed");
-                        return PoseCommand.EXIT_USAGE;
+                        return ExitCodes.USAGE;
                     }
                     embedded = EmbeddedBroker.start();
                     url = embedded.url();
@@ -255,14 +249,16 @@ public final class SiteCommand implements java.util.concurrent.Callable<Integer>
             PrintWriter out = spec.commandLine().getOut();
             if (json) {
                 ObjectNode o = SiteMessages.newObject();
+                // NaN (no latency sample, e.g. a run shorter than the warm-up; no broker CPU) is not JSON: null
+                java.util.function.BiConsumer<String, Double> num = (k, v) -> { if (Double.isFinite(v)) o.put(k, v); else o.putNull(k); };
                 o.put("stations", r.stations()); o.put("fps", r.fps()); o.put("seconds", r.seconds());
                 o.put("sent", r.sent()); o.put("received", r.receivedOnce()); o.put("lost", r.lost());
                 o.put("duplicates_after_dedup", r.duplicatesAfterDedup()); o.put("duplicates_dropped", r.duplicatesDropped());
-                o.put("msgs_per_s", r.msgsPerSecond()); o.put("latency_median_ms", r.latencyMedianMs()); o.put("latency_p95_ms", r.latencyP95Ms());
-                o.put("latency_max_ms", r.latencyMaxMs()); o.put("cpu_stations_cores", r.cpuStations()); o.put("cpu_aggregator_cores", r.cpuAggregator());
-                o.put("cpu_broker_cores", r.cpuBroker()); o.put("cpu_process_cores", r.cpuProcess()); o.put("broker", r.broker());
+                num.accept("msgs_per_s", r.msgsPerSecond()); num.accept("latency_median_ms", r.latencyMedianMs()); num.accept("latency_p95_ms", r.latencyP95Ms());
+                num.accept("latency_max_ms", r.latencyMaxMs()); num.accept("cpu_stations_cores", r.cpuStations()); num.accept("cpu_aggregator_cores", r.cpuAggregator());
+                num.accept("cpu_broker_cores", r.cpuBroker()); num.accept("cpu_process_cores", r.cpuProcess()); o.put("broker", r.broker());
                 o.put("broker_restarted", r.brokerRestarted()); o.put("overflowed", r.overflowed());
-                o.put("load_1m_before", r.load1Before()); o.put("load_1m_after", r.load1After());
+                num.accept("load_1m_before", r.load1Before()); num.accept("load_1m_after", r.load1After());
                 o.put("processors", Runtime.getRuntime().availableProcessors());
                 out.println(SiteMessages.text(o));
             } else {
@@ -278,7 +274,7 @@ public final class SiteCommand implements java.util.concurrent.Callable<Integer>
                         Double.isNaN(r.cpuBroker()) ? "n/a" : String.format(Locale.ROOT, "%.2f", r.cpuBroker()), r.cpuProcess());
             }
             out.flush();
-            return r.lost() == 0 && r.duplicatesAfterDedup() == 0 ? PoseCommand.EXIT_OK : PoseCommand.EXIT_SOME_FAILED;
+            return r.lost() == 0 && r.duplicatesAfterDedup() == 0 ? ExitCodes.OK : ExitCodes.SOME_FAILED;
         } finally {
             if (own != null) own.close();
             if (embedded != null) embedded.close();
