@@ -63,8 +63,13 @@ public final class SiteAggregator implements AutoCloseable {
         }
     }
 
-    /** A station as last heard of. */
-    public record StationState(String station, String state, Instant time, long overflowed) {}
+    /** A station as last heard of; {@code pose} its site pose when its status says (else null). */
+    public record StationState(String station, String state, Instant time, long overflowed,
+                               org.autoid.pose.core.site.SiteTransform pose) {
+        public boolean online() {
+            return state.equals("online");
+        }
+    }
 
     public record Stats(long received, long events, long tags, long duplicates, long garbage, long objectUpdates, long conflicts,
                         long notOk) {}
@@ -150,7 +155,7 @@ public final class SiteAggregator implements AutoCloseable {
         }
         Instant time = SiteMessages.time(n);
         long over = n.path("overflowed").asLong(0);
-        stations.put(station, new StationState(station, st.asText(), time, over));
+        stations.put(station, new StationState(station, st.asText(), time, over, SiteMessages.statusPose(n)));
         for (SiteListener l : listeners) l.stationState(station, st.asText(), time, over);
     }
 

@@ -61,14 +61,32 @@ public final class SiteMessages {
         return n;
     }
 
-    /** {@code {"station","state","time"}} plus {@code overflowed}: messages the station's queue had to drop so far. */
-    public static ObjectNode status(String station, String state, Instant time, long overflowed) {
+    /**
+     * {@code {"station","state","time"}} plus {@code overflowed} (messages the station's queue had to
+     * drop so far) and the station's {@code site_x_m}, {@code site_y_m}, {@code site_yaw_deg} (its
+     * {@code --site-pose}, for a floor plan).
+     */
+    public static ObjectNode status(String station, String state, Instant time, long overflowed, SiteTransform pose) {
         ObjectNode n = MAPPER.createObjectNode();
         n.put("station", station);
         n.put("state", state);
         n.put("time", time.toString());
         n.put("overflowed", overflowed);
+        n.put("site_x_m", pose.x());
+        n.put("site_y_m", pose.y());
+        n.put("site_yaw_deg", pose.yawDeg());
         return n;
+    }
+
+    /** The station's site pose from its status, or null when it does not say. */
+    public static SiteTransform statusPose(ObjectNode n) {
+        JsonNode x = n.get("site_x_m"), y = n.get("site_y_m"), yaw = n.get("site_yaw_deg");
+        if (x == null || y == null || yaw == null || !x.isNumber() || !y.isNumber() || !yaw.isNumber()) return null;
+        try {
+            return new SiteTransform(x.asDouble(), y.asDouble(), yaw.asDouble());
+        } catch (IllegalArgumentException e) {
+            return null;
+        }
     }
 
     /** {@code epc}, {@code site_x_m}, {@code site_y_m}, {@code z_m}, {@code site_yaw_deg}, {@code side_up}, {@code time}, {@code seen_by}. */

@@ -60,7 +60,7 @@ public final class StationLink implements AutoCloseable {
         this.cfg = cfg;
         this.topics = new SiteTopics(cfg.site());
         this.log = log;
-        byte[] will = SiteMessages.bytes(SiteMessages.status(cfg.station(), "offline", Instant.now(), 0));
+        byte[] will = SiteMessages.bytes(SiteMessages.status(cfg.station(), "offline", Instant.now(), 0, cfg.sitePose()));
         MqttLink.Options o = MqttLink.Options.of(cfg.url(), "pose-station-" + cfg.site() + "-" + cfg.station())
                 .withCredentials(cfg.credentials()).withWill(new MqttLink.Will(topics.status(cfg.station()), will))
                 .withSessionExpiry(Duration.ofMinutes(10)).withVersion(cfg.version());
@@ -152,7 +152,7 @@ public final class StationLink implements AutoCloseable {
 
     private void publishStatus(String state) {
         link.publish(topics.status(cfg.station()), SiteMessages.bytes(SiteMessages.status(cfg.station(), state, Instant.now(),
-                outbox.overflowed())), 1, true);
+                outbox.overflowed(), cfg.sitePose())), 1, true);
     }
 
     /** Delivers what is queued (up to {@code timeout}), publishes {@code offline}, disconnects cleanly. */
@@ -165,7 +165,7 @@ public final class StationLink implements AutoCloseable {
             }
             if (link.isConnected()) {
                 link.publish(topics.status(cfg.station()), SiteMessages.bytes(SiteMessages.status(cfg.station(), "offline",
-                        Instant.now(), outbox.overflowed())), 1, true).get(2, java.util.concurrent.TimeUnit.SECONDS);
+                        Instant.now(), outbox.overflowed(), cfg.sitePose())), 1, true).get(2, java.util.concurrent.TimeUnit.SECONDS);
             }
         } catch (Exception e) {
             if (e instanceof InterruptedException) Thread.currentThread().interrupt();

@@ -27,7 +27,7 @@ import java.nio.file.Path;
 public final class MainController {
     @FXML private BorderPane root;
     @FXML private TabPane tabs;
-    @FXML private Tab liveTab, pipelineTab, autoIdTab;
+    @FXML private Tab liveTab, pipelineTab, autoIdTab, siteTab;
     @FXML private RadioMenuItem lightTheme, darkTheme;
     @FXML private MenuItem calibrateItem;
     @FXML private LiveViewController liveController;
@@ -39,6 +39,7 @@ public final class MainController {
     @FXML private StatusBarController statusController;
     @FXML private AutoIdController autoIdController;
     @FXML private FaultsController faultsController;
+    @FXML private SiteController siteController; // (issue 14) the Site tab
 
     private GuiContext ctx;
     private Stage stage;
@@ -56,6 +57,7 @@ public final class MainController {
         statusController.init(ctx);
         autoIdController.init(ctx);
         faultsController.init(ctx);
+        siteController.init(ctx);
         boolean dark = Themes.of(stage.getScene()) == Themes.DARK;
         (dark ? darkTheme : lightTheme).setSelected(true);
         tableController.setDark(dark);
@@ -65,6 +67,7 @@ public final class MainController {
     void close() {
         pipelineController.close();
         autoIdController.close();
+        siteController.close();
         if (wizard != null) wizard.close();
     }
 
@@ -94,6 +97,8 @@ public final class MainController {
     public Tab autoIdTab() { return autoIdTab; }
     public AutoIdController autoId() { return autoIdController; }
     public FaultsController faults() { return faultsController; }
+    public Tab siteTab() { return siteTab; }
+    public SiteController site() { return siteController; }
 
     public void setTheme(Themes t) {
         t.apply(stage.getScene());
