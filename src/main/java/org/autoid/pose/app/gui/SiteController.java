@@ -229,6 +229,7 @@ public final class SiteController {
 
     /** Stops the demo and the aggregator (the window is closing). */
     void close() {
+        if (worker.isShutdown()) return; // the window and the stage both close it
         worker.execute(this::stopAll);
         worker.shutdown();
     }
