@@ -29,6 +29,8 @@ class GuiSiteTest extends GuiTestSupport {
         List<String> rows = fx(() -> List.copyOf(site.boxesList().getItems()));
         assertThat(rows).allMatch(r -> r.startsWith("urn:epc:id:gid:95100000.12345.")).allMatch(r -> r.contains("(st0"));
         assertThat(fx(() -> site.aggregator().stations().get("st001").pose())).as("the station's site pose from its status").isNotNull();
+        waitUntil("several boxes drawn", 60, () -> site.boxesList().getItems().size() >= 2);
+        shootSmall(stage.getScene(), "gui-site.png");
         waitUntil("the button says Disconnect", 60, () -> site.connectButton().getText().equals("Disconnect"));
         fxRun(() -> site.connectButton().fire());
         waitUntil("disconnected", 60, () -> site.connectButton().getText().equals("Connect") && site.aggregator() == null);
