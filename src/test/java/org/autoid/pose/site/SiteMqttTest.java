@@ -198,6 +198,7 @@ class SiteMqttTest {
 
             // 30 mm apart: a conflict naming both, and the better station's pose, not an average
             a.publishEvent(okLine(EPC, 0.060, 0.010, 10, 1, 0.9, t.plusMillis(40)));
+            await("a's second pose", () -> rec.poses.size() == 3); // two stations' messages may overtake each other
             b.publishEvent(okLine(EPC, 0.010, -0.010, 190, 1, 0.3, t.plusMillis(60))); // site (0.090, 0.010)
             await("the conflict", () -> !rec.conflicts.isEmpty());
             Conflict c = rec.conflicts.get(0);

@@ -81,6 +81,8 @@ public final class MqttLink implements AutoCloseable {
     private final List<Runnable> onConnected = new CopyOnWriteArrayList<>();
     private final List<Consumer<Throwable>> onDisconnected = new CopyOnWriteArrayList<>();
     private final java.util.concurrent.ExecutorService inbound;
+    /** Hands incoming work to {@link #inbound}; after close the client's last notices are dropped, not thrown at RxJava. */
+    private final Executor inboundGate;
     private volatile boolean connected;
     private volatile boolean subscribed;
     private volatile boolean closed;
@@ -100,6 +102,13 @@ public final class MqttLink implements AutoCloseable {
             t.setDaemon(true);
             return t;
         });
+        inboundGate = r -> {
+            try {
+                inbound.execute(r);
+            } catch (java.util.concurrent.RejectedExecutionException closedAlready) {
+                // the link is closed: the client's session-end notice has no one to go to
+            }
+        };
         if (o.nettyExecutor() != null) {
             b = b.executorConfig(MqttClientExecutorConfig.builder().nettyExecutor(o.nettyExecutor())
                     .nettyThreads(Math.max(1, o.nettyThreads())).build());
@@ -117,7 +126,7 @@ public final class MqttLink implements AutoCloseable {
             v3 = null;
             if (handler != null) {
                 v5.publishes(MqttGlobalPublishFilter.ALL, p -> handler.accept(new Message(p.getTopic().toString(),
-                        p.getPayloadAsBytes(), p.isRetain())), inbound);
+                        p.getPayloadAsBytes(), p.isRetain())), inboundGate);
             }
         } else {
             Mqtt3ClientBuilder b3 = b.useMqttVersion3();
@@ -132,7 +141,7 @@ public final class MqttLink implements AutoCloseable {
             v5 = null;
             if (handler != null) {
                 v3.publishes(MqttGlobalPublishFilter.ALL, p -> handler.accept(new Message(p.getTopic().toString(),
-                        p.getPayloadAsBytes(), p.isRetain())), inbound);
+                        p.getPayloadAsBytes(), p.isRetain())), inboundGate);
             }
         }
     }
