@@ -96,4 +96,46 @@ class SiteBrokerRestartTest {
             broker.close();
         }
     }
+
+    /**
+     * The hard case for a broker without a write-ahead log: the aggregator is away, the broker has
+     * acknowledged and queued messages for it, and is SIGKILLed before its next save. The stations'
+     * replay of what was acknowledged in the last 10 s makes up for it.
+     */
+    @Test
+    void messagesQueuedForAnAbsentAggregatorSurviveABrokerKilledBeforeItSaved() throws Exception {
+        MosquittoBroker broker = Mosquitto.start(dir.resolve("broker2"), null);
+        List<String> log = new CopyOnWriteArrayList<>();
+        try {
+            SiteAggregator first = new SiteAggregator(SiteAggregator.Config.of(broker.url(), "absent"), log::add);
+            first.start();
+            assertThat(first.link().awaitConnected(Duration.ofSeconds(60))).isTrue();
+            Thread.sleep(1500); // the broker's autosave (1 s) writes the aggregator's session: the premise of the case
+            first.close();
+            StationLink st = SiteTesting.station(broker.url(), "absent", "a", dir, SiteTransform.IDENTITY, log);
+            st.start();
+            List<Long> sent = new ArrayList<>();
+            for (int i = 0; i < 300; i++) sent.add(st.publishEvent(okLine("urn:epc:id:gid:95100000.12345.1", 0.05, 0, i, 1, 0.9, Instant.now())));
+            await("acknowledged by the broker", () -> st.stats().acked() == 300);
+            broker.kill();
+            broker.start();
+            Map<Long, Integer> got = new ConcurrentHashMap<>();
+            SiteAggregator again = new SiteAggregator(SiteAggregator.Config.of(broker.url(), "absent"), log::add);
+            again.addListener(new SiteListener() {
+                @Override
+                public void accepted(String station, long seq, Instant t, boolean tag) {
+                    got.merge(seq, 1, Integer::sum);
+                }
+            });
+            again.start();
+            await("every event, after the restart", () -> got.keySet().containsAll(sent));
+            assertThat(got.values()).allMatch(n -> n == 1);
+            System.out.printf("absent aggregator, broker killed: %d sent, %d received once, %d replayed by the station%n", sent.size(),
+                    got.size(), st.stats().replayed());
+            st.close();
+            again.close();
+        } finally {
+            broker.close();
+        }
+    }
 }
