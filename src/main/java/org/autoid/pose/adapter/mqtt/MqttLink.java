@@ -256,20 +256,6 @@ public final class MqttLink implements AutoCloseable {
         close(Duration.ofSeconds(2));
     }
 
-    /** For tests: cut the connection without a DISCONNECT, so the broker publishes the Last Will. Stops reconnecting. */
-    void abort() {
-        closed = true;
-        // An MQTT 5 DISCONNECT with reason "disconnect with will message" makes the broker send the will at once.
-        if (v5 != null) {
-            try {
-                v5.disconnectWith().reasonCode(com.hivemq.client.mqtt.mqtt5.message.disconnect.Mqtt5DisconnectReasonCode.DISCONNECT_WITH_WILL_MESSAGE)
-                        .send().get(2, TimeUnit.SECONDS);
-            } catch (Exception ignored) {
-                // already gone
-            }
-        }
-    }
-
     public String clientId() {
         return options.clientId();
     }
