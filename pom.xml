@@ -37,15 +37,27 @@
     <dependency><groupId>org.glassfish.jaxb</groupId><artifactId>jaxb-runtime</artifactId><version>4.0.5</version></dependency>
     <dependency><groupId>dnsjava</groupId><artifactId>dnsjava</artifactId><version>3.6.3</version></dependency>
     <dependency><groupId>com.fazecast</groupId><artifactId>jSerialComm</artifactId><version>2.11.4</version></dependency>
+    <!-- (issue 15) LLRP readers (Impinj, Zebra): the LLRP Toolkit's message classes; its log4j 1.x calls go to SLF4J.
+         Not its MINA 1.1 network layer (the driver frames over a plain socket, docs/reader.md), and not xerces 2.4.0,
+         whose JAXP service entries would replace the JDK's XML parsers for the PML reader. -->
+    <dependency><groupId>org.llrp</groupId><artifactId>ltkjava</artifactId><version>1.0.0.7</version>
+      <exclusions>
+        <exclusion><groupId>log4j</groupId><artifactId>log4j</artifactId></exclusion>
+        <exclusion><groupId>org.apache.mina</groupId><artifactId>mina-core</artifactId></exclusion>
+        <exclusion><groupId>xerces</groupId><artifactId>xercesImpl</artifactId></exclusion>
+      </exclusions></dependency>
+    <dependency><groupId>org.slf4j</groupId><artifactId>log4j-over-slf4j</artifactId><version>2.0.17</version></dependency>
     <!-- Real cameras (station, issue 6). Its default driver needs Debian's libv4l-0 at run time; loaded only when a camera device is chosen. -->
     <dependency><groupId>com.github.sarxos</groupId><artifactId>webcam-capture</artifactId><version>0.3.12</version></dependency>
+    <!-- (issue 20) RTSP / H.264 / H.265 and GStreamer pipelines through the system GStreamer 1.22 (JNA bindings; loaded only for rtsp:// and camera pipelines) -->
+    <dependency><groupId>org.freedesktop.gstreamer</groupId><artifactId>gst1-java-core</artifactId><version>1.4.0</version></dependency>
     <!-- (issue 7) the operator's window; only the no-argument path touches these classes -->
     <dependency><groupId>org.openjfx</groupId><artifactId>javafx-controls</artifactId><version>${javafx.version}</version></dependency>
     <dependency><groupId>org.openjfx</groupId><artifactId>javafx-fxml</artifactId><version>${javafx.version}</version></dependency>
     <!-- (issue 14) the site over MQTT: client (MQTT 5, automatic reconnect) and the embedded demo broker -->
     <dependency><groupId>com.hivemq</groupId><artifactId>hivemq-mqtt-client</artifactId><version>1.4.2</version></dependency>
     <!-- moquette: only its in-memory broker is used (no persistence, metrics, error reporting, websockets over TLS); its
-         netty is aligned with the client's by the netty-bom below, its log4j binding dropped (Logback is the binding) -->
+         netty is aligned with the client's by the netty-bom (dependencyManagement), its log4j binding dropped (Logback is the binding) -->
     <dependency><groupId>io.moquette</groupId><artifactId>moquette-broker</artifactId><version>0.17</version>
       <exclusions>
         <exclusion><groupId>org.slf4j</groupId><artifactId>slf4j-reload4j</artifactId></exclusion>
@@ -66,10 +78,40 @@
     <dependency><groupId>org.testfx</groupId><artifactId>testfx-core</artifactId><version>4.0.18</version><scope>test</scope></dependency>
     <dependency><groupId>org.testfx</groupId><artifactId>testfx-junit5</artifactId><version>4.0.18</version><scope>test</scope></dependency>
     <dependency><groupId>org.testfx</groupId><artifactId>openjfx-monocle</artifactId><version>17.0.10</version><scope>test</scope></dependency>
+    <!-- the architecture as a test: core pure, adapters never reach up, no package cycles -->
+    <dependency><groupId>com.tngtech.archunit</groupId><artifactId>archunit-junit5</artifactId><version>1.5.0</version><scope>test</scope></dependency>
   </dependencies>
 
   <build>
     <plugins>
+      <!-- (issue 19) "pose version": the POM's version and the commit built, in org/autoid/pose/build.properties.
+           git itself, run in the project folder: git-commit-id-maven-plugin reads the main repository's commit
+           in a linked worktree (git worktree add; its issues 215, 882). No git or no checkout (a source tarball):
+           the build goes on and the version line says "commit unknown". -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-antrun-plugin</artifactId>
+        <version>3.2.0</version>
+        <executions>
+          <execution>
+            <id>build-properties</id>
+            <phase>generate-resources</phase>
+            <goals><goal>run</goal></goals>
+            <configuration>
+              <target>
+                <exec executable="git" dir="${project.basedir}" outputproperty="pose.git.commit" errorproperty="pose.git.error"
+                      failonerror="false" failifexecutionfails="false">
+                  <arg value="log"/><arg value="-1"/><arg value="--format=%H %cI"/>
+                </exec>
+                <property name="pose.git.commit" value=""/>
+                <echo file="${project.build.outputDirectory}/org/autoid/pose/build.properties" encoding="UTF-8">version=${project.version}
+commit=${pose.git.commit}
+</echo>
+              </target>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
@@ -92,6 +134,7 @@
             <!-- opening the window takes long on a loaded 2-core machine (TestFX's default is 60 s) -->
             <testfx.setup.timeout>180000</testfx.setup.timeout>
             <testfx.launch.timeout>180000</testfx.launch.timeout>
+            <pose.version>${project.version}</pose.version> <!-- (issue 19) BuildVersionTest -->
           </systemPropertyVariables>
         </configuration>
       </plugin>
@@ -130,4 +173,51 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- (issue 19) mvn -B -P deb package: target/pose_VERSION-1_amd64.deb made by jpackage (src/deb/build-deb.sh);
+         mvn -B -P deb verify also runs the package's tests (*IT, failsafe) on it. Outside the default build so
+         that mvn package and mvn verify need no jpackage, fakeroot or dpkg-deb and stay as fast as before. -->
+    <profile>
+      <id>deb</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <version>3.6.4</version>
+            <executions>
+              <execution>
+                <id>deb</id>
+                <phase>package</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>bash</executable>
+                  <arguments>
+                    <argument>${project.basedir}/src/deb/build-deb.sh</argument>
+                    <argument>${project.version}</argument>
+                    <argument>${project.build.directory}</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-failsafe-plugin</artifactId>
+            <version>3.5.4</version>
+            <executions>
+              <execution><goals><goal>integration-test</goal><goal>verify</goal></goals></execution>
+            </executions>
+            <configuration>
+              <systemPropertyVariables>
+                <pose.version>${project.version}</pose.version>
+                <pose.target>${project.build.directory}</pose.target>
+              </systemPropertyVariables>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

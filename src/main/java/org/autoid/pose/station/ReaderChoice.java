@@ -6,6 +6,8 @@ import org.autoid.pose.adapter.reader.BriReaderConfig;
 import org.autoid.pose.adapter.reader.SerialLink;
 import org.autoid.pose.adapter.reader.TagReader;
 import org.autoid.pose.adapter.reader.TcpLink;
+import org.autoid.pose.adapter.reader.llrp.LlrpReader;
+import org.autoid.pose.adapter.reader.llrp.LlrpReaderConfig;
 import org.autoid.pose.adapter.reader.sim.BriSimulator;
 import org.autoid.pose.adapter.reader.sim.SimTag;
 
@@ -40,6 +42,11 @@ public interface ReaderChoice {
     /** A network BRI reader ({@code host[:port]}, port 2189 by default), default reader settings. */
     static ReaderChoice tcp(String hostPort) {
         return new Tcp(hostPort, BriReaderConfig.defaults());
+    }
+
+    /** An LLRP reader ({@code host[:port]}, port 5084 by default: Impinj, Zebra, ...), default LLRP settings. */
+    static ReaderChoice llrp(String hostPort) {
+        return new Llrp(hostPort, LlrpReaderConfig.defaults());
     }
 
     /**
@@ -106,6 +113,30 @@ public interface ReaderChoice {
         @Override
         public String describe() {
             return "tcp " + hostPort;
+        }
+    }
+
+    /** A network reader speaking LLRP (issue 15, docs/reader.md "LLRP"). */
+    record Llrp(String hostPort, LlrpReaderConfig config) implements ReaderChoice {
+        public Llrp {
+            Objects.requireNonNull(config, "config");
+        }
+
+        /** The address, parsed (port 5084 if none is given). */
+        public HostPort address() {
+            return HostPort.parse(hostPort, LlrpReaderConfig.DEFAULT_PORT);
+        }
+
+        @Override
+        public TagReader open(Owned owned) {
+            if (hostPort == null || hostPort.isBlank()) throw new IllegalArgumentException("reader: give an LLRP reader's host[:port]");
+            address();
+            return LlrpReader.tcp(hostPort.strip(), config);
+        }
+
+        @Override
+        public String describe() {
+            return "llrp " + hostPort;
         }
     }
 }

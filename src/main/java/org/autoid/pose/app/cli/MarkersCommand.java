@@ -79,7 +79,7 @@ public final class MarkersCommand implements Callable<Integer> {
         else light = polarity == Polarity.LIGHT;
         if (calibration) {
             if (pml != null || side != null || moduleMm != null) throw UsageErrors.of(spec, "--calibration takes no --pml, --side or --module");
-            return CalibrationSheet.of(p).draw(light);
+            return CalibrationSheet.of(p).draw(light, "pose calibrate --sheet " + p.label());
         }
         if (side != null) {
             if (side < 1 || side > 6) throw UsageErrors.of(spec, "--side must be 1..6, was " + side);
@@ -107,6 +107,13 @@ public final class MarkersCommand implements Callable<Integer> {
     private Drawing fit(java.util.function.Supplier<Drawing> s) {
         try {
             return s.get();
+        } catch (org.autoid.pose.core.print.PrintRefusal e) {
+            // the drawing's advice, plus this command's way of printing single markers
+            throw UsageErrors.of(spec, e.getMessage() + switch (e.reason()) {
+                case MODULE_TOO_LARGE_FOR_FACE -> " with --side N --module MM";
+                case NET_TOO_LARGE_FOR_PAGE -> " with --side N";
+                case MARKER_TOO_LARGE_FOR_PAGE -> "";
+            });
         } catch (IllegalArgumentException e) {
             throw UsageErrors.of(spec, e.getMessage());
         }

@@ -4,6 +4,7 @@ import org.autoid.pose.adapter.reader.sim.BriSimulator;
 import org.autoid.pose.adapter.reader.sim.SimConnection;
 import org.autoid.pose.adapter.reader.sim.SimTag;
 import org.autoid.pose.adapter.reader.sim.SimTcpServer;
+import org.autoid.pose.adapter.reader.sim.llrp.LlrpSimulator;
 import org.autoid.pose.app.cli.options.DurationConverter;
 import org.autoid.pose.app.cli.options.ExitCodes;
 import org.autoid.pose.app.cli.options.UsageErrors;
@@ -30,8 +31,9 @@ import java.util.concurrent.TimeUnit;
  * or a TCP port, with a scripted set of tags and optional faults.
  */
 @Command(name = "reader-sim", mixinStandardHelpOptions = true,
-        description = {"Simulate an Intermec BRI reader on a pty or TCP port.",
+        description = {"Simulate an Intermec BRI reader on a pty or TCP port, or an LLRP reader on a TCP port.",
                 "Example: pose reader-sim --tcp 2189 --tags tags.txt",
+                "         pose reader-sim --llrp 5084 --tag 3005FB63AC1F3681EC880468:2",
                 "         socat -d -d pty,raw,echo=0,link=/tmp/ttyA pty,raw,echo=0,link=/tmp/ttyB &",
                 "         pose reader-sim --pty /tmp/ttyB --tag 3005FB63AC1F3681EC880468"})
 public final class ReaderSimCommand implements java.util.concurrent.Callable<Integer> {
@@ -43,12 +45,15 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
 
         @Option(names = "--tcp", paramLabel = "PORT", description = "Listen on this TCP port (0 = any free port; printed).")
         Integer tcp;
+
+        @Option(names = "--llrp", paramLabel = "PORT", description = "An LLRP reader on this TCP port (5084 on real readers; 0 = any free port).")
+        Integer llrp;
     }
 
     @ArgGroup(exclusive = true, multiplicity = "1")
     Front front;
 
-    @Option(names = "--bind", defaultValue = "127.0.0.1", description = "Address for --tcp (default ${DEFAULT-VALUE}).")
+    @Option(names = "--bind", defaultValue = "127.0.0.1", description = "Address for --tcp and --llrp (default ${DEFAULT-VALUE}).")
     String bind;
 
     @Option(names = "--tags", paramLabel = "FILE", description = "Tags file: lines 'EPC-hex [antenna] [from_ms] [to_ms]'.")
@@ -78,19 +83,19 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
     @Override
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
-        BriSimulator sim = new BriSimulator();
+        List<SimTag> field = new ArrayList<>();
         try {
-            List<SimTag> field = new ArrayList<>();
             if (tagsFile != null) field.addAll(org.autoid.pose.adapter.reader.sim.TagScript.load(tagsFile));
             for (String t : tags) {
                 int colon = t.indexOf(':');
                 field.add(colon < 0 ? SimTag.of(t) : SimTag.of(t.substring(0, colon), Integer.parseInt(t.substring(colon + 1))));
             }
-            sim.setTags(field);
         } catch (IOException | IllegalArgumentException e) {
-            sim.close();
             throw UsageErrors.of(spec, e.getMessage());
         }
+        if (front.llrp != null) return serveLlrp(out, field);
+        BriSimulator sim = new BriSimulator();
+        sim.setTags(field);
         sim.faults().dropEvery(dropEvery).corruptEvery(corruptEvery).replyDelayMs(delayMs).disconnectAfter(disconnectAfter);
         CountDownLatch stop = new CountDownLatch(1);
         try (ShutdownHook h = ShutdownHook.install("reader-sim-shutdown", stop::countDown)) {
@@ -106,6 +111,30 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
             }
         } finally {
             sim.close();
+        }
+        return ExitCodes.OK;
+    }
+
+    /** {@code --llrp PORT}: the same tags and faults on the LLRP simulator. */
+    private int serveLlrp(PrintWriter out, List<SimTag> field) throws Exception {
+        LlrpSimulator sim = new LlrpSimulator();
+        sim.setTags(field);
+        sim.faults().dropEvery(dropEvery).corruptEvery(corruptEvery).replyDelayMs(delayMs).disconnectAfter(disconnectAfter);
+        CountDownLatch stop = new CountDownLatch(1);
+        Thread hook = new Thread(stop::countDown, "reader-sim-shutdown");
+        Runtime.getRuntime().addShutdownHook(hook);
+        try {
+            LlrpSimulator.Server server = sim.listenTcp(InetAddress.getByName(bind), front.llrp);
+            out.println("reader-sim: LLRP on " + bind + ":" + server.port() + ", " + field.size() + " tags");
+            out.flush();
+            await(stop);
+        } finally {
+            sim.close();
+            try {
+                Runtime.getRuntime().removeShutdownHook(hook);
+            } catch (IllegalStateException ignored) {
+                // shutting down
+            }
         }
         return ExitCodes.OK;
     }

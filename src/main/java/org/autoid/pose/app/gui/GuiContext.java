@@ -19,6 +19,8 @@ import org.autoid.pose.adapter.camera.SimulatedCamera.Placement;
 import org.autoid.pose.adapter.camera.WebcamFrameSource;
 import org.autoid.pose.app.gui.feed.StationFeed;
 import org.autoid.pose.station.BuiltStation;
+import org.autoid.pose.adapter.camera.CameraCredentials;
+import org.autoid.pose.adapter.camera.GstFrameSource;
 import org.autoid.pose.station.CameraChoice;
 import org.autoid.pose.station.OnsChoice;
 import org.autoid.pose.station.ReaderChoice;
@@ -28,11 +30,19 @@ import org.autoid.pose.station.StationBuilder;
 import java.io.IOException;
 import java.net.URI;
 import java.nio.file.Path;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.RejectedExecutionException;
 
 /**
  * The controllers' shared application state (FX thread): the model, the active feed, the camera
  * parameters and the embedded PML's object. Switching the camera source closes the old feed and
  * starts the new one; the model stays.
+ *
+ * <p>The FX thread never waits for a device: stopping a feed (a station joins its threads and
+ * closes its camera and reader, seconds at worst) and starting the next one run on one background
+ * thread, in the order asked, so a new source is opened only after the old one has let go; the
+ * view says "stopping…" meanwhile.
  */
 public final class GuiContext implements AutoCloseable {
     /** The embedded PML of the paper's box (the GUI's own feeds; station sources get it through ONS → PML). */
@@ -47,6 +57,12 @@ public final class GuiContext implements AutoCloseable {
     private final ObjectProperty<BoxPlacement> placement = new SimpleObjectProperty<>(this, "placement");
     private final BooleanProperty simulated = new SimpleBooleanProperty(this, "simulated");
     private Feed feed;
+    /** Stops and starts feeds off the FX thread, one at a time, in the order asked. */
+    private final ExecutorService devices = Executors.newSingleThreadExecutor(r -> {
+        Thread t = new Thread(r, "gui-devices");
+        t.setDaemon(true);
+        return t;
+    });
     private SimulatedStation simStation;
     /** The reader and the ONS for the station sources that follow (the devices panel sets them). */
     private volatile ReaderChoice reader = ReaderChoice.simulator();
@@ -144,27 +160,43 @@ public final class GuiContext implements AutoCloseable {
         }
     }
 
-    /** The station on an MJPEG stream (the reader chosen in the devices panel). */
+    /**
+     * The station on an IP camera (the reader chosen in the devices panel): {@code http(s)://} MJPEG or
+     * {@code rtsp(s)://} through GStreamer (TCP); credentials from the URL or the environment. Connecting
+     * happens on the station's capture thread.
+     */
     public void useMjpeg(String url) {
         URI uri;
         try {
             uri = URI.create(url.trim());
-            if (uri.getScheme() == null || !uri.getScheme().startsWith("http") || uri.getHost() == null)
-                throw new IllegalArgumentException("not an http:// URL");
+            String scheme = uri.getScheme() == null ? "" : uri.getScheme().toLowerCase(java.util.Locale.ROOT);
+            if (!java.util.List.of("http", "https", "rtsp", "rtsps").contains(scheme) || uri.getHost() == null)
+                throw new IllegalArgumentException("not an http(s):// or rtsp:// URL");
         } catch (IllegalArgumentException e) {
             // The choice replaces a running stream even when it is refused: a failing stream left
             // running would keep overwriting this message with its own reconnect errors.
             if (feed != null && !simulated.get()) {
-                feed.close();
-                feed = null;
+                stopFeed();
                 model.cameraState("camera: none");
             }
-            model.error("camera source: '" + url + "' is not an MJPEG URL (" + e.getMessage() + ")");
+            model.error("camera source: '" + (url.contains("@") ? "…" + url.substring(url.lastIndexOf('@')) : url)
+                    + "' is not an MJPEG URL or RTSP URL (" + e.getMessage() + ")");
             return;
         }
         model.error(null);
-        model.cameraState("camera: connecting to " + uri);
-        useStationOn(new CameraChoice.Mjpeg(uri), () -> useMjpeg(url));
+        model.cameraState("camera: connecting to " + CameraCredentials.withoutUserInfo(uri));
+        useStationOn(new CameraChoice.Url(uri, null, GstFrameSource.Transport.TCP), () -> useMjpeg(url));
+    }
+
+    /** The station on a GStreamer pipeline (the station's sink appended unless the text names it). */
+    public void usePipeline(String pipeline) {
+        if (pipeline == null || pipeline.isBlank()) {
+            model.error("camera source: type a GStreamer pipeline first, e.g. v4l2src device=/dev/video0 ! jpegdec");
+            return;
+        }
+        model.error(null);
+        model.cameraState("camera: starting gstreamer " + pipeline.strip());
+        useStationOn(new CameraChoice.Pipeline(pipeline), () -> usePipeline(pipeline));
     }
 
     /** The station on webcam {@code index}; opening it (and its driver's discovery) runs off the FX thread. */
@@ -191,10 +223,7 @@ public final class GuiContext implements AutoCloseable {
             built = builder(source, camera.get()).build();
         } catch (IOException | FrameSourceException e) {
             // A refused source stops a running live source, as for a refused MJPEG URL.
-            if (feed != null && !simulated.get()) {
-                feed.close();
-                feed = null;
-            }
+            if (!simulated.get()) stopFeed();
             model.error("camera source: " + e.getMessage());
             model.cameraState("camera: none");
             return;
@@ -221,14 +250,42 @@ public final class GuiContext implements AutoCloseable {
     }
 
     private void switchTo(Feed f, boolean sim) {
-        if (feed != null) feed.close();
+        stopFeed();
         simStation = null;
         faults.attach(null);
         restartLive = null;
         feed = f;
         simulated.set(sim);
-        f.start();
+        onDevices(f::start, "starting the source");
         autoIdChanged.set(autoIdChanged.get() + 1);
+    }
+
+    /** A feed built elsewhere becomes the active one (tests: a station on an instrumented source). FX thread. */
+    void useFeed(Feed f, boolean sim) {
+        switchTo(f, sim);
+    }
+
+    /** Hands the active feed to the device thread to stop; the view says so until the next feed starts. FX thread. */
+    private void stopFeed() {
+        Feed old = feed;
+        feed = null;
+        if (old == null) return;
+        model.cameraState("camera: stopping…");
+        onDevices(old::close, "stopping the source");
+    }
+
+    private void onDevices(Runnable r, String what) {
+        try {
+            devices.execute(() -> {
+                try {
+                    r.run();
+                } catch (RuntimeException e) {
+                    model.error(what + ": " + e.getMessage());
+                }
+            });
+        } catch (RejectedExecutionException e) {
+            // the window is closed: nothing is started any more
+        }
     }
 
     /** New camera parameters for the active feed and the views. */
@@ -248,9 +305,10 @@ public final class GuiContext implements AutoCloseable {
         if (simStation != null) simStation.place(toPlacement(p));
     }
 
+    /** Stops the active feed off the FX thread; the device thread ends once it has stopped. */
     @Override
     public void close() {
-        if (feed != null) feed.close();
-        feed = null;
+        stopFeed();
+        devices.shutdown();
     }
 }
