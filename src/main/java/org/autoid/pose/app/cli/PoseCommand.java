@@ -44,6 +44,7 @@ public final class PoseCommand implements Callable<Integer> {
 
         cl.addSubcommand(new MarkersCommand());   // (issue 8) markers
         cl.addSubcommand(new CalibrateCommand()); // (issue 8) calibrate
+        cl.addSubcommand(new SiteCommand());      // (issue 14) site
         cl.setParameterExceptionHandler(UsageErrors.handler()); // bad arguments: one line, exit 2
         // (issue 19) --config FILE on every subcommand, and --version with the build's commit on each
         org.autoid.pose.app.cli.config.ConfigArguments.declare(cl);

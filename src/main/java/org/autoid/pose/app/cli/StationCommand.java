@@ -70,6 +70,7 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
     @Option(names = "--quiet", description = "No device/lookup lines on stderr.") boolean quiet;
     @Option(names = "--bench", description = "Measure the simulated station: end-to-end latency and frames/s at --size and --fps for --duration.") boolean bench;
     @Option(names = "--json", description = "--bench: one JSON line instead of the table.") boolean json;
+    @Mixin org.autoid.pose.app.cli.options.MqttStationOptions site; // (issue 14) --mqtt URL ...: also publish to the site
 
     @Spec CommandSpec spec;
 
@@ -160,11 +161,16 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
                 }
             }
         });
-        try (ShutdownHook h = ShutdownHook.install("station-shutdown", st::stop)) {
+        org.autoid.pose.site.StationLink uplink = SiteUplink.open(site, st, spec, err, quiet); // null without --mqtt
+        Runnable stopAll = () -> {
+            st.stop();
+            if (uplink != null) uplink.close(); // delivers what is queued, then a clean offline status
+        };
+        try (ShutdownHook h = ShutdownHook.install("station-shutdown", stopAll)) {
             st.start();
             stop.await(done);
         } finally {
-            st.stop();
+            stopAll.run();
             if (ew != null) {
                 ew.close();
                 epcisOut.close();
