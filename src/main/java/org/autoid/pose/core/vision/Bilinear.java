@@ -10,7 +10,8 @@ final class Bilinear {
     static double sample(GrayU8 g, double x, double y) {
         double fx = x - 0.5, fy = y - 0.5;
         if (fx < -0.5 || fy < -0.5 || fx > g.width - 0.5 || fy > g.height - 0.5) return Double.NaN;
-        int x0 = (int) Math.floor(fx), y0 = (int) Math.floor(fy);
+        // fx, fy ≥ -0.5 here, so truncating (fx + 1) and subtracting 1 is floor without the call.
+        int x0 = (int) (fx + 1) - 1, y0 = (int) (fy + 1) - 1;
         double ax = fx - x0, ay = fy - y0;
         int xa = Math.max(0, x0), xb = Math.min(g.width - 1, x0 + 1);
         int ya = Math.max(0, y0), yb = Math.min(g.height - 1, y0 + 1);

@@ -21,6 +21,12 @@ public final class EdgeRefiner {
 
     private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[4];
     private double[] profile = new double[64];
+    // Reused between calls so a refinement allocates only its result.
+    private final double[] sorted = new double[256];
+    private final boolean[] keep = new boolean[256];
+    private final double[][] lines = new double[4][6];
+    private final double[] point = new double[2];
+    private static final int[][] CORNER_EDGES = {{3, 2}, {1, 2}, {1, 0}, {3, 0}};
 
     /**
      * @param light true when the marker is lighter than its surround
@@ -31,7 +37,6 @@ public final class EdgeRefiner {
         double cx = bar.cx(), cy = bar.cy(), hl = bar.length() / 2, hw = bar.width() / 2;
         double module = bar.length() / 7;
         // Edge k: centre offset along its normal, normal (nx, ny), tangent (tx, ty), half extent.
-        double[][] lines = new double[4][];
         double fgSum = 0, bgSum = 0, rmsSum = 0;
         double[] widths = new double[4];
         int levelN = 0, pts = 0;
@@ -47,7 +52,7 @@ public final class EdgeRefiner {
                 }
                 double tx = -ny, ty = nx;
                 double ox, oy;
-                if (pass == 1 && lines[k] != null) {
+                if (pass == 1) {
                     // Second pass: centre the profiles on the first pass's line.
                     double[] l = lines[k];
                     double t = (cx - l[0]) * l[2] + (cy - l[1]) * l[3];
@@ -72,18 +77,16 @@ public final class EdgeRefiner {
                 }
                 if (got < 3) return null;
                 widths[k] = widthSum / got;
-                double[] line = fitLine(got);
+                double[] line = fitLine(got, lines[k]);
                 if (line == null) return null;
-                lines[k] = line;
                 rmsSum += line[4] * line[4] * line[5];
                 pts += (int) line[5];
             }
         }
         double[] corners = new double[8];
         // Corner order: marker (-3.5,-1.5), (3.5,-1.5), (3.5,1.5), (-3.5,1.5).
-        int[][] pairs = {{3, 2}, {1, 2}, {1, 0}, {3, 0}};
         for (int i = 0; i < 4; i++) {
-            double[] p = intersect(lines[pairs[i][0]], lines[pairs[i][1]]);
+            double[] p = intersect(lines[CORNER_EDGES[i][0]], lines[CORNER_EDGES[i][1]], point);
             if (p == null) return null;
             corners[2 * i] = p[0]; corners[2 * i + 1] = p[1];
         }
@@ -131,48 +134,54 @@ public final class EdgeRefiner {
         return out;
     }
 
-    /** Total least squares line through px/py[0..n); returns {x0, y0, dx, dy, rms, count}. */
-    private double[] fitLine(int n) {
-        double[] l = tls(n, null);
+    /** Total least squares line through px/py[0..n) into {@code out}: {x0, y0, dx, dy, rms, count}; null when degenerate. */
+    private double[] fitLine(int n, double[] out) {
+        Arrays.fill(keep, 0, n, true);
+        double[] l = tls(n, out);
         if (l == null) return null;
         for (int i = 0; i < n; i++) res[i] = Math.abs((px[i] - l[0]) * -l[3] + (py[i] - l[1]) * l[2]);
-        double[] sorted = Arrays.copyOf(res, n);
-        Arrays.sort(sorted);
+        System.arraycopy(res, 0, sorted, 0, n);
+        Arrays.sort(sorted, 0, n);
         double cut = Math.max(0.3, 3 * sorted[n / 2]);
-        boolean[] keep = new boolean[n];
         int kept = 0;
-        for (int i = 0; i < n; i++) if (res[i] <= cut) { keep[i] = true; kept++; }
-        if (kept >= 3 && kept < n) l = tls(n, keep);
+        for (int i = 0; i < n; i++) { keep[i] = res[i] <= cut; if (keep[i]) kept++; }
+        if (kept >= 3 && kept < n) l = tls(n, out);
         return l;
     }
 
-    private double[] tls(int n, boolean[] keep) {
+    /** TLS over the points with {@code keep[i]}. */
+    private double[] tls(int n, double[] out) {
         double mx = 0, my = 0;
         int c = 0;
-        for (int i = 0; i < n; i++) if (keep == null || keep[i]) { mx += px[i]; my += py[i]; c++; }
+        for (int i = 0; i < n; i++) if (keep[i]) { mx += px[i]; my += py[i]; c++; }
         if (c < 2) return null;
         mx /= c; my /= c;
         double sxx = 0, sxy = 0, syy = 0;
-        for (int i = 0; i < n; i++) if (keep == null || keep[i]) {
+        for (int i = 0; i < n; i++) if (keep[i]) {
             double dx = px[i] - mx, dy = py[i] - my;
             sxx += dx * dx; sxy += dx * dy; syy += dy * dy;
         }
         double ang = 0.5 * Math.atan2(2 * sxy, sxx - syy);
         double dx = Math.cos(ang), dy = Math.sin(ang);
         double ss = 0;
-        for (int i = 0; i < n; i++) if (keep == null || keep[i]) {
+        for (int i = 0; i < n; i++) if (keep[i]) {
             double r = (px[i] - mx) * -dy + (py[i] - my) * dx;
             ss += r * r;
         }
-        return new double[] {mx, my, dx, dy, Math.sqrt(ss / c), c};
+        out[0] = mx; out[1] = my; out[2] = dx; out[3] = dy; out[4] = Math.sqrt(ss / c); out[5] = c;
+        return out;
     }
 
-    static double[] intersect(double[] a, double[] b) {
+    static double[] intersect(double[] a, double[] b) { return intersect(a, b, new double[2]); }
+
+    /** Intersection of lines {x0, y0, dx, dy, ...} a and b into {@code out}; null when parallel. */
+    static double[] intersect(double[] a, double[] b, double[] out) {
         // a0 + s·da = b0 + t·db
         double det = a[2] * -b[3] - a[3] * -b[2];
         if (Math.abs(det) < 1e-9) return null;
         double rx = b[0] - a[0], ry = b[1] - a[1];
         double s = (rx * -b[3] - ry * -b[2]) / det;
-        return new double[] {a[0] + s * a[2], a[1] + s * a[3]};
+        out[0] = a[0] + s * a[2]; out[1] = a[1] + s * a[3];
+        return out;
     }
 }

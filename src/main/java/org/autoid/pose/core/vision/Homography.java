@@ -11,27 +11,30 @@ public final class Homography {
 
     /** From four source points (x, y pairs) to four destination points; null if degenerate. */
     public static Homography fit(double[] src, double[] dst) {
-        double[][] a = new double[8][9];
+        // One flat 8×9 augmented matrix, row r at 9r: fewer objects than an array of rows.
+        double[] a = new double[72];
         for (int i = 0; i < 4; i++) {
             double x = src[2 * i], y = src[2 * i + 1], u = dst[2 * i], v = dst[2 * i + 1];
-            a[2 * i] = new double[] {x, y, 1, 0, 0, 0, -u * x, -u * y, u};
-            a[2 * i + 1] = new double[] {0, 0, 0, x, y, 1, -v * x, -v * y, v};
+            int r0 = 18 * i, r1 = r0 + 9;
+            a[r0] = x; a[r0 + 1] = y; a[r0 + 2] = 1; a[r0 + 6] = -u * x; a[r0 + 7] = -u * y; a[r0 + 8] = u;
+            a[r1 + 3] = x; a[r1 + 4] = y; a[r1 + 5] = 1; a[r1 + 6] = -v * x; a[r1 + 7] = -v * y; a[r1 + 8] = v;
         }
         // Gaussian elimination with partial pivoting on the 8×8 system.
         for (int col = 0; col < 8; col++) {
             int piv = col;
-            for (int r = col + 1; r < 8; r++) if (Math.abs(a[r][col]) > Math.abs(a[piv][col])) piv = r;
-            if (Math.abs(a[piv][col]) < 1e-12) return null;
-            double[] t = a[col]; a[col] = a[piv]; a[piv] = t;
+            for (int r = col + 1; r < 8; r++) if (Math.abs(a[9 * r + col]) > Math.abs(a[9 * piv + col])) piv = r;
+            if (Math.abs(a[9 * piv + col]) < 1e-12) return null;
+            if (piv != col) for (int k = 0; k < 9; k++) { double t = a[9 * col + k]; a[9 * col + k] = a[9 * piv + k]; a[9 * piv + k] = t; }
+            double p = a[9 * col + col];
             for (int r = 0; r < 8; r++) {
                 if (r == col) continue;
-                double f = a[r][col] / a[col][col];
+                double f = a[9 * r + col] / p;
                 if (f == 0) continue;
-                for (int k = col; k < 9; k++) a[r][k] -= f * a[col][k];
+                for (int k = col; k < 9; k++) a[9 * r + k] -= f * a[9 * col + k];
             }
         }
         double[] h = new double[9];
-        for (int i = 0; i < 8; i++) h[i] = a[i][8] / a[i][i];
+        for (int i = 0; i < 8; i++) h[i] = a[9 * i + 8] / a[9 * i + i];
         h[8] = 1;
         return new Homography(h);
     }

@@ -41,6 +41,9 @@ public final class MarkerDetector {
     private final List<BlurFailure> blurFailures = new ArrayList<>();
     private final LocalThreshold local = new LocalThreshold();
     private final int[] hist = new int[256];
+    // Work space of the gray and threshold kernels, kept so a frame allocates only its result.
+    private final int[] histScratch = new int[GrayConverter.SCRATCH];
+    private final double[] thresholdWork = new double[ThresholdSelector.WORK];
     private GrayU8 gray, coarse;
     /** Set while scanning the coarse image: candidates are refined on this frame's full-resolution gray. */
     private RgbU8 fineFrame;
@@ -68,7 +71,7 @@ public final class MarkerDetector {
             coarseNanos = r.stageNanos();
         }
         long t0 = System.nanoTime();
-        GrayConverter.convert(frame, gray, hist);
+        GrayConverter.convert(frame, gray, hist, histScratch);
         long t1 = System.nanoTime();
         DetectionResult r = detectGray(gray, t1 - t0);
         if (coarseNanos == null) return r;
@@ -88,10 +91,10 @@ public final class MarkerDetector {
         long[] nanos = {0, 0, 0, 0};
         long t = System.nanoTime();
         if (coarse == null || coarse.width != frame.width / 2 || coarse.height != frame.height / 2) coarse = new GrayU8(frame.width / 2, frame.height / 2);
-        GrayConverter.convertSubsampled(frame, coarse, hist);
+        GrayConverter.convertSubsampled(frame, coarse, hist, histScratch);
         nanos[0] += System.nanoTime() - t;
         t = System.nanoTime();
-        ThresholdSelector.Choice choice = ThresholdSelector.select(hist);
+        ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;
         List<Rejection> rej = new ArrayList<>();
         List<MarkerObservation> found = new ArrayList<>();
@@ -123,7 +126,7 @@ public final class MarkerDetector {
             return new DetectionResult(List.of(), new ThresholdSelector.Choice(0, ThresholdSelector.Method.OTSU, -1, -1), false, 0, rej, nanos);
         }
         long t = System.nanoTime();
-        ThresholdSelector.Choice choice = ThresholdSelector.select(hist);
+        ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;
         Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
         int[] candidates = {0};

@@ -13,8 +13,15 @@ public final class ThresholdSelector {
 
     private ThresholdSelector() {}
 
-    public static Choice select(int[] hist) {
-        double[] sm = smooth(hist);
+    /** Length of the work array {@link #select(int[], double[])} needs. */
+    public static final int WORK = 512;
+
+    /** Allocates 4 KB of work space; the detector passes its own with {@link #select(int[], double[])}. */
+    public static Choice select(int[] hist) { return select(hist, new double[WORK]); }
+
+    /** As {@link #select(int[])}, smoothing in {@code work} ({@link #WORK} doubles, any content). */
+    public static Choice select(int[] hist, double[] work) {
+        double[] sm = smooth(hist, work);
         int p1 = 0;
         for (int i = 1; i < 256; i++) if (sm[i] > sm[p1]) p1 = i;
         // Second peak: the level farthest from the first, weighted by its height (two-peaks method).
@@ -73,17 +80,20 @@ public final class ThresholdSelector {
     }
 
     /** Two passes of a 5-bin box filter: removes the comb a JPEG or gain step leaves in histograms. */
-    static double[] smooth(int[] hist) {
-        double[] a = new double[256], b = new double[256];
-        for (int i = 0; i < 256; i++) a[i] = hist[i];
+    static double[] smooth(int[] hist) { return java.util.Arrays.copyOf(smooth(hist, new double[WORK]), 256); }
+
+    /** Smooths into {@code work}: the result is its first 256 entries (the rest is the intermediate pass). */
+    private static double[] smooth(int[] hist, double[] work) {
+        for (int i = 0; i < 256; i++) work[i] = hist[i];
         for (int pass = 0; pass < 2; pass++) {
+            // pass 0: work[0..256) -> work[256..512); pass 1: back.
+            int from = pass == 0 ? 0 : 256, to = 256 - from;
             for (int i = 0; i < 256; i++) {
                 double s = 0; int n = 0;
-                for (int k = i - 2; k <= i + 2; k++) if (k >= 0 && k < 256) { s += a[k]; n++; }
-                b[i] = s / n;
+                for (int k = i - 2; k <= i + 2; k++) if (k >= 0 && k < 256) { s += work[from + k]; n++; }
+                work[to + i] = s / n;
             }
-            double[] t = a; a = b; b = t;
         }
-        return a;
+        return work;
     }
 }
