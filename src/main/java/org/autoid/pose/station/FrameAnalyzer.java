@@ -15,7 +15,7 @@ import org.autoid.pose.core.pose.FramePose;
 import org.autoid.pose.core.pose.PoseFinder;
 import org.autoid.pose.core.vision.DetectionResult;
 import org.autoid.pose.core.vision.DetectorConfig;
-import org.autoid.pose.core.vision.MarkerDetector;
+import org.autoid.pose.core.vision.region.RegionSearch;
 import org.autoid.pose.core.vision.image.RgbU8;
 
 import java.util.ArrayList;
@@ -50,15 +50,16 @@ public final class FrameAnalyzer {
      * @param results     one per tag in the field, in the field's order
      * @param detectNanos time spent detecting
      * @param poseNanos   time spent on the lookups' answers and matching markers to boxes
+     * @param regionsOnly the detector searched only around the expected markers (a tracked frame, {@link RegionSearch})
      */
-    public record Analysis(DetectionResult detection, List<TagResult> results, long detectNanos, long poseNanos) {
+    public record Analysis(DetectionResult detection, List<TagResult> results, long detectNanos, long poseNanos, boolean regionsOnly) {
         public Analysis {
             results = List.copyOf(results);
         }
     }
 
     private final CameraParams camera;
-    private final MarkerDetector detector;
+    private final RegionSearch detector;
     private final BoxMatcher matcher;
 
     /**
@@ -66,15 +67,23 @@ public final class FrameAnalyzer {
      * @param moduleTolerance relative module fit accepted ({@link PoseSolver})
      */
     public FrameAnalyzer(CameraParams camera, boolean paperModel, double moduleTolerance, DetectorConfig detector) {
+        this(camera, paperModel, moduleTolerance, detector, 1);
+    }
+
+    /**
+     * @param fullFrameEvery the whole frame is searched every this many frames, in between only around the
+     *                       last frame's markers ({@link RegionSearch}); 1: every frame whole
+     */
+    public FrameAnalyzer(CameraParams camera, boolean paperModel, double moduleTolerance, DetectorConfig detector, int fullFrameEvery) {
         this.camera = Objects.requireNonNull(camera, "camera");
-        this.detector = new MarkerDetector(detector);
+        this.detector = new RegionSearch(detector, fullFrameEvery);
         CameraModel cm = paperModel ? new PaperCamera(camera) : new ExactCamera(camera);
         this.matcher = new BoxMatcher(new PoseFinder(new PoseSolver(cm, moduleTolerance)));
     }
 
     /** The analyzer a station with this configuration uses. */
     public static FrameAnalyzer of(StationConfig cfg) {
-        return new FrameAnalyzer(cfg.camera(), cfg.paperModel(), cfg.moduleTolerance(), cfg.detector());
+        return new FrameAnalyzer(cfg.camera(), cfg.paperModel(), cfg.moduleTolerance(), cfg.detector(), cfg.fullFrameEvery());
     }
 
     public CameraParams camera() {
@@ -127,7 +136,7 @@ public final class FrameAnalyzer {
                 out[i] = new TagResult(hex, lookups.decode(hex), Optional.of(infos.get(k)), status(fp), fp, fp.message());
             }
         }
-        return new Analysis(det, List.of(out), tDet - t0, System.nanoTime() - tDet);
+        return new Analysis(det, List.of(out), tDet - t0, System.nanoTime() - tDet, sizeOk && detector.lastWasRegions());
     }
 
     private static TagResult.Status status(FramePose fp) {

@@ -41,6 +41,7 @@ public record FrameInfo(long seq, Instant time, RgbU8 image, DetectionResult det
      * @param detectMs  marker detection
      * @param poseMs    matching markers to boxes and solving the poses
      * @param latencyMs from capture to this event (end to end)
+     * @param regionsOnly detection searched only around the expected markers (a tracked frame)
      */
-    public record Timings(double captureMs, double waitMs, double detectMs, double poseMs, double latencyMs) {}
+    public record Timings(double captureMs, double waitMs, double detectMs, double poseMs, double latencyMs, boolean regionsOnly) {}
 }

@@ -360,7 +360,7 @@ public final class Station implements AutoCloseable {
         long tTake = System.nanoTime();
         FrameAnalyzer.Analysis a = analyzer.analyze(f, field(), lookups);
         FrameInfo.Timings tm = new FrameInfo.Timings(f.captureMs(), (tTake - f.captureNanos()) / 1e6, a.detectNanos() / 1e6,
-                a.poseNanos() / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6);
+                a.poseNanos() / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6, a.regionsOnly());
         return FrameEvent.of(FrameInfo.of(f, a.detection(), tm, t.droppedBefore(), sourceName), a.results());
     }
 

@@ -7,6 +7,7 @@ import org.autoid.pose.adapter.pml.PmlClient;
 import org.autoid.pose.adapter.reader.TagReader;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.vision.DetectorConfig;
+import org.autoid.pose.core.vision.region.RegionSearch;
 
 import java.time.Duration;
 import java.util.Objects;
@@ -30,11 +31,13 @@ import java.util.Objects;
  * @param startupWait     capture starts only once a tag is in the field and its lookup has finished, or after
  *                        this long (zero: at once, for live cameras; a folder played once wants its first
  *                        frames to count)
+ * @param fullFrameEvery  live detection searches the whole frame every this many frames and, in between, only
+ *                        around the last markers (RegionSearch; 1 = always the whole frame)
  */
 public record StationConfig(FrameSource source, TagReader reader, CameraParams camera, boolean paperModel,
                             DetectorConfig detector, OnsResolver ons, PmlClient pml, Duration pollPeriod, int misses,
                             Duration lookupTimeout, Duration lookupRetry, double moduleTolerance,
-                            Duration startupWait) {
+                            Duration startupWait, int fullFrameEvery) {
     public StationConfig {
         Objects.requireNonNull(source, "source");
         Objects.requireNonNull(reader, "reader");
@@ -46,6 +49,7 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         Objects.requireNonNull(lookupTimeout, "lookupTimeout");
         Objects.requireNonNull(lookupRetry, "lookupRetry");
         Objects.requireNonNull(startupWait, "startupWait");
+        if (fullFrameEvery < 1) throw new IllegalArgumentException("fullFrameEvery must be at least 1, not " + fullFrameEvery);
     }
 
     /** Defaults: exact model, auto polarity, the embedded ONS table, 250 ms polls, 3 misses, 5 s lookup timeout, 2 s retry, 12 % module tolerance. */
@@ -67,6 +71,7 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         private Duration lookupRetry = Duration.ofSeconds(2);
         private double moduleTolerance = 0.12;
         private Duration startupWait = Duration.ZERO;
+        private int fullFrameEvery = RegionSearch.DEFAULT_FULL_FRAME_EVERY;
 
         private Builder(FrameSource source, TagReader reader, CameraParams camera) {
             this.source = source;
@@ -84,11 +89,12 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         public Builder lookupRetry(Duration v) { lookupRetry = v; return this; }
         public Builder moduleTolerance(double v) { moduleTolerance = v; return this; }
         public Builder startupWait(Duration v) { startupWait = v; return this; }
+        public Builder fullFrameEvery(int v) { fullFrameEvery = v; return this; }
 
         public StationConfig build() {
             return new StationConfig(source, reader, camera, paperModel, detector,
                     ons != null ? ons : StaticOnsTable.embedded(), pml != null ? pml : new PmlClient(),
-                    pollPeriod, misses, lookupTimeout, lookupRetry, moduleTolerance, startupWait);
+                    pollPeriod, misses, lookupTimeout, lookupRetry, moduleTolerance, startupWait, fullFrameEvery);
         }
     }
 }

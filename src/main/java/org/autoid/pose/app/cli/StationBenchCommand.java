@@ -47,8 +47,10 @@ final class StationBenchCommand {
     private final double rate;
     private final Duration duration;
     private final boolean json;
+    private final int fullFrameEvery;
 
-    StationBenchCommand(FrameSize size, double rate, Duration duration, boolean json) {
+    StationBenchCommand(FrameSize size, double rate, Duration duration, boolean json, int fullFrameEvery) {
+        this.fullFrameEvery = fullFrameEvery;
         this.size = size;
         this.rate = rate;
         this.duration = duration;
@@ -76,12 +78,13 @@ final class StationBenchCommand {
         Station.Stats s0, s1;
         long cpu0, cpu1;
         var os = (com.sun.management.OperatingSystemMXBean) java.lang.management.ManagementFactory.getOperatingSystemMXBean();
-        try (BuiltStation built = new StationBuilder(prerendered).reader(ReaderChoice.simulator()).cameraParams(scene.camera()).build()) {
+        try (BuiltStation built = new StationBuilder(prerendered).reader(ReaderChoice.simulator()).cameraParams(scene.camera())
+                .settings(b -> b.fullFrameEvery(fullFrameEvery)).build()) {
             Station st = built.station();
             st.addListener(e -> {
                 if (e instanceof FrameEvent f && measuring.get()) {
                     var t = f.frame().timings();
-                    samples.add(new double[] {t.latencyMs(), t.detectMs(), t.poseMs()});
+                    samples.add(new double[] {t.latencyMs(), t.detectMs(), t.poseMs(), t.regionsOnly() ? 1 : 0});
                     all.incrementAndGet();
                     if (!f.results().isEmpty() && f.results().get(0).status() == TagResult.Status.OK) ok.incrementAndGet();
                 }
@@ -100,6 +103,10 @@ final class StationBenchCommand {
             secs = (t1 - t0) / 1e9;
         }
         double[] l = ErrorTable.stats(column(samples, 0)), dt = ErrorTable.stats(column(samples, 1)), ps = ErrorTable.stats(column(samples, 2));
+        // Tracked frames (only the regions around the last markers searched) apart from whole-frame searches.
+        double[] dTracked = ErrorTable.stats(column(samples, 1, 1)), dWhole = ErrorTable.stats(column(samples, 1, 0));
+        long tracked = samples.stream().filter(r -> r[3] == 1).count();
+        double trackedFraction = samples.isEmpty() ? 0 : (double) tracked / samples.size();
         double processedFps = (s1.processed() - s0.processed()) / secs, capturedFps = (s1.captured() - s0.captured()) / secs;
         long dropped = s1.dropped() - s0.dropped();
         double cores = (cpu1 - cpu0) / 1e9 / secs;
@@ -111,6 +118,9 @@ final class StationBenchCommand {
             o.put("detect_median_ms", dt[0]); o.put("detect_p95_ms", dt[1]); o.put("pose_median_ms", ps[0]); o.put("pose_p95_ms", ps[1]);
             o.put("ok_fraction", all.get() == 0 ? 0 : (double) ok.get() / all.get()); o.put("cpu_cores_used", cores);
             o.put("render_ms_per_frame", renderMs);
+            o.put("full_frame_every", fullFrameEvery); o.put("tracked_fraction", trackedFraction);
+            o.put("detect_tracked_median_ms", dTracked[0]); o.put("detect_tracked_p95_ms", dTracked[1]);
+            o.put("detect_full_median_ms", dWhole[0]); o.put("detect_full_p95_ms", dWhole[1]);
             out.println(new ObjectMapper().writeValueAsString(o));
         } else {
             out.printf(Locale.ROOT, "station bench: %dx%d simulated frames at %.0f fps requested, %.1f s measured (after 2 s warm-up), %d processors%n",
@@ -120,11 +130,18 @@ final class StationBenchCommand {
             out.printf(Locale.ROOT, "%-22s %10s %10s%n", "", "median ms", "p95 ms");
             out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "latency capture->event", l[0], l[1]);
             out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "  detect", dt[0], dt[1]);
+            out.printf(Locale.ROOT, "%-22s %10.3f %10.3f   (%.0f %% of frames; whole frame every %d)%n", "    tracked frames", dTracked[0], dTracked[1], 100 * trackedFraction, fullFrameEvery);
+            out.printf(Locale.ROOT, "%-22s %10.3f %10.3f%n", "    whole-frame search", dWhole[0], dWhole[1]);
             out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "  match+pose", ps[0], ps[1]);
             out.printf(Locale.ROOT, "cpu         %.2f cores used by the process (render beforehand: %.1f ms/frame, not counted)%n", cores, renderMs);
         }
         out.flush();
         return ExitCodes.OK;
+    }
+
+    /** Column c of the rows whose flag (column 3) is {@code flag}. */
+    private static double[] column(List<double[]> rows, int c, int flag) {
+        return column(rows.stream().filter(r -> r[3] == flag).toList(), c);
     }
 
     private static double[] column(List<double[]> rows, int c) {

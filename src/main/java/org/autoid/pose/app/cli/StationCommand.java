@@ -14,6 +14,7 @@ import org.autoid.pose.app.cli.options.StopOptions;
 import org.autoid.pose.app.cli.options.UsageErrors;
 import org.autoid.pose.core.autoid.Epc;
 import org.autoid.pose.core.geometry.CameraParams;
+import org.autoid.pose.core.vision.region.RegionSearch;
 import org.autoid.pose.station.BuiltStation;
 import org.autoid.pose.station.CameraEvent;
 import org.autoid.pose.station.EpcisWriter;
@@ -70,6 +71,8 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
     @Option(names = "--quiet", description = "No device/lookup lines on stderr.") boolean quiet;
     @Option(names = "--bench", description = "Measure the simulated station: end-to-end latency and frames/s at --size and --fps for --duration.") boolean bench;
     @Option(names = "--json", description = "--bench: one JSON line instead of the table.") boolean json;
+    @Option(names = "--full-frame-every", paramLabel = "N", defaultValue = "" + RegionSearch.DEFAULT_FULL_FRAME_EVERY,
+            description = "Search the whole frame every N frames, in between only around the last markers; 1 = every frame whole (default ${DEFAULT-VALUE}).") int fullFrameEvery;
 
     @Spec CommandSpec spec;
 
@@ -83,9 +86,10 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
         } catch (IllegalArgumentException e) {
             throw UsageErrors.of(spec, "--epc: " + e.getMessage());
         }
+        if (fullFrameEvery < 1) throw UsageErrors.of(spec, "--full-frame-every must be at least 1, not " + fullFrameEvery);
         if (bench) {
             return new StationBenchCommand(cameraOptions.size(), cameraOptions.fpsGiven() ? cameraOptions.fps() : StationBenchCommand.DEFAULT_FPS,
-                    stop.duration() != null ? stop.duration() : StationBenchCommand.DEFAULT_DURATION, json).run(spec.commandLine().getOut());
+                    stop.duration() != null ? stop.duration() : StationBenchCommand.DEFAULT_DURATION, json, fullFrameEvery).run(spec.commandLine().getOut());
         }
         CameraParams cam = cameraOptions.cameraParams();
         if (cam == null && !cameraOptions.simulated()) {
@@ -95,7 +99,7 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
         Duration startupWait = cameraOptions.folderOnce() ? lookupTimeout.plusSeconds(1) : Duration.ZERO;
         StationBuilder builder = new StationBuilder(cameraOptions.choice(cam)).cameraParams(cam)
                 .reader(readerOptions.choice(BriReaderConfig.defaults(), epcHex)).ons(onsOptions.choice())
-                .settings(b -> b.paperModel(model.paper()).lookupTimeout(lookupTimeout).pollPeriod(readerOptions.period()).startupWait(startupWait));
+                .settings(b -> b.paperModel(model.paper()).lookupTimeout(lookupTimeout).pollPeriod(readerOptions.period()).startupWait(startupWait).fullFrameEvery(fullFrameEvery));
         BuiltStation built;
         try {
             built = builder.build();

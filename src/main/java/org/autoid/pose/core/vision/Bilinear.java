@@ -6,6 +6,14 @@ import org.autoid.pose.core.vision.image.GrayU8;
 final class Bilinear {
     private Bilinear() {}
 
+    /**
+     * Whether (x, y) lies where {@link #sample} needs no clamping: its four pixels (x0, y0) … (x0 + 1, y0 + 1)
+     * are all in the image. True at both ends of a segment means true along it.
+     */
+    static boolean unclamped(GrayU8 g, double x, double y) {
+        return x >= 0.501 && y >= 0.501 && x < g.width - 0.501 && y < g.height - 0.501; // a hair inside: rounding along the segment
+    }
+
     /** Gray at (x, y), clamped to the image; NaN outside it. */
     static double sample(GrayU8 g, double x, double y) {
         double fx = x - 0.5, fy = y - 0.5;

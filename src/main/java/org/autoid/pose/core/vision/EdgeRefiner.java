@@ -107,10 +107,26 @@ public final class EdgeRefiner {
         double[] s = profile;
         double inside = 0, outside = 0;
         int ni = 0, no = 0;
+        // The whole profile inside the image (the usual case): bilinear without clamping or NaN checks,
+        // the same values as Bilinear.sample there.
+        double d0 = -reach + phase * step, d1 = -reach + (m - 1 + phase) * step;
+        boolean within = Bilinear.unclamped(g, bx + d0 * nx, by + d0 * ny) && Bilinear.unclamped(g, bx + d1 * nx, by + d1 * ny);
+        byte[] px8 = g.data;
+        int stride = g.stride, off = g.offset;
         for (int j = 0; j < m; j++) {
             double d = -reach + (j + phase) * step;
-            double v = Bilinear.sample(g, bx + d * nx, by + d * ny);
-            if (Double.isNaN(v)) return null;
+            double v;
+            if (within) {
+                double fx = bx + d * nx - 0.5, fy = by + d * ny - 0.5;
+                int x0 = (int) fx, y0 = (int) fy, i = off + y0 * stride + x0;
+                double ax = fx - x0, ay = fy - y0;
+                double top = (px8[i] & 0xFF) * (1 - ax) + (px8[i + 1] & 0xFF) * ax;
+                double bot = (px8[i + stride] & 0xFF) * (1 - ax) + (px8[i + stride + 1] & 0xFF) * ax;
+                v = top * (1 - ay) + bot * ay;
+            } else {
+                v = Bilinear.sample(g, bx + d * nx, by + d * ny);
+                if (Double.isNaN(v)) return null;
+            }
             s[j] = v;
             // Levels from the outer 40 % of the window on each side.
             if (d < -0.6 * reach) { inside += v; ni++; } else if (d > 0.6 * reach) { outside += v; no++; }

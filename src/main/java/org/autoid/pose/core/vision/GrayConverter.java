@@ -3,27 +3,22 @@ package org.autoid.pose.core.vision;
 import org.autoid.pose.core.vision.image.GrayU8;
 import org.autoid.pose.core.vision.image.RgbU8;
 
-import java.lang.invoke.MethodHandles;
-import java.lang.invoke.VarHandle;
-import java.nio.ByteOrder;
 import java.util.Arrays;
 
 /**
  * Colour to gray with the NTSC luma weights 0.299 R + 0.587 G + 0.114 B (paper §4.2), fused with
  * the 256-bin histogram the threshold needs, so the frame is read once.
  *
- * <p>Why the loops look the way they do (docs/performance.md): one pixel is one unaligned 32-bit
- * load (R, G, B and the next byte) instead of three byte loads, each row is a loop over a single
- * counter so the JIT can hoist the bounds checks, and the histogram is counted into two
- * interleaved halves of a caller-owned scratch array (neighbouring pixels are usually the same
- * gray, and one shared counter would make every increment wait for the previous one).
+ * <p>The histogram is counted into two interleaved halves of a caller-owned scratch array
+ * (neighbouring pixels are usually the same gray, and one shared counter would make every
+ * increment wait for the previous one); the detector passes its own, so a frame allocates nothing
+ * here. (One 32-bit load a pixel instead of three byte loads was tried and was no faster on this
+ * machine: docs/performance.md.)
  */
 public final class GrayConverter {
     // 16-bit fixed point weights; they sum to 65536 so white stays 255.
     private static final int WR = 19595, WG = 38470, WB = 7471;
-    /** Little-endian int view of a byte array: byte i is bits 0–7, i+1 bits 8–15, i+2 bits 16–23. */
-    private static final VarHandle INT = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
-    /** Length of the scratch histogram {@link #convert(RgbU8, GrayU8, int[], int[])} needs. */
+    /** Length of the scratch histogram the overloads with {@code scratch} need. */
     public static final int SCRATCH = 512;
 
     private GrayConverter() {}
@@ -38,31 +33,30 @@ public final class GrayConverter {
         if (dst.width != src.width || dst.height != src.height) throw new IllegalArgumentException("gray size differs from colour size");
         byte[] s = src.data, d = dst.data;
         int w = src.width;
-        if (hist == null) {
-            for (int y = 0; y < src.height; y++) grayRow(s, src.offset + y * src.stride, d, dst.offset + y * dst.stride, w, lastRowOfData(src, y));
-            return;
-        }
         int[] h = scratch;
-        Arrays.fill(h, 0, SCRATCH, 0);
+        if (hist != null) Arrays.fill(h, 0, SCRATCH, 0);
         for (int y = 0; y < src.height; y++) {
-            int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride;
-            // The int load of pixel x reads one byte past it: the row's last pixel is read bytewise
-            // when the data ends there.
-            int n = lastRowOfData(src, y) ? w - 1 : w, pairs = n >> 1;
-            for (int x = 0; x < pairs; x++) {
-                int a = luma((int) INT.get(s, si + 6 * x)), b = luma((int) INT.get(s, si + 6 * x + 3));
-                d[di + 2 * x] = (byte) a;
-                d[di + 2 * x + 1] = (byte) b;
-                h[a]++;
-                h[256 + b]++;
-            }
-            for (int x = 2 * pairs; x < w; x++) {
-                int g = lumaBytes(s, si + 3 * x);
-                d[di + x] = (byte) g;
-                h[g]++;
+            int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride, end = di + w;
+            if (hist != null) {
+                for (; di + 1 < end; di += 2, si += 6) {
+                    int g0 = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
+                    int g1 = (WR * (s[si + 3] & 0xFF) + WG * (s[si + 4] & 0xFF) + WB * (s[si + 5] & 0xFF) + 32768) >>> 16;
+                    d[di] = (byte) g0;
+                    d[di + 1] = (byte) g1;
+                    h[g0]++;
+                    h[256 + g1]++;
+                }
+                if (di < end) {
+                    int g = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
+                    d[di] = (byte) g;
+                    h[g]++;
+                }
+            } else {
+                for (; di < end; di++, si += 3)
+                    d[di] = (byte) ((WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16);
             }
         }
-        for (int i = 0; i < 256; i++) hist[i] = h[i] + h[256 + i];
+        if (hist != null) for (int i = 0; i < 256; i++) hist[i] = h[i] + h[256 + i];
     }
 
     /**
@@ -80,20 +74,19 @@ public final class GrayConverter {
         int[] h = scratch;
         Arrays.fill(h, 0, SCRATCH, 0);
         byte[] s = src.data, d = dst.data;
-        int cw = dst.width;
         for (int y = 0; y < dst.height; y++) {
-            // Coarse pixel x is full pixel 2x; its int load ends inside full pixel 2x + 1, always in the row.
-            int si = src.offset + 2 * y * src.stride, di = dst.offset + y * dst.stride, pairs = cw >> 1;
-            for (int x = 0; x < pairs; x++) {
-                int a = luma((int) INT.get(s, si + 12 * x)), b = luma((int) INT.get(s, si + 12 * x + 6));
-                d[di + 2 * x] = (byte) a;
-                d[di + 2 * x + 1] = (byte) b;
-                h[a]++;
-                h[256 + b]++;
+            int si = src.offset + 2 * y * src.stride, di = dst.offset + y * dst.stride, end = di + dst.width;
+            for (; di + 1 < end; di += 2, si += 12) {
+                int g0 = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
+                int g1 = (WR * (s[si + 6] & 0xFF) + WG * (s[si + 7] & 0xFF) + WB * (s[si + 8] & 0xFF) + 32768) >>> 16;
+                d[di] = (byte) g0;
+                d[di + 1] = (byte) g1;
+                h[g0]++;
+                h[256 + g1]++;
             }
-            if ((cw & 1) != 0) {
-                int g = lumaBytes(s, si + 6 * (cw - 1));
-                d[di + cw - 1] = (byte) g;
+            if (di < end) {
+                int g = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
+                d[di] = (byte) g;
                 h[g]++;
             }
         }
@@ -102,40 +95,20 @@ public final class GrayConverter {
 
     /** Converts only the rectangle [x0, x1) × [y0, y1) of {@code src} into the same place of {@code dst}. */
     public static void convertRegion(RgbU8 src, GrayU8 dst, int x0, int y0, int x1, int y1) {
-        if (x1 <= x0) return;
         byte[] s = src.data, d = dst.data;
-        for (int y = y0; y < y1; y++)
-            grayRow(s, src.offset + y * src.stride + 3 * x0, d, dst.offset + y * dst.stride + x0, x1 - x0,
-                    x1 == src.width && lastRowOfData(src, y));
+        for (int y = y0; y < y1; y++) {
+            int si = src.offset + y * src.stride + 3 * x0, di = dst.offset + y * dst.stride + x0, end = di + (x1 - x0);
+            for (; di < end; di++, si += 3)
+                d[di] = (byte) ((WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16);
+        }
     }
 
     /** Histogram of a gray image (for frames that arrive gray). */
     public static void histogram(GrayU8 img, int[] hist) {
-        Arrays.fill(hist, 0);
+        java.util.Arrays.fill(hist, 0);
         for (int y = 0; y < img.height; y++) {
             int i = img.offset + y * img.stride, end = i + img.width;
             for (; i < end; i++) hist[img.data[i] & 0xFF]++;
         }
-    }
-
-    /** n pixels of one row; {@code bytewiseLast}: the data ends with this row's last pixel. */
-    private static void grayRow(byte[] s, int si, byte[] d, int di, int n, boolean bytewiseLast) {
-        int m = bytewiseLast ? n - 1 : n;
-        for (int x = 0; x < m; x++) d[di + x] = (byte) luma((int) INT.get(s, si + 3 * x));
-        if (bytewiseLast && n > 0) d[di + n - 1] = (byte) lumaBytes(s, si + 3 * (n - 1));
-    }
-
-    /** Whether the int load of row y's last pixel would read past the data. */
-    private static boolean lastRowOfData(RgbU8 src, int y) {
-        return src.offset + y * src.stride + 3 * src.width + 1 > src.data.length;
-    }
-
-    /** Luma of the R, G, B bytes in bits 0–23 of a little-endian int load. */
-    private static int luma(int rgbx) {
-        return (WR * (rgbx & 0xFF) + WG * ((rgbx >>> 8) & 0xFF) + WB * ((rgbx >>> 16) & 0xFF) + 32768) >>> 16;
-    }
-
-    private static int lumaBytes(byte[] s, int i) {
-        return (WR * (s[i] & 0xFF) + WG * (s[i + 1] & 0xFF) + WB * (s[i + 2] & 0xFF) + 32768) >>> 16;
     }
 }

@@ -1,0 +1,105 @@
+package org.autoid.pose.core.vision;
+
+import org.autoid.pose.core.geometry.CameraParams;
+import org.autoid.pose.core.sim.SceneRenderer;
+import org.autoid.pose.core.sim.SceneSpec;
+import org.autoid.pose.core.sim.SceneSuites;
+import org.autoid.pose.core.vision.image.GrayU8;
+import org.autoid.pose.core.vision.image.RgbU8;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.BenchmarkMode;
+import org.openjdk.jmh.annotations.Fork;
+import org.openjdk.jmh.annotations.Measurement;
+import org.openjdk.jmh.annotations.Mode;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
+import org.openjdk.jmh.annotations.Scope;
+import org.openjdk.jmh.annotations.Setup;
+import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.Warmup;
+
+import java.util.SplittableRandom;
+import java.util.concurrent.TimeUnit;
+
+/**
+ * Each stage of the detector (issue 16) on one rendered frame of the bench's kind (nominal scene,
+ * paper rig at the size, marker in view): gray + histogram, coarse gray, threshold, labelling,
+ * hole filling, edge fit, cell reading, and the whole detection. Run:
+ * {@code mvn -P jmh package -DskipTests && java -jar target/benchmarks.jar}.
+ */
+@State(Scope.Thread)
+// Sample time: the median (p0.50) of single calls, robust on a shared, loaded machine where averages are not.
+@BenchmarkMode(Mode.SampleTime)
+@OutputTimeUnit(TimeUnit.MICROSECONDS)
+@Warmup(iterations = 3, time = 1)
+@Measurement(iterations = 5, time = 1)
+@Fork(1)
+public class DetectorStagesBenchmark {
+    @Param({"640x480"}) public String size;
+
+    private RgbU8 frame;
+    private GrayU8 gray, coarse;
+    private final int[] hist = new int[256], scratch = new int[GrayConverter.SCRATCH];
+    private final double[] work = new double[ThresholdSelector.WORK];
+    private int threshold, marker;
+    private final CollectionLabeler labeler = new CollectionLabeler();
+    private final PixelCollections pcs = new PixelCollections();
+    private final HoleFiller filler = new HoleFiller();
+    private final EdgeRefiner refiner = new EdgeRefiner();
+    private final SideReader reader = new SideReader();
+    private final MarkerDetector detector = new MarkerDetector();
+    private FilledBar bar;
+    private Homography h;
+
+    @Setup
+    public void setUp() {
+        String[] wh = size.split("x");
+        int w = Integer.parseInt(wh[0]), ht = Integer.parseInt(wh[1]);
+        CameraParams rig = CameraParams.paperRig();
+        CameraParams cam = CameraParams.of(w, ht, rig.heightM(), rig.fovXDeg(), CameraParams.squarePixelFovY(rig.fovXDeg(), w, ht),
+                rig.tiltXDeg(), rig.tiltYDeg(), rig.lensK());
+        SceneSpec s = SceneSuites.suite(SceneSuites.NOMINAL, 1, 7).get(0);
+        var side = s.pose().sideUp();
+        double[] xy = SceneSuites.placeMarkerInFrame(cam, s.box(), side, s.pose().yawDeg(), new SplittableRandom(7));
+        frame = SceneRenderer.render(s.toBuilder().camera(cam).resting(side, xy[0], xy[1], s.pose().yawDeg()).build()).image();
+        gray = new GrayU8(w, ht);
+        coarse = new GrayU8(w / 2, ht / 2);
+        GrayConverter.convert(frame, gray, hist, scratch);
+        threshold = ThresholdSelector.select(hist, work).value();
+        DetectionResult r = detector.detect(frame);
+        if (!r.found()) throw new IllegalStateException("no marker in the benchmark frame: " + r.rejections());
+        MarkerObservation m = r.markers().get(0);
+        boolean light = m.polarity() == Polarity.LIGHT;
+        labeler.label(gray, light, threshold, null, pcs);
+        // The collection under the marker's centre.
+        marker = -1;
+        double best = Double.MAX_VALUE;
+        for (int c = 0; c < pcs.count(); c++) {
+            if (pcs.area(c) < 50) continue;
+            double d = Math.hypot(pcs.centroidX(c) - m.u(), pcs.centroidY(c) - m.v());
+            if (d < best) { best = d; marker = c; }
+        }
+        bar = filler.fill(pcs, marker);
+        EdgeRefiner.Result e = refiner.refine(gray, bar, light);
+        h = Homography.fit(MarkerCorners.OUTER, e.corners());
+        lightMarker = light;
+    }
+
+    private boolean lightMarker;
+
+    @Benchmark public int grayAndHistogram() { GrayConverter.convert(frame, gray, hist, scratch); return hist[128]; }
+
+    @Benchmark public int coarseGray() { GrayConverter.convertSubsampled(frame, coarse, hist, scratch); return hist[128]; }
+
+    @Benchmark public int threshold() { return ThresholdSelector.select(hist, work).value(); }
+
+    @Benchmark public int labelling() { return labeler.label(gray, lightMarker, threshold, null, pcs).count(); }
+
+    @Benchmark public FilledBar holeFilling() { return filler.fill(pcs, marker); }
+
+    @Benchmark public EdgeRefiner.Result edgeFit() { return refiner.refine(gray, bar, lightMarker); }
+
+    @Benchmark public SideReader.Reading cellReading() { return reader.read(gray, h, 10, lightMarker); }
+
+    @Benchmark public DetectionResult wholeDetection() { return detector.detect(frame); }
+}

@@ -1,0 +1,109 @@
+package org.autoid.pose.core.vision.region;
+
+import org.autoid.pose.core.vision.DetectionResult;
+import org.autoid.pose.core.vision.DetectorConfig;
+import org.autoid.pose.core.vision.MarkerDetector;
+import org.autoid.pose.core.vision.MarkerObservation;
+import org.autoid.pose.core.vision.image.RgbU8;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+
+/**
+ * Live detection that reads only where markers are expected: each {@link SearchHint} of the
+ * predictor is searched in a square of the frame around it (the same detector, on a view of the
+ * frame's pixels, results moved back to frame coordinates). The whole frame is searched every
+ * {@code fullFrameEvery} frames, when nothing is expected, and in the same frame whenever an
+ * expected marker is not found in its region — so a newly arrived box waits at most
+ * {@code fullFrameEvery} frames, and a lost one is looked for at once. docs/performance.md.
+ *
+ * <p>Not thread-safe: one per detection thread.
+ */
+public final class RegionSearch {
+    /** The station's default: the whole frame every 15th frame (half a second at 30 frames/s). */
+    public static final int DEFAULT_FULL_FRAME_EVERY = 15;
+    /** Region edges are rounded up to this, so the region detector's buffers keep their size from frame to frame. */
+    private static final int QUANTUM = 16;
+
+    private final MarkerDetector full, region;
+    private final MarkerPredictor predictor;
+    private final int fullFrameEvery;
+    private int sinceFull = Integer.MAX_VALUE / 2;
+    private boolean lastWasRegions;
+
+    public RegionSearch(DetectorConfig cfg, MarkerPredictor predictor, int fullFrameEvery) {
+        if (fullFrameEvery < 1) throw new IllegalArgumentException("full-frame interval must be at least 1 frame, not " + fullFrameEvery);
+        this.full = new MarkerDetector(cfg);
+        this.region = new MarkerDetector(cfg);
+        this.predictor = predictor;
+        this.fullFrameEvery = fullFrameEvery;
+    }
+
+    /** Searching around the last frame's markers. */
+    public RegionSearch(DetectorConfig cfg, int fullFrameEvery) { this(cfg, new LastDetections(), fullFrameEvery); }
+
+    public int fullFrameEvery() { return fullFrameEvery; }
+
+    /** Whether the last {@link #detect} searched only the predicted regions (a tracked frame). */
+    public boolean lastWasRegions() { return lastWasRegions; }
+
+    public DetectionResult detect(RgbU8 frame) {
+        List<SearchHint> hints = predictor.predict();
+        DetectionResult r = null;
+        if (!hints.isEmpty() && sinceFull + 1 < fullFrameEvery) r = searchRegions(frame, hints);
+        lastWasRegions = r != null;
+        if (r == null) {
+            r = full.detect(frame);
+            sinceFull = 0;
+        } else sinceFull++;
+        predictor.observe(r);
+        return r;
+    }
+
+    /** Every hint's region; null as soon as one holds no marker (lost: the caller searches the whole frame). */
+    private DetectionResult searchRegions(RgbU8 frame, List<SearchHint> hints) {
+        List<MarkerObservation> found = new ArrayList<>();
+        List<DetectionResult.Rejection> rej = new ArrayList<>();
+        long[] nanos = new long[DetectionResult.STAGES.length];
+        DetectionResult first = null;
+        int candidates = 0;
+        boolean usedLocal = false;
+        for (SearchHint h : hints) {
+            int side = Math.min(Math.min(frame.width, frame.height), roundUp((int) Math.ceil(2 * h.radiusPx())));
+            int x0 = clamp((int) Math.round(h.u() - side / 2.0), frame.width - side), y0 = clamp((int) Math.round(h.v() - side / 2.0), frame.height - side);
+            RgbU8 view = new RgbU8(frame.data, side, side, frame.stride, frame.index(x0, y0));
+            DetectionResult d = region.detect(view);
+            if (!d.found()) return null;
+            if (first == null) first = d;
+            candidates += d.candidates();
+            usedLocal |= d.usedLocal();
+            long[] n = d.stageNanos();
+            for (int i = 0; i < nanos.length && i < n.length; i++) nanos[i] += n[i];
+            for (MarkerObservation m : d.markers()) {
+                MarkerObservation moved = shifted(m, x0, y0);
+                if (!duplicate(found, moved)) found.add(moved);
+            }
+            for (DetectionResult.Rejection x : d.rejections()) rej.add(new DetectionResult.Rejection(x.u() + x0, x.v() + y0, x.reason()));
+        }
+        found.sort(Comparator.comparingDouble(MarkerObservation::quality).reversed());
+        return new DetectionResult(found, first.threshold(), usedLocal, candidates, rej, nanos);
+    }
+
+    /** Overlapping regions find the same marker twice: the same side within a module of the same centre. */
+    private static boolean duplicate(List<MarkerObservation> found, MarkerObservation m) {
+        for (MarkerObservation f : found) if (f.side() == m.side() && Math.hypot(f.u() - m.u(), f.v() - m.v()) < m.modulePx()) return true;
+        return false;
+    }
+
+    static MarkerObservation shifted(MarkerObservation m, int dx, int dy) {
+        double[] k = m.corners();
+        for (int i = 0; i < k.length; i += 2) { k[i] += dx; k[i + 1] += dy; }
+        return new MarkerObservation(m.side(), m.u() + dx, m.v() + dy, m.angleImgDeg(), k, m.modulePx(), m.quality(), m.polarity(),
+                m.threshold(), m.bits(), m.edgeRmsPx());
+    }
+
+    private static int roundUp(int n) { return (n + QUANTUM - 1) / QUANTUM * QUANTUM; }
+
+    private static int clamp(int v, int max) { return Math.max(0, Math.min(max, v)); }
+}

@@ -1,0 +1,92 @@
+package org.autoid.pose.core.vision.region;
+
+import org.autoid.pose.core.geometry.CameraParams;
+import org.autoid.pose.core.geometry.Side;
+import org.autoid.pose.core.sim.SceneRenderer;
+import org.autoid.pose.core.sim.SceneSpec;
+import org.autoid.pose.core.sim.SceneSuites;
+import org.autoid.pose.core.vision.DetectionResult;
+import org.autoid.pose.core.vision.DetectorConfig;
+import org.autoid.pose.core.vision.MarkerDetector;
+import org.autoid.pose.core.vision.MarkerObservation;
+import org.autoid.pose.core.vision.image.RgbU8;
+import org.junit.jupiter.api.Test;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.SplittableRandom;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.assertj.core.api.Assertions.within;
+
+/** The live search around the last markers: same markers as the whole-frame search, whole frame on schedule and when lost. */
+class RegionSearchTest {
+    private static final CameraParams CAM = CameraParams.paperRig().withSize(640, 480);
+
+    /** A box sliding 3 mm a frame across the table, 12 frames. */
+    private static List<RgbU8> sliding(Side side, double yaw) { return sliding(side, yaw, 0); }
+
+    private static List<RgbU8> sliding(Side side, double yaw, double dy) {
+        SplittableRandom rng = new SplittableRandom(16);
+        double[] xy = SceneSuites.placeMarkerInFrame(CAM, SceneSuites.paperBox(), side, yaw, rng);
+        List<RgbU8> out = new ArrayList<>();
+        for (int i = 0; i < 12; i++)
+            out.add(SceneRenderer.render(SceneSpec.builder().camera(CAM).box(SceneSuites.paperBox()).resting(side, xy[0] + 0.003 * i, xy[1] + dy, yaw)
+                    .noiseSigma(2).blurSigma(0.5).seed(i + 1).build()).image());
+        return out;
+    }
+
+    @Test
+    void regionsFindWhatTheWholeFrameFindsAndTheWholeFrameComesOnSchedule() {
+        List<RgbU8> frames = sliding(Side.values()[2], 35);
+        RegionSearch search = new RegionSearch(DetectorConfig.defaults(), 5);
+        MarkerDetector whole = new MarkerDetector();
+        List<Boolean> regions = new ArrayList<>();
+        for (RgbU8 f : frames) {
+            DetectionResult r = search.detect(f), w = whole.detect(f);
+            regions.add(search.lastWasRegions());
+            assertThat(r.found()).isTrue();
+            assertThat(w.found()).isTrue();
+            MarkerObservation a = r.markers().get(0), b = w.markers().get(0);
+            assertThat(a.side()).isEqualTo(b.side());
+            // Same full-resolution pixels; the whole frame starts the edge fit from the half-resolution bar, a region from
+            // the full-resolution one, so the profiles sit a little apart: centres agree to 0.05 px, corners (extrapolated) to 0.25.
+            assertThat(a.u()).isCloseTo(b.u(), within(0.05));
+            assertThat(a.v()).isCloseTo(b.v(), within(0.05));
+            double[] ka = a.corners(), kb = b.corners();
+            for (int i = 0; i < 8; i++) assertThat(ka[i]).isCloseTo(kb[i], within(0.25));
+        }
+        // Whole frame at 0, 5, 10; regions in between.
+        assertThat(regions).containsExactly(false, true, true, true, true, false, true, true, true, true, false, true);
+    }
+
+    @Test
+    void aLostMarkerIsLookedForInTheWholeFrameAtOnce() {
+        List<RgbU8> a = sliding(Side.values()[0], 10), b = sliding(Side.values()[0], 10, 0.10);
+        RegionSearch search = new RegionSearch(DetectorConfig.defaults(), 15);
+        assertThat(search.detect(a.get(0)).found()).isTrue();
+        assertThat(search.detect(a.get(1)).found()).isTrue();
+        assertThat(search.lastWasRegions()).isTrue();
+        // Another box elsewhere: nothing where the last marker was, so the same frame is searched whole.
+        MarkerObservation there = new MarkerDetector().detect(b.get(0)).markers().get(0), was = new MarkerDetector().detect(a.get(1)).markers().get(0);
+        assertThat(Math.hypot(there.u() - was.u(), there.v() - was.v())).as("the other box is outside the last marker's region").isGreaterThan(12 * was.modulePx());
+        DetectionResult r = search.detect(b.get(0));
+        assertThat(search.lastWasRegions()).isFalse();
+        assertThat(r.found()).isTrue();
+        assertThat(r.markers().get(0).u()).isCloseTo(there.u(), within(1e-9));
+        search.detect(b.get(1));
+        assertThat(search.lastWasRegions()).isTrue();
+    }
+
+    @Test
+    void everyFrameWholeWithOne() {
+        List<RgbU8> frames = sliding(Side.values()[1], 80).subList(0, 3);
+        RegionSearch search = new RegionSearch(DetectorConfig.defaults(), 1);
+        for (RgbU8 f : frames) {
+            assertThat(search.detect(f).found()).isTrue();
+            assertThat(search.lastWasRegions()).isFalse();
+        }
+        assertThatThrownBy(() -> new RegionSearch(DetectorConfig.defaults(), 0)).hasMessageContaining("at least 1");
+    }
+}
