@@ -3,25 +3,38 @@ package org.autoid.pose.core.vision;
 import org.autoid.pose.core.vision.image.GrayU8;
 import org.autoid.pose.core.vision.image.RgbU8;
 
+import java.util.Arrays;
+
 /**
  * Colour to gray with the NTSC luma weights 0.299 R + 0.587 G + 0.114 B (paper §4.2), fused with
  * the 256-bin histogram the threshold needs, so the frame is read once.
+ *
+ * <p>The histogram is counted into two interleaved halves of a caller-owned scratch array
+ * (neighbouring pixels are usually the same gray, and one shared counter would make every
+ * increment wait for the previous one); the detector passes its own, so a frame allocates nothing
+ * here. (One 32-bit load a pixel instead of three byte loads was tried and was no faster on this
+ * machine: docs/performance.md.)
  */
 public final class GrayConverter {
     // 16-bit fixed point weights; they sum to 65536 so white stays 255.
     private static final int WR = 19595, WG = 38470, WB = 7471;
+    /** Length of the scratch histogram the overloads with {@code scratch} need. */
+    public static final int SCRATCH = 512;
 
     private GrayConverter() {}
 
-    /** Writes {@code dst} (same size as {@code src}) and adds every pixel to {@code hist} (256 bins, cleared first) if not null. */
+    /** Writes {@code dst} (same size as {@code src}) and fills {@code hist} (256 bins) if not null. Allocates 2 KB; see the scratch overload. */
     public static void convert(RgbU8 src, GrayU8 dst, int[] hist) {
+        convert(src, dst, hist, hist != null ? new int[SCRATCH] : null);
+    }
+
+    /** As {@link #convert(RgbU8, GrayU8, int[])}, counting into {@code scratch} ({@link #SCRATCH} ints, any content). */
+    public static void convert(RgbU8 src, GrayU8 dst, int[] hist, int[] scratch) {
         if (dst.width != src.width || dst.height != src.height) throw new IllegalArgumentException("gray size differs from colour size");
-        if (hist != null) java.util.Arrays.fill(hist, 0);
         byte[] s = src.data, d = dst.data;
         int w = src.width;
-        // Two interleaved histograms: neighbouring pixels are usually the same gray, and one shared
-        // counter would make every increment wait for the previous one.
-        int[] h0 = hist != null ? new int[256] : null, h1 = hist != null ? new int[256] : null;
+        int[] h = scratch;
+        if (hist != null) Arrays.fill(h, 0, SCRATCH, 0);
         for (int y = 0; y < src.height; y++) {
             int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride, end = di + w;
             if (hist != null) {
@@ -30,30 +43,36 @@ public final class GrayConverter {
                     int g1 = (WR * (s[si + 3] & 0xFF) + WG * (s[si + 4] & 0xFF) + WB * (s[si + 5] & 0xFF) + 32768) >>> 16;
                     d[di] = (byte) g0;
                     d[di + 1] = (byte) g1;
-                    h0[g0]++;
-                    h1[g1]++;
+                    h[g0]++;
+                    h[256 + g1]++;
                 }
                 if (di < end) {
                     int g = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
                     d[di] = (byte) g;
-                    h0[g]++;
+                    h[g]++;
                 }
             } else {
                 for (; di < end; di++, si += 3)
                     d[di] = (byte) ((WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16);
             }
         }
-        if (hist != null) for (int i = 0; i < 256; i++) hist[i] = h0[i] + h1[i];
+        if (hist != null) for (int i = 0; i < 256; i++) hist[i] = h[i] + h[256 + i];
     }
 
     /**
      * Every second pixel of every second row, to gray, with the histogram: the coarse image the
      * detector searches first on large frames ({@code dst} is {@code ⌊w/2⌋ × ⌊h/2⌋}). Reads a
-     * quarter of the frame.
+     * quarter of the frame. Allocates 2 KB; see the scratch overload.
      */
     public static void convertSubsampled(RgbU8 src, GrayU8 dst, int[] hist) {
+        convertSubsampled(src, dst, hist, new int[SCRATCH]);
+    }
+
+    /** As {@link #convertSubsampled(RgbU8, GrayU8, int[])}, counting into {@code scratch} ({@link #SCRATCH} ints). */
+    public static void convertSubsampled(RgbU8 src, GrayU8 dst, int[] hist, int[] scratch) {
         if (dst.width != src.width / 2 || dst.height != src.height / 2) throw new IllegalArgumentException("coarse gray must be half the colour size");
-        int[] h = new int[512]; // two interleaved histograms, as in convert()
+        int[] h = scratch;
+        Arrays.fill(h, 0, SCRATCH, 0);
         byte[] s = src.data, d = dst.data;
         for (int y = 0; y < dst.height; y++) {
             int si = src.offset + 2 * y * src.stride, di = dst.offset + y * dst.stride, end = di + dst.width;
