@@ -180,7 +180,8 @@ class GuiTeachingTest extends GuiTestSupport {
         waitUntil("a layout at 1280 px", 10, () -> stage.getScene().getWidth() >= 1270);
         StatusBarController s = window.controller().status();
         for (Label l : fx(() -> List.of(s.fpsLabel(), s.stagesLabel(), s.cameraLabel(), s.readerLabel()))) {
-            String[] texts = fx(() -> { l.applyCss(); l.layout(); Node n = l.lookup(".text");
+            // lay the whole scene out first: the texts change every frame, and a label's width is its parent's doing
+            String[] texts = fx(() -> { stage.getScene().getRoot().applyCss(); stage.getScene().getRoot().layout(); Node n = l.lookup(".text");
                 return new String[] {n instanceof Text t ? t.getText() : null, l.getText()}; });
             assertThat(texts[0]).as("label text shown in full").isEqualTo(texts[1]);
             double right = fx(() -> l.localToScene(l.getBoundsInLocal()).getMaxX());
