@@ -18,6 +18,7 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
 import java.util.List;
+import java.util.Locale;
 import java.util.concurrent.Callable;
 
 /**
@@ -27,12 +28,13 @@ import java.util.concurrent.Callable;
 @Command(name = "accuracy", mixinStandardHelpOptions = true,
         description = "Accuracy over rendered suites (detection rate, wrong sides, position and yaw errors), exact and paper model.")
 public final class AccuracyCommand implements Callable<Integer> {
-    @Option(names = "--suite", split = ",", description = "Suites (default: all but empty-table). Known: ${COMPLETION-CANDIDATES}",
+    @Option(names = "--suite", split = ",", description = "Suites (default: all but the empty tables). Known: ${COMPLETION-CANDIDATES}",
             completionCandidates = Suites.class) List<String> suites;
     @Option(names = "--count", defaultValue = "500", description = "Scenes per suite (default ${DEFAULT-VALUE}).") int count;
     @Option(names = "--seed", defaultValue = "2002") long seed;
     @Option(names = "--motion-px", description = "Override the motion blur length (px) of every scene.") Double motionPx;
     @Option(names = "--verbose", description = "Print every miss and wrong side.") boolean verbose;
+    @Option(names = "--size", description = "Render every suite with the paper rig at WxH (e.g. 640x480) instead of its own size.") String size;
 
     static final class Suites extends java.util.ArrayList<String> {
         Suites() { super(SceneSuites.names()); }
@@ -40,29 +42,47 @@ public final class AccuracyCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        List<String> names = suites != null ? suites : SceneSuites.names().stream().filter(s -> !s.equals(SceneSuites.EMPTY_TABLE)).toList();
+        List<String> names = suites != null ? suites : SceneSuites.names().stream().filter(s -> !SceneSuites.isEmpty(s)).toList();
+        int w = 0, h = 0;
+        if (size != null) {
+            String[] wh = size.toLowerCase(Locale.ROOT).split("x");
+            try {
+                if (wh.length != 2) throw new NumberFormatException();
+                w = Integer.parseInt(wh[0].trim()); h = Integer.parseInt(wh[1].trim());
+            } catch (NumberFormatException e) { throw new IllegalArgumentException("--size must be WxH, e.g. 640x480 (was " + size + ")"); }
+            if (w < 16 || h < 8) throw new IllegalArgumentException("--size " + size + " is too small");
+        }
+        String at = size == null ? "" : " @" + w + "x" + h;
         System.out.println(ErrorTable.header());
         for (String name : names) {
             ErrorTable exact = new ErrorTable(), paper = new ErrorTable();
-            int falsePositives = 0;
+            int falsePositives = 0, cellsUnreadable = 0;
             MarkerDetector det = new MarkerDetector();
-            for (SceneSpec spec0 : SceneSuites.suite(name, count, seed)) {
+            for (SceneSpec spec0 : SceneSuites.suite(name, count, seed, w, h)) {
                 SceneSpec spec = motionPx == null ? spec0 : spec0.toBuilder().motion(motionPx, spec0.motion().angleDeg()).build();
                 RenderedScene scene = RenderedScenes.renderWithJpeg(spec);
                 DetectionResult d = det.detect(scene.image());
                 GroundTruth gt = scene.truth();
                 if (gt == null) { if (d.found()) falsePositives++; continue; }
-                score(exact, new PoseFinder(new PoseSolver(new ExactCamera(spec.camera()), 0.12)).find(d, spec.box()), gt, d, "exact");
+                FramePose fp = new PoseFinder(new PoseSolver(new ExactCamera(spec.camera()), 0.12)).find(d, spec.box());
+                if (fp.status() == FrameStatus.NO_MARKER && fp.message().contains(CELLS_UNREADABLE)) cellsUnreadable++;
+                score(exact, fp, gt, d, "exact");
                 score(paper, new PoseFinder(new PoseSolver(new PaperCamera(spec.camera()), 0.12)).find(d, spec.box()), gt, d, null);
             }
-            if (name.equals(SceneSuites.EMPTY_TABLE)) System.out.printf("| %s | %d | false positives: %d | | | | | | | |%n", name, count, falsePositives);
+            if (SceneSuites.isEmpty(name)) System.out.printf(Locale.ROOT, "| %s%s | %d | false positives: %d | | | | | | | |%n", name, at, count, falsePositives);
             else {
-                System.out.println(exact.row(name + " (exact)"));
-                System.out.println(paper.row(name + " (paper)"));
+                System.out.println(exact.row(name + at + " (exact)"));
+                System.out.println(paper.row(name + at + " (paper)"));
+                int missed = exact.frames() - exact.detected();
+                if (missed > 0) System.out.printf(Locale.ROOT, "  %s%s: %d of %d misses are no-marker saying the marker was seen but its cells unreadable%n",
+                        name, at, cellsUnreadable, missed);
             }
         }
         return PoseCommand.EXIT_OK;
     }
+
+    /** What a no-marker message says when the detector saw the marker's outline but could not read its cells. */
+    static final String CELLS_UNREADABLE = "cells unreadable";
 
     private void score(ErrorTable t, FramePose fp, GroundTruth gt, DetectionResult d, String label) {
         if (fp.status() != FrameStatus.OK) {

@@ -8,12 +8,13 @@ import java.util.SplittableRandom;
 final class Effects {
     private Effects() {}
 
-    /** Lighting gradient and shadow band: per-pixel multiplicative illumination. */
+    /** Lighting gradient, shadow band and vignetting: per-pixel multiplicative illumination. */
     static void illumination(float[] img, int w, int h, SceneSpec spec) {
         SceneSpec.Gradient g = spec.gradient();
         SceneSpec.ShadowBand sh = spec.shadow();
-        boolean grad = g.strength() != 0, shadow = sh.active();
-        if (!grad && !shadow) return;
+        double vig = spec.vignetting(), corner2 = (w * w + h * h) / 4.0;
+        boolean grad = g.strength() != 0, shadow = sh.active(), vignette = vig > 0;
+        if (!grad && !shadow && !vignette) return;
         double ga = Math.toRadians(g.angleDeg());
         // Screen counter-clockwise: +v is down, so the direction's v component is −sin.
         double gu = Math.cos(ga), gv = -Math.sin(ga), halfDiag = 0.5 * Math.hypot(w, h);
@@ -31,10 +32,98 @@ final class Effects {
                     double cov = Math.max(0, Math.min(1, half - dist + 0.5));
                     f *= 1 - sh.darkness() * cov;
                 }
+                if (vignette) {
+                    double du = u - w / 2.0, dv = v - h / 2.0;
+                    f *= 1 - vig * (du * du + dv * dv) / corner2;
+                }
                 int i = 3 * (j * w + x);
                 img[i] *= f; img[i + 1] *= f; img[i + 2] *= f;
             }
         }
+    }
+
+    /**
+     * The specular highlight: light added on top of what the surfaces reflect (a lamp mirrored by a
+     * glossy carton), so it can go past white; {@link #finish} clips it at 255 like a sensor.
+     */
+    static void highlight(float[] img, int w, int h, SceneSpec.Highlight hl) {
+        if (!hl.active()) return;
+        // Out to where the added light falls below 1/8 of a grey level.
+        double reach = hl.sigmaMajorPx() * Math.sqrt(2 * Math.log(Math.max(1.0001, 8 * hl.peak())));
+        int x0 = Math.max(0, (int) (hl.u() - reach)), x1 = Math.min(w - 1, (int) (hl.u() + reach) + 1);
+        int y0 = Math.max(0, (int) (hl.v() - reach)), y1 = Math.min(h - 1, (int) (hl.v() + reach) + 1);
+        for (int y = y0; y <= y1; y++)
+            for (int x = x0; x <= x1; x++) {
+                float add = (float) hl.at(x + 0.5, y + 0.5);
+                int i = 3 * (y * w + x);
+                img[i] += add; img[i + 1] += add; img[i + 2] += add;
+            }
+    }
+
+    /**
+     * The hand-like occluder, composited over the frame: a forearm, a palm, four fingers and a thumb
+     * as round-ended strokes (capsules); a pixel's coverage is clamp(½ − signed distance), which
+     * antialiases the outline over one pixel.
+     */
+    static void hand(float[] img, int w, int h, SceneSpec.Hand hand) {
+        if (!hand.active()) return;
+        double[] caps = handCapsules(hand);
+        double reach = 0;
+        for (int c = 0; c < caps.length; c += 5)
+            reach = Math.max(reach, Math.max(Math.hypot(caps[c] - hand.u(), caps[c + 1] - hand.v()), Math.hypot(caps[c + 2] - hand.u(), caps[c + 3] - hand.v())) + caps[c + 4]);
+        int x0 = Math.max(0, (int) (hand.u() - reach)), x1 = Math.min(w - 1, (int) (hand.u() + reach) + 1);
+        int y0 = Math.max(0, (int) (hand.v() - reach)), y1 = Math.min(h - 1, (int) (hand.v() + reach) + 1);
+        float r = (hand.rgb() >> 16) & 0xFF, g = (hand.rgb() >> 8) & 0xFF, b = hand.rgb() & 0xFF;
+        for (int y = y0; y <= y1; y++)
+            for (int x = x0; x <= x1; x++) {
+                double cov = Math.max(0, Math.min(1, 0.5 - signedDistance(caps, x + 0.5, y + 0.5)));
+                if (cov <= 0) continue;
+                float a = (float) cov;
+                int i = 3 * (y * w + x);
+                img[i] += a * (r - img[i]); img[i + 1] += a * (g - img[i + 1]); img[i + 2] += a * (b - img[i + 2]);
+            }
+    }
+
+    /** Whether image point (u, v) is (at least partly) covered by the hand. */
+    static boolean handCovers(SceneSpec.Hand hand, double u, double v) {
+        return hand.active() && signedDistance(handCapsules(hand), u, v) < 0.5;
+    }
+
+    /** The hand's strokes as {x0, y0, x1, y1, radius} quintuples in image pixels. */
+    static double[] handCapsules(SceneSpec.Hand hand) {
+        double p = hand.palmPx(), a = Math.toRadians(hand.angleDeg());
+        double ca = Math.cos(a), sa = -Math.sin(a); // screen counter-clockwise, v down
+        // Local frame: x toward the finger tips, y across; units of the palm's width.
+        double[][] local = {
+                {-3.2, 0, -0.25, 0, 0.33},        // forearm, from outside the palm
+                {-0.2, 0, 0.2, 0, 0.42},          // palm
+                {0.5, -0.3, 1.05, -0.36, 0.09},   // fingers
+                {0.55, -0.1, 1.25, -0.12, 0.095},
+                {0.55, 0.1, 1.2, 0.12, 0.095},
+                {0.5, 0.3, 0.95, 0.38, 0.085},
+                {0.05, 0.42, 0.45, 0.75, 0.11}};  // thumb
+        double[] out = new double[local.length * 5];
+        for (int i = 0; i < local.length; i++) {
+            double[] l = local[i];
+            out[5 * i] = hand.u() + p * (l[0] * ca - l[1] * sa);
+            out[5 * i + 1] = hand.v() + p * (l[0] * sa + l[1] * ca);
+            out[5 * i + 2] = hand.u() + p * (l[2] * ca - l[3] * sa);
+            out[5 * i + 3] = hand.v() + p * (l[2] * sa + l[3] * ca);
+            out[5 * i + 4] = p * l[4];
+        }
+        return out;
+    }
+
+    private static double signedDistance(double[] caps, double u, double v) {
+        double best = Double.POSITIVE_INFINITY;
+        for (int c = 0; c < caps.length; c += 5) {
+            double ax = caps[c], ay = caps[c + 1], bx = caps[c + 2] - ax, by = caps[c + 3] - ay;
+            double t = ((u - ax) * bx + (v - ay) * by) / (bx * bx + by * by);
+            t = t < 0 ? 0 : t > 1 ? 1 : t;
+            double d = Math.hypot(u - ax - t * bx, v - ay - t * by) - caps[c + 4];
+            if (d < best) best = d;
+        }
+        return best;
     }
 
     /** Separable Gaussian blur with clamped borders, radius ⌈3σ⌉; the interior runs without border tests. */

@@ -106,28 +106,129 @@ public final class SceneRenderer {
     }
 
     /** One render: all state in flat primitives so that the per-sample loop allocates nothing. */
+    /**
+     * One box in the scene: rotation box→world (row-major), half extents, the camera centre in the box
+     * frame, per face (index = side number − 1) its marker axes, cell code and colours by class.
+     */
+    private static final class Solid {
+        final double[] m = new double[9];
+        final double hx, hy, hz, ox, oy, oz, invModule;
+        final double[][] fa = new double[6][3], fb = new double[6][3];
+        final int[] code = new int[6];
+        final float[][] faceCol = new float[6 * 3][]; // [face*3 + class] → rgb
+        // The box's image in undistorted normalized coordinates lies inside the bounding box of its
+        // projected corners (a perspective image of a convex body is the hull of its corners' images):
+        // rays outside it skip the slab test.
+        double bxMin = Double.POSITIVE_INFINITY, bxMax = Double.NEGATIVE_INFINITY, byMin = Double.POSITIVE_INFINITY, byMax = Double.NEGATIVE_INFINITY;
+        // last hit: ray parameter and colour
+        double t;
+        float[] col;
+
+        Solid(BoxDimensions bd, Pose pose, ExactCamera cam, double camZ, SceneSpec.Colours colours, Polarity polarity) {
+            hx = bd.length() / 2; hy = bd.width() / 2; hz = bd.height() / 2;
+            invModule = 1 / bd.module();
+            for (int i = 0; i < 3; i++) for (int j = 0; j < 3; j++) m[i * 3 + j] = pose.rotation().get(i, j);
+            Vec3 q = new Vec3(0, 0, camZ).minus(pose.centre());
+            // Rᵀ·q: the camera centre in the box frame.
+            ox = m[0] * q.x() + m[3] * q.y() + m[6] * q.z();
+            oy = m[1] * q.x() + m[4] * q.y() + m[7] * q.z();
+            oz = m[2] * q.x() + m[5] * q.y() + m[8] * q.z();
+            float[] face = Job.rgb(colours.faceRgb());
+            float[] light = Job.grey(colours.markerLight()), dark = Job.grey(colours.markerDark());
+            boolean inverted = polarity == Polarity.DARK;
+            for (Side s : Side.values()) {
+                int fi = s.number - 1;
+                Vec3 a = s.markerAxis, b = s.markerYAxis();
+                fa[fi] = new double[] {a.x(), a.y(), a.z()};
+                fb[fi] = new double[] {b.x(), b.y(), b.z()};
+                code[fi] = MarkerPattern.code(s.number);
+                float sh = (float) shade(pose.rotation().apply(s.normal));
+                // LIGHT: light print on the dark face. DARK (marker.md "Polarity"): a light label covers
+                // the face (so the quiet zone is light) and the marker's light and dark swap.
+                float[] outside = inverted ? light : face, lit = inverted ? dark : light, unlit = inverted ? light : dark;
+                faceCol[fi * 3 + MarkerPattern.OUTSIDE] = Job.scaled(outside, sh);
+                faceCol[fi * 3 + MarkerPattern.LIGHT] = Job.scaled(lit, sh);
+                faceCol[fi * 3 + MarkerPattern.DARK] = Job.scaled(unlit, sh);
+            }
+            boolean allInFront = true;
+            for (int sx = -1; sx <= 1; sx += 2)
+                for (int sy = -1; sy <= 1; sy += 2)
+                    for (int sz = -1; sz <= 1; sz += 2) {
+                        Vec3 q2 = cam.toCamera(pose.toWorld(new Vec3(sx * hx, sy * hy, sz * hz)));
+                        if (q2.z() <= 1e-9) { allInFront = false; continue; }
+                        double qx = q2.x() / q2.z(), qy = q2.y() / q2.z();
+                        bxMin = Math.min(bxMin, qx); bxMax = Math.max(bxMax, qx);
+                        byMin = Math.min(byMin, qy); byMax = Math.max(byMax, qy);
+                    }
+            if (!allInFront) { // part of the box behind the camera: no culling
+                bxMin = byMin = Double.NEGATIVE_INFINITY; bxMax = byMax = Double.POSITIVE_INFINITY;
+            } else { // a hair of slack for rounding
+                bxMin -= 1e-9; byMin -= 1e-9; bxMax += 1e-9; byMax += 1e-9;
+            }
+        }
+
+        /**
+         * The ray (wx, wy, wz) in the world from the camera, through normalized point (xn, yn): the
+         * face and colour class hit (face * 4 + class), with {@link #t} and {@link #col} set; -1 for a miss.
+         */
+        int hit(double xn, double yn, double wx, double wy, double wz) {
+            if (xn < bxMin || xn > bxMax || yn < byMin || yn > byMax) return -1;
+            double bx = m[0] * wx + m[3] * wy + m[6] * wz;
+            double by = m[1] * wx + m[4] * wy + m[7] * wz;
+            double bz = m[2] * wx + m[5] * wy + m[8] * wz;
+            // Slab test: entry = the largest of the per-axis near distances; its axis and sign name the face.
+            double tNear = Double.NEGATIVE_INFINITY, tFar = Double.POSITIVE_INFINITY;
+            int face = -1;
+            // x slab → sides 5 (−x) / 6 (+x)
+            if (Math.abs(bx) < 1e-15) { if (Math.abs(ox) > hx) return -1; }
+            else {
+                double t1 = (-hx - ox) / bx, t2 = (hx - ox) / bx;
+                double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
+                if (tn > tNear) { tNear = tn; face = bx < 0 ? 5 : 4; }
+                if (tf < tFar) tFar = tf;
+            }
+            // y slab → sides 3 (−y) / 4 (+y)
+            if (Math.abs(by) < 1e-15) { if (Math.abs(oy) > hy) return -1; }
+            else {
+                double t1 = (-hy - oy) / by, t2 = (hy - oy) / by;
+                double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
+                if (tn > tNear) { tNear = tn; face = by < 0 ? 3 : 2; }
+                if (tf < tFar) tFar = tf;
+            }
+            // z slab → sides 1 (+z) / 2 (−z)
+            if (Math.abs(bz) < 1e-15) { if (Math.abs(oz) > hz) return -1; }
+            else {
+                double t1 = (-hz - oz) / bz, t2 = (hz - oz) / bz;
+                double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
+                if (tn > tNear) { tNear = tn; face = bz < 0 ? 0 : 1; }
+                if (tf < tFar) tFar = tf;
+            }
+            if (face < 0 || tNear > tFar || tNear <= 0) return -1;
+            double px = ox + tNear * bx, py = oy + tNear * by, pz = oz + tNear * bz;
+            double[] a = fa[face], b = fb[face];
+            // The face centre lies on the normal, so in-face coordinates are plain dot products.
+            double mx = (px * a[0] + py * a[1] + pz * a[2]) * invModule;
+            double my = (px * b[0] + py * b[1] + pz * b[2]) * invModule;
+            int cls = MarkerPattern.classify(mx, my, code[face]);
+            col = faceCol[face * 3 + cls];
+            t = tNear;
+            return face * 4 + cls;
+        }
+    }
+
+    /** One render: all state in flat primitives so that the per-sample loop allocates nothing. */
     private static final class Job {
         final SceneSpec spec;
         final int w, h;
         // camera (geometry.md, exact model)
         final double cx, cy, fx, fy, k, camZ;
         final double rx, ry, rz, dx, dy, dz, fxv, fyv, fzv;
-        // box: rotation box→world (row-major), half extents, camera centre in the box frame
-        final boolean box;
-        final double[] m = new double[9];
-        final double hx, hy, hz, ox, oy, oz, invModule;
-        // per face (index = side number - 1): marker axes in the box frame, cell code, colours by class
-        final double[][] fa = new double[6][3], fb = new double[6][3];
-        final int[] code = new int[6];
-        final float[][] faceCol = new float[6 * 3][]; // [face*3 + class] → rgb
+        /** The scene's box (null when it is not visible) and the second box (null when there is none). */
+        final Solid box, other;
         final float[] tableCol;
         // clutter on the table
         final Item[] items;
         final SplittableRandom noiseRng;
-        // The box's image in undistorted normalized coordinates lies inside the bounding box of its
-        // projected corners (a perspective image of a convex body is the hull of its corners' images):
-        // rays outside it skip the slab test.
-        double bxMin = Double.POSITIVE_INFINITY, bxMax = Double.NEGATIVE_INFINITY, byMin = Double.POSITIVE_INFINITY, byMax = Double.NEGATIVE_INFINITY;
         final RayTable rays;
         // current sample's colour
         float sr, sg, sb;
@@ -142,53 +243,9 @@ public final class SceneRenderer {
             rx = r.x(); ry = r.y(); rz = r.z(); dx = d.x(); dy = d.y(); dz = d.z(); fxv = f.x(); fyv = f.y(); fzv = f.z();
             SceneSpec.Colours col = spec.colours();
             tableCol = rgb(col.tableRgb());
-            box = spec.boxVisible();
-            BoxDimensions bd = spec.box();
-            hx = bd.length() / 2; hy = bd.width() / 2; hz = bd.height() / 2;
-            invModule = 1 / bd.module();
-            if (box) {
-                Pose pose = spec.pose();
-                for (int i = 0; i < 3; i++) for (int j = 0; j < 3; j++) m[i * 3 + j] = pose.rotation().get(i, j);
-                Vec3 q = new Vec3(0, 0, camZ).minus(pose.centre());
-                // Rᵀ·q: the camera centre in the box frame.
-                ox = m[0] * q.x() + m[3] * q.y() + m[6] * q.z();
-                oy = m[1] * q.x() + m[4] * q.y() + m[7] * q.z();
-                oz = m[2] * q.x() + m[5] * q.y() + m[8] * q.z();
-                float[] face = rgb(col.faceRgb());
-                float[] light = grey(col.markerLight()), dark = grey(col.markerDark());
-                boolean inverted = spec.polarity() == Polarity.DARK;
-                for (Side s : Side.values()) {
-                    int fi = s.number - 1;
-                    Vec3 a = s.markerAxis, b = s.markerYAxis();
-                    fa[fi] = new double[] {a.x(), a.y(), a.z()};
-                    fb[fi] = new double[] {b.x(), b.y(), b.z()};
-                    code[fi] = MarkerPattern.code(s.number);
-                    float sh = (float) shade(pose.rotation().apply(s.normal));
-                    // LIGHT: light print on the dark face. DARK (marker.md "Polarity"): a light label covers
-                    // the face (so the quiet zone is light) and the marker's light and dark swap.
-                    float[] outside = inverted ? light : face, lit = inverted ? dark : light, unlit = inverted ? light : dark;
-                    faceCol[fi * 3 + MarkerPattern.OUTSIDE] = scaled(outside, sh);
-                    faceCol[fi * 3 + MarkerPattern.LIGHT] = scaled(lit, sh);
-                    faceCol[fi * 3 + MarkerPattern.DARK] = scaled(unlit, sh);
-                }
-                boolean allInFront = true;
-                for (int sx = -1; sx <= 1; sx += 2)
-                    for (int sy = -1; sy <= 1; sy += 2)
-                        for (int sz = -1; sz <= 1; sz += 2) {
-                            Vec3 q2 = cam.toCamera(pose.toWorld(new Vec3(sx * hx, sy * hy, sz * hz)));
-                            if (q2.z() <= 1e-9) { allInFront = false; continue; }
-                            double qx = q2.x() / q2.z(), qy = q2.y() / q2.z();
-                            bxMin = Math.min(bxMin, qx); bxMax = Math.max(bxMax, qx);
-                            byMin = Math.min(byMin, qy); byMax = Math.max(byMax, qy);
-                        }
-                if (!allInFront) { // part of the box behind the camera: no culling
-                    bxMin = byMin = Double.NEGATIVE_INFINITY; bxMax = byMax = Double.POSITIVE_INFINITY;
-                } else { // a hair of slack for rounding
-                    bxMin -= 1e-9; byMin -= 1e-9; bxMax += 1e-9; byMax += 1e-9;
-                }
-            } else {
-                ox = oy = oz = 0;
-            }
+            box = spec.boxVisible() ? new Solid(spec.box(), spec.pose(), cam, camZ, col, spec.polarity()) : null;
+            SceneSpec.SecondBox sb2 = spec.secondBox();
+            other = sb2.active() ? new Solid(sb2.box(), sb2.pose(), cam, camZ, col, spec.polarity()) : null;
             rays = RayTable.of(new RayTable.Key(w, h, cx, cy, fx, fy, k));
             // One root per frame: clutter and noise get independent streams, both fixed by the seed.
             SplittableRandom root = new SplittableRandom(spec.seed());
@@ -218,64 +275,28 @@ public final class SceneRenderer {
         /** As {@link #sample}, for an already undistorted normalized image point (x, y). */
         int sampleNormalized(double xn, double yn) {
             double wx = rx * xn + dx * yn + fxv, wy = ry * xn + dy * yn + fyv, wz = rz * xn + dz * yn + fzv;
-            if (box && xn >= bxMin && xn <= bxMax && yn >= byMin && yn <= byMax) {
-                double bx = m[0] * wx + m[3] * wy + m[6] * wz;
-                double by = m[1] * wx + m[4] * wy + m[7] * wz;
-                double bz = m[2] * wx + m[5] * wy + m[8] * wz;
-                // Slab test: entry = the largest of the per-axis near distances; its axis and sign name the face.
-                double tNear = Double.NEGATIVE_INFINITY, tFar = Double.POSITIVE_INFINITY;
-                int face = -1;
-                boolean miss = false;
-                // x slab → sides 5 (−x) / 6 (+x)
-                if (Math.abs(bx) < 1e-15) { if (Math.abs(ox) > hx) miss = true; }
-                else {
-                    double t1 = (-hx - ox) / bx, t2 = (hx - ox) / bx;
-                    double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
-                    if (tn > tNear) { tNear = tn; face = bx < 0 ? 5 : 4; }
-                    if (tf < tFar) tFar = tf;
+            int hit = box == null ? -1 : box.hit(xn, yn, wx, wy, wz);
+            if (other != null) {
+                int h2 = other.hit(xn, yn, wx, wy, wz);
+                if (h2 >= 0 && (hit < 0 || other.t < box.t)) {
+                    sr = other.col[0]; sg = other.col[1]; sb = other.col[2];
+                    return 1024 + h2;
                 }
-                // y slab → sides 3 (−y) / 4 (+y)
-                if (!miss) {
-                    if (Math.abs(by) < 1e-15) { if (Math.abs(oy) > hy) miss = true; }
-                    else {
-                        double t1 = (-hy - oy) / by, t2 = (hy - oy) / by;
-                        double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
-                        if (tn > tNear) { tNear = tn; face = by < 0 ? 3 : 2; }
-                        if (tf < tFar) tFar = tf;
-                    }
-                }
-                // z slab → sides 1 (+z) / 2 (−z)
-                if (!miss) {
-                    if (Math.abs(bz) < 1e-15) { if (Math.abs(oz) > hz) miss = true; }
-                    else {
-                        double t1 = (-hz - oz) / bz, t2 = (hz - oz) / bz;
-                        double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
-                        if (tn > tNear) { tNear = tn; face = bz < 0 ? 0 : 1; }
-                        if (tf < tFar) tFar = tf;
-                    }
-                }
-                if (!miss && face >= 0 && tNear <= tFar && tNear > 0) {
-                    double px = ox + tNear * bx, py = oy + tNear * by, pz = oz + tNear * bz;
-                    double[] a = fa[face], b = fb[face];
-                    // The face centre lies on the normal, so in-face coordinates are plain dot products.
-                    double mx = (px * a[0] + py * a[1] + pz * a[2]) * invModule;
-                    double my = (px * b[0] + py * b[1] + pz * b[2]) * invModule;
-                    int cls = MarkerPattern.classify(mx, my, code[face]);
-                    float[] c = faceCol[face * 3 + cls];
-                    sr = c[0]; sg = c[1]; sb = c[2];
-                    return 16 + face * 4 + cls;
-                }
+            }
+            if (hit >= 0) {
+                sr = box.col[0]; sg = box.col[1]; sb = box.col[2];
+                return 16 + hit;
             }
             if (wz < 0) {
                 double t = -camZ / wz;
                 double tx = t * wx, ty = t * wy;
                 for (int i = items.length - 1; i >= 0; i--) {
                     Item it = items[i];
-                    int hit = it.hit(tx, ty);
-                    if (hit > 0) {
-                        float[] c = hit == 1 ? it.fg : it.bg;
+                    int ih = it.hit(tx, ty);
+                    if (ih > 0) {
+                        float[] c = ih == 1 ? it.fg : it.bg;
                         sr = c[0]; sg = c[1]; sb = c[2];
-                        return 64 + i * 4 + hit;
+                        return 64 + i * 4 + ih;
                     }
                 }
                 sr = tableCol[0]; sg = tableCol[1]; sb = tableCol[2];
@@ -323,7 +344,9 @@ public final class SceneRenderer {
                     }
                 }
             }
+            Effects.hand(img, w, h, spec.hand());
             Effects.illumination(img, w, h, spec);
+            Effects.highlight(img, w, h, spec.highlight());
             if (spec.blurSigma() > 0) Effects.gaussianBlur(img, w, h, spec.blurSigma());
             if (spec.motion().active()) img = Effects.motionBlur(img, w, h, spec.motion());
             return Effects.finish(img, w, h, spec.gain(), spec.noiseSigma(), noiseRng);

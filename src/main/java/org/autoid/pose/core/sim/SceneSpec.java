@@ -31,11 +31,22 @@ import java.util.Objects;
  * @param jpegQuality    0 = none; 1..100 = the adapter round-trips the frame through JPEG at this quality
  *                       (the core renderer ignores it: core stays free of ImageIO)
  * @param seed           seed of all randomness
+ * @param highlight      a specular highlight (glare of a lamp on a glossy surface), added light that may saturate
+ * @param vignetting     light fall-off toward the image corners, 0 = none (see {@link #VIGNETTING})
+ * @param secondBox      another marked box in view, with its own dimensions and module
+ * @param hand           a hand-like occluder held above the table
  */
 public record SceneSpec(CameraParams camera, BoxDimensions box, Pose pose, boolean boxVisible,
                         Polarity polarity, Colours colours, int supersampling, double gain,
                         double noiseSigma, double blurSigma, Gradient gradient, ShadowBand shadow,
-                        MotionBlur motion, Clutter clutter, int jpegQuality, long seed) {
+                        MotionBlur motion, Clutter clutter, int jpegQuality, long seed,
+                        Highlight highlight, double vignetting, SecondBox secondBox, Hand hand) {
+
+    /**
+     * Vignetting multiplies the light by {@code 1 − vignetting · (r / r_corner)²}, r the distance
+     * from the image centre: {@code vignetting} is the fraction lost in the corners.
+     */
+    public static final String VIGNETTING = "1 - vignetting * (r / r_corner)^2";
 
     public SceneSpec {
         Objects.requireNonNull(camera, "camera");
@@ -53,6 +64,10 @@ public record SceneSpec(CameraParams camera, BoxDimensions box, Pose pose, boole
         if (!(noiseSigma >= 0) || Double.isInfinite(noiseSigma)) throw new IllegalArgumentException("noiseSigma must be >= 0, was " + noiseSigma);
         if (!(blurSigma >= 0) || blurSigma > 50) throw new IllegalArgumentException("blurSigma must be in [0, 50], was " + blurSigma);
         if (jpegQuality < 0 || jpegQuality > 100) throw new IllegalArgumentException("jpegQuality must be 0 (none) or 1..100, was " + jpegQuality);
+        Objects.requireNonNull(highlight, "highlight");
+        Objects.requireNonNull(secondBox, "secondBox");
+        Objects.requireNonNull(hand, "hand");
+        if (!(vignetting >= 0 && vignetting < 1)) throw new IllegalArgumentException("vignetting must be in [0, 1), was " + vignetting);
     }
 
     /** A builder with the defaults: paper rig, 0.10 × 0.05 × 0.05 m box (default module), side 1 up at the origin, clean image. */
@@ -119,6 +134,56 @@ public record SceneSpec(CameraParams camera, BoxDimensions box, Pose pose, boole
         public boolean any() { return rectangles + lightBars + textBlocks > 0; }
     }
 
+    /**
+     * A specular highlight: the lamp's glare on a glossy surface, light <em>added</em> to what the
+     * surface reflects (so it can exceed white and clip at 255). An elliptical Gaussian centred at
+     * image point (u, v), standard deviations {@code sigmaMajorPx} along {@code angleDeg}
+     * (counter-clockwise on screen from +u) and {@code sigmaMinorPx} across, {@code peak} grey levels
+     * at its centre.
+     */
+    public record Highlight(double u, double v, double sigmaMajorPx, double sigmaMinorPx, double angleDeg, double peak) {
+        public static final Highlight NONE = new Highlight(0, 0, 1, 1, 0, 0);
+        public Highlight {
+            if (!(sigmaMajorPx > 0) || !(sigmaMinorPx > 0)) throw new IllegalArgumentException("highlight sigmas must be > 0, were " + sigmaMajorPx + ", " + sigmaMinorPx);
+            if (!(peak >= 0) || peak > 2000) throw new IllegalArgumentException("highlight peak must be in [0, 2000] grey levels, was " + peak);
+        }
+        public boolean active() { return peak > 0; }
+
+        /** Grey levels added at image point (u, v). */
+        public double at(double pu, double pv) {
+            double a = Math.toRadians(angleDeg), ca = Math.cos(a), sa = -Math.sin(a);
+            double du = pu - u, dv = pv - v;
+            double p = du * ca + dv * sa, q = -du * sa + dv * ca;
+            return peak * Math.exp(-0.5 * (p * p / (sigmaMajorPx * sigmaMajorPx) + q * q / (sigmaMinorPx * sigmaMinorPx)));
+        }
+    }
+
+    /**
+     * Another box in view, resting on the table with its own dimensions and module (its markers
+     * per marker.md, in the scene's polarity and colours). It is not in the ground truth.
+     */
+    public record SecondBox(BoxDimensions box, Pose pose) {
+        public static final SecondBox NONE = new SecondBox(null, null);
+        public SecondBox {
+            if ((box == null) != (pose == null)) throw new IllegalArgumentException("a second box needs both dimensions and pose");
+        }
+        public boolean active() { return box != null; }
+    }
+
+    /**
+     * A hand held above the table (nearer the camera than anything else), drawn in image space: a
+     * palm of {@code palmPx} diameter centred at (u, v), four fingers and a thumb pointing along
+     * {@code angleDeg} (counter-clockwise on screen from +u), skin colour {@code rgb}. Its outline is
+     * antialiased analytically (round-ended strokes).
+     */
+    public record Hand(double u, double v, double angleDeg, double palmPx, int rgb) {
+        public static final Hand NONE = new Hand(0, 0, 0, 0, 0xC8A088);
+        public Hand {
+            if (!(palmPx >= 0)) throw new IllegalArgumentException("hand size must be >= 0, was " + palmPx);
+        }
+        public boolean active() { return palmPx > 0; }
+    }
+
     public static final class Builder {
         private CameraParams camera = CameraParams.paperRig();
         private BoxDimensions box = BoxDimensions.of(0.10, 0.05, 0.05);
@@ -136,6 +201,10 @@ public record SceneSpec(CameraParams camera, BoxDimensions box, Pose pose, boole
         private Clutter clutter = Clutter.NONE;
         private int jpegQuality;
         private long seed = 1;
+        private Highlight highlight = Highlight.NONE;
+        private double vignetting;
+        private SecondBox secondBox = SecondBox.NONE;
+        private Hand hand = Hand.NONE;
 
         private Builder() {}
 
@@ -145,6 +214,7 @@ public record SceneSpec(CameraParams camera, BoxDimensions box, Pose pose, boole
             colours = s.colours; supersampling = s.supersampling; gain = s.gain; noiseSigma = s.noiseSigma;
             blurSigma = s.blurSigma; gradient = s.gradient; shadow = s.shadow; motion = s.motion; clutter = s.clutter;
             jpegQuality = s.jpegQuality; seed = s.seed;
+            highlight = s.highlight; vignetting = s.vignetting; secondBox = s.secondBox; hand = s.hand;
         }
 
         public Builder camera(CameraParams v) { camera = v; return this; }
@@ -172,11 +242,15 @@ public record SceneSpec(CameraParams camera, BoxDimensions box, Pose pose, boole
         public Builder clutter(int rectangles, int lightBars, int textBlocks) { clutter = new Clutter(rectangles, lightBars, textBlocks); return this; }
         public Builder jpegQuality(int v) { jpegQuality = v; return this; }
         public Builder seed(long v) { seed = v; return this; }
+        public Builder highlight(Highlight v) { highlight = v; return this; }
+        public Builder vignetting(double v) { vignetting = v; return this; }
+        public Builder secondBox(SecondBox v) { secondBox = v; return this; }
+        public Builder hand(Hand v) { hand = v; return this; }
 
         public SceneSpec build() {
             Pose p = pose != null ? pose : Pose.resting(box, side, x, y, yawDeg);
             return new SceneSpec(camera, box, p, boxVisible, polarity, colours, supersampling, gain, noiseSigma,
-                    blurSigma, gradient, shadow, motion, clutter, jpegQuality, seed);
+                    blurSigma, gradient, shadow, motion, clutter, jpegQuality, seed, highlight, vignetting, secondBox, hand);
         }
     }
 }

@@ -28,12 +28,18 @@ public final class SceneSuites {
     public static final String NOMINAL = "nominal", NOISY_JPEG = "noisy-jpeg", SMALL_MODULES = "small-modules",
             STRONG_TILT = "strong-tilt", GRADIENT_SHADOW = "gradient-shadow", MOTION_BLUR = "motion-blur",
             DARK_POLARITY = "dark-polarity", VGA = "vga", CLUTTER = "clutter", EMPTY_TABLE = "empty-table";
+    /** Real light (issue 12): highlights beside the marker, over its cells, everything at once, empty tables with highlights. */
+    public static final String HIGHLIGHT = "highlight", HIGHLIGHT_CELLS = "highlight-cells", REAL_LIGHT = "real-light",
+            EMPTY_HIGHLIGHT = "empty-highlight";
 
     private static final List<String> NAMES = List.of(NOMINAL, NOISY_JPEG, SMALL_MODULES, STRONG_TILT, GRADIENT_SHADOW,
-            MOTION_BLUR, DARK_POLARITY, VGA, CLUTTER, EMPTY_TABLE);
+            MOTION_BLUR, DARK_POLARITY, VGA, CLUTTER, EMPTY_TABLE, HIGHLIGHT, HIGHLIGHT_CELLS, REAL_LIGHT, EMPTY_HIGHLIGHT);
 
     /** The suite names, in a stable order. */
     public static List<String> names() { return NAMES; }
+
+    /** Suites of tables without the box: every detection in them is a false positive. */
+    public static boolean isEmpty(String name) { return name.equals(EMPTY_TABLE) || name.equals(EMPTY_HIGHLIGHT); }
 
     /** The box of the paper's example with the suites' 5 mm module. */
     public static BoxDimensions paperBox() { return new BoxDimensions(0.10, 0.05, 0.05, 0.005); }
@@ -51,16 +57,29 @@ public final class SceneSuites {
      * <li>{@code dark-polarity} — dark marker on a light label;</li>
      * <li>{@code vga} — 640×480, blur 0.8;</li>
      * <li>{@code clutter} — nominal plus 4 rectangles, 2 light bars, 3 text blocks on the table;</li>
-     * <li>{@code empty-table} — no box, the same clutter (every detection is a false positive).</li>
+     * <li>{@code empty-table} — no box, the same clutter (every detection is a false positive);</li>
+     * <li>{@code highlight} — a specular highlight beside the marker (beyond an end, a long edge or a
+     *     corner, touching the frame, never over the cells; {@link RealLight#besideMarker}), either polarity;</li>
+     * <li>{@code highlight-cells} — a highlight over the cell window ({@link RealLight#overCells}), either polarity;</li>
+     * <li>{@code real-light} — gradient 0.1–0.3, vignetting 0.2–0.4, a highlight beside the marker, a second
+     *     box with a 7 mm module, noise σ 3–5, JPEG 80, a hand over part of the box off the marker;</li>
+     * <li>{@code empty-highlight} — no box; clutter, a highlight anywhere, vignetting 0.2–0.4.</li>
      * </ul>
+     * The real-light suites take 640×480 and larger with blur 0.8, as {@code vga} does.
      */
-    public static List<SceneSpec> suite(String name, int count, long seed) {
+    public static List<SceneSpec> suite(String name, int count, long seed) { return suite(name, count, seed, 0, 0); }
+
+    /**
+     * As {@link #suite(String, int, long)}, with the paper rig's camera at {@code width × height}
+     * (same field of view); 0 × 0 keeps each suite's own size.
+     */
+    public static List<SceneSpec> suite(String name, int count, long seed, int width, int height) {
         if (count < 0) throw new IllegalArgumentException("count must be >= 0");
         if (!NAMES.contains(name)) throw new IllegalArgumentException("no suite '" + name + "'; suites are " + NAMES);
         // Mix the seed and the suite name, so that suites with the same seed do not share scenes.
         SplittableRandom rng = new SplittableRandom(new SplittableRandom(seed).nextLong() ^ (0xC2B2AE3D27D4EB4FL * (name.hashCode() + 1L)));
         List<SceneSpec> out = new ArrayList<>(count);
-        for (int i = 0; i < count; i++) out.add(one(name, rng.split()));
+        for (int i = 0; i < count; i++) out.add(one(name, rng.split(), width, height));
         return out;
     }
 
@@ -73,8 +92,9 @@ public final class SceneSuites {
     public static List<SceneSpec> darkPolarity(int count, long seed) { return suite(DARK_POLARITY, count, seed); }
     public static List<SceneSpec> vga(int count, long seed) { return suite(VGA, count, seed); }
 
-    private static SceneSpec one(String name, SplittableRandom rng) {
+    private static SceneSpec one(String name, SplittableRandom rng, int width, int height) {
         CameraParams cam = CameraParams.paperRig();
+        if (width > 0 && height > 0) cam = cam.withSize(width, height);
         BoxDimensions box = paperBox();
         Side side = Side.of(rng.nextInt(1, 7));
         double yaw = rng.nextDouble(0, 360);
@@ -95,12 +115,33 @@ public final class SceneSuites {
             case DARK_POLARITY -> b.polarity(Polarity.DARK);
             case VGA -> { cam = cam.withSize(640, 480); b.blurSigma(0.8); }
             case CLUTTER, EMPTY_TABLE -> b.clutter(4, 2, 3);
+            case HIGHLIGHT, HIGHLIGHT_CELLS -> b.polarity(rng.nextBoolean() ? Polarity.LIGHT : Polarity.DARK);
+            case REAL_LIGHT -> b.gradient(rng.nextDouble(0.1, 0.3), rng.nextDouble(0, 360)).vignetting(rng.nextDouble(0.2, 0.4))
+                    .noiseSigma(rng.nextDouble(3, 5)).jpegQuality(80);
+            case EMPTY_HIGHLIGHT -> b.clutter(4, 2, 3).vignetting(rng.nextDouble(0.2, 0.4));
             default -> { }
         }
+        boolean realLight = name.equals(HIGHLIGHT) || name.equals(HIGHLIGHT_CELLS) || name.equals(REAL_LIGHT) || name.equals(EMPTY_HIGHLIGHT);
+        if (realLight && cam.width() >= 640) b.blurSigma(0.8);
         b.camera(cam).box(box);
         double[] xy = placeMarkerInFrame(cam, box, side, yaw, rng);
         b.resting(side, xy[0], xy[1], yaw);
         if (name.equals(EMPTY_TABLE)) b.boxVisible(false);
+        switch (name) {
+            case HIGHLIGHT -> b.highlight(RealLight.besideMarker(b.build(), RealLight.Beside.values()[rng.nextInt(3)], rng));
+            case HIGHLIGHT_CELLS -> b.highlight(RealLight.overCells(b.build(), rng));
+            case REAL_LIGHT -> {
+                SceneSpec tmp = b.build();
+                b.highlight(RealLight.besideMarker(tmp, RealLight.Beside.values()[rng.nextInt(3)], rng));
+                b.hand(RealLight.handOffMarker(tmp, rng));
+                b.secondBox(RealLight.secondBox(tmp, rng));
+            }
+            case EMPTY_HIGHLIGHT -> {
+                b.highlight(RealLight.anywhere(cam, SceneRenderer.groundTruth(b.build()).modulePx(), rng));
+                b.boxVisible(false);
+            }
+            default -> { }
+        }
         if (name.equals(GRADIENT_SHADOW)) {
             SceneSpec tmp = b.build();
             GroundTruth gt = SceneRenderer.groundTruth(tmp);
