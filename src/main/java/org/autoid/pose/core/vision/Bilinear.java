@@ -20,4 +20,24 @@ final class Bilinear {
         double bot = (d[r1 + xa] & 0xFF) * (1 - ax) + (d[r1 + xb] & 0xFF) * ax;
         return top * (1 - ay) + bot * ay;
     }
+
+    /**
+     * Whether the bilinear sample at (x, y) reads a pixel clipped at 255 ({@code high}) or at 0
+     * ({@code low}): such a pixel says only that the light was at least (at most) that much, so it
+     * is no measure of a level. Inside the image only.
+     */
+    static boolean clipped(GrayU8 g, double x, double y, boolean high, boolean low) {
+        double fx = x - 0.5, fy = y - 0.5;
+        int x0 = (int) Math.floor(fx), y0 = (int) Math.floor(fy);
+        int xa = Math.max(0, x0), xb = Math.min(g.width - 1, x0 + 1);
+        int ya = Math.max(0, y0), yb = Math.min(g.height - 1, y0 + 1);
+        byte[] d = g.data;
+        int r0 = g.offset + ya * g.stride, r1 = g.offset + yb * g.stride;
+        return isClipped(d[r0 + xa], high, low) || isClipped(d[r0 + xb], high, low) || isClipped(d[r1 + xa], high, low) || isClipped(d[r1 + xb], high, low);
+    }
+
+    private static boolean isClipped(byte b, boolean high, boolean low) {
+        int v = b & 0xFF;
+        return (high && v == 255) || (low && v == 0);
+    }
 }

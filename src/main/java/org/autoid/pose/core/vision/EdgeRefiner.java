@@ -19,7 +19,9 @@ public final class EdgeRefiner {
         public double maxEdgeWidthPx() { return Math.max(Math.max(edgeWidthPx[0], edgeWidthPx[1]), Math.max(edgeWidthPx[2], edgeWidthPx[3])); }
     }
 
-    private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[4];
+    private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[5];
+    /** Profiles that read a clipped pixel (255 or 0): kept aside, used only if an edge has too few others. */
+    private final double[] cpx = new double[256], cpy = new double[256], cLevels = new double[3 * 256];
     private double[] profile = new double[64];
 
     /**
@@ -57,7 +59,7 @@ public final class EdgeRefiner {
                 } else { ox = cx + dist * nx; oy = cy + dist * ny; }
                 // About three profiles per module along the edge: more adds time, not accuracy.
                 int n = (int) Math.max(6, Math.min(px.length, Math.round(2 * half * 0.8 * 3 / module)));
-                int got = 0;
+                int got = 0, clipped = 0;
                 double widthSum = 0;
                 double span = 0.8 * half - 0.5 * module;
                 if (span <= 0) span = 0.5 * half;
@@ -66,10 +68,25 @@ public final class EdgeRefiner {
                     double bx = ox + t * tx, by = oy + t * ty;
                     double[] e = edgeAlong(g, bx, by, nx, ny, module, light, (i * 0.6180339887) % 1.0, edge);
                     if (e == null) continue;
+                    if (e[4] != 0) {
+                        // A clipped pixel in the window (glare at 255, or 0) bends the profile's area:
+                        // set aside, so saturation does not pull the edge.
+                        cpx[clipped] = bx + e[0] * nx; cpy[clipped] = by + e[0] * ny;
+                        cLevels[3 * clipped] = e[1]; cLevels[3 * clipped + 1] = e[2]; cLevels[3 * clipped + 2] = e[3];
+                        clipped++;
+                        continue;
+                    }
                     px[got] = bx + e[0] * nx; py[got] = by + e[0] * ny; got++;
                     fgSum += e[1]; bgSum += e[2]; levelN++;
                     widthSum += e[3];
                 }
+                // An edge seen only through clipped pixels (an overexposed print): they are all there is.
+                if (got < 3)
+                    for (int i = 0; i < clipped; i++) {
+                        px[got] = cpx[i]; py[got] = cpy[i]; got++;
+                        fgSum += cLevels[3 * i]; bgSum += cLevels[3 * i + 1]; levelN++;
+                        widthSum += cLevels[3 * i + 2];
+                    }
                 if (got < 3) return null;
                 widths[k] = widthSum / got;
                 double[] line = fitLine(got);
@@ -93,7 +110,8 @@ public final class EdgeRefiner {
     /**
      * Edge offset along the normal from (bx, by): samples the profile over ±0.6 module, takes the
      * inside (marker) and outside (quiet zone) levels at its ends and integrates the normalised
-     * profile. Returns {offset, fgLevel, bgLevel, width} or null when the contrast is too low.
+     * profile. Returns {offset, fgLevel, bgLevel, width, 1 if a sample read a clipped pixel else 0} or
+     * null when the contrast is too low.
      */
     private double[] edgeAlong(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase, double[] out) {
         double reach = 0.6 * module, step = Math.max(0.1, Math.min(0.25, module / 20));
@@ -104,10 +122,12 @@ public final class EdgeRefiner {
         double[] s = profile;
         double inside = 0, outside = 0;
         int ni = 0, no = 0;
+        boolean clipped = false;
         for (int j = 0; j < m; j++) {
             double d = -reach + (j + phase) * step;
             double v = Bilinear.sample(g, bx + d * nx, by + d * ny);
             if (Double.isNaN(v)) return null;
+            if (!clipped) clipped = Bilinear.clipped(g, bx + d * nx, by + d * ny, true, true);
             s[j] = v;
             // Levels from the outer 40 % of the window on each side.
             if (d < -0.6 * reach) { inside += v; ni++; } else if (d > 0.6 * reach) { outside += v; no++; }
@@ -128,6 +148,7 @@ public final class EdgeRefiner {
         out[0] = -reach + (sum - 0.5 + phase) * step; out[1] = inside; out[2] = outside;
         // ∫ f(1 − f) over a linear ramp of width w is w/6: the ramp-equivalent transition width.
         out[3] = 6 * spread * step;
+        out[4] = clipped ? 1 : 0;
         return out;
     }
 

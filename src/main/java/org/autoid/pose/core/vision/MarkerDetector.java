@@ -8,6 +8,7 @@ import org.autoid.pose.core.vision.DetectionResult.Rejection;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
+import java.util.Locale;
 
 /**
  * Finds side markers (marker.md) in a frame with the paper's pipeline (§4): gray + histogram,
@@ -40,6 +41,14 @@ public final class MarkerDetector {
     private record BlurFailure(double cx, double cy, boolean light, String why, boolean contradicts) {}
     private final List<BlurFailure> blurFailures = new ArrayList<>();
     private final LocalThreshold local = new LocalThreshold();
+    private final RectangleProposer proposer = new RectangleProposer();
+    /**
+     * A marker-sized collection the paper's pipeline could not make a marker of (full-resolution
+     * bounding box, inclusive): where the second candidate path looks.
+     */
+    private record Proposal(int x0, int y0, int x1, int y1, boolean light) {}
+    private final List<Proposal> proposals = new ArrayList<>();
+    private static final int MAX_PROPOSALS = 24, HYPOTHESES = 4;
     private final int[] hist = new int[256];
     private GrayU8 gray, coarse;
     /** Set while scanning the coarse image: candidates are refined on this frame's full-resolution gray. */
@@ -60,12 +69,14 @@ public final class MarkerDetector {
 
     public DetectionResult detect(RgbU8 frame) {
         forgetBlurFailures();
+        proposals.clear();
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
         long[] coarseNanos = null;
         if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
             DetectionResult r = detectCoarse(frame);
             if (r.found()) return r;
             coarseNanos = r.stageNanos();
+            proposals.clear(); // the full-resolution pass finds them again, in its own pixels
         }
         long t0 = System.nanoTime();
         GrayConverter.convert(frame, gray, hist);
@@ -103,13 +114,27 @@ public final class MarkerDetector {
             fineFrame = null;
             if (!found.isEmpty()) break;
         }
+        if (!proposals.isEmpty()) {
+            t = System.nanoTime();
+            // The second path reads full-resolution gray: convert around each proposal only.
+            for (Proposal pr : proposals) {
+                int m = margin(pr);
+                GrayConverter.convertRegion(frame, gray, Math.max(0, pr.x0() - m - 2), Math.max(0, pr.y0() - m - 2),
+                        Math.min(gray.width, pr.x1() + m + 3), Math.min(gray.height, pr.y1() + m + 3));
+            }
+            nanos[0] += System.nanoTime() - t;
+            t = System.nanoTime();
+            secondPath(gray, choice.method(), found, rej);
+            nanos[3] += System.nanoTime() - t;
+        }
         found.sort(Comparator.comparingDouble(MarkerObservation::quality).reversed());
-        return new DetectionResult(found, choice, false, candidates[0], rej, nanos);
+        return new DetectionResult(found, choice, false, candidates[0], seenFirst(rej), nanos);
     }
 
     /** Detection on a gray frame (the histogram is computed here). */
     public DetectionResult detect(GrayU8 g) {
         forgetBlurFailures();
+        proposals.clear();
         long t0 = System.nanoTime();
         GrayConverter.histogram(g, hist);
         return detectGray(g, System.nanoTime() - t0);
@@ -144,8 +169,13 @@ public final class MarkerDetector {
                 if (!found.isEmpty()) break;
             }
         }
+        if (!proposals.isEmpty()) {
+            t = System.nanoTime();
+            secondPath(g, choice.method(), found, rej);
+            nanos[3] += System.nanoTime() - t;
+        }
         found.sort(Comparator.comparingDouble(MarkerObservation::quality).reversed());
-        return new DetectionResult(found, choice, usedLocal, candidates[0], rej, nanos);
+        return new DetectionResult(found, choice, usedLocal, candidates[0], seenFirst(rej), nanos);
     }
 
     private void scan(GrayU8 g, Polarity p, int threshold, LocalThreshold lt, ThresholdSelector.Method method,
@@ -164,10 +194,17 @@ public final class MarkerDetector {
             // Cheap shape test on the raw collection before any per-pixel work.
             double[] m = pcs.centralMoments(c);
             FilledBar raw = FilledBar.fromMoments(a, 0, 0, 0, m[0], m[1], m[2]);
-            if (raw.aspect() < 1.4 || raw.aspect() > 3.6 || raw.rectangularity() < 0.6 || raw.rectangularity() > 1.15) continue;
+            if (raw.aspect() < 1.4 || raw.aspect() > 3.6 || raw.rectangularity() < 0.6 || raw.rectangularity() > 1.15) {
+                // Not bar-shaped, but it has holes like a marker's cells: glare may have joined the
+                // light frame to something. The second path looks here.
+                int holes = filler.fill(pcs, c).holes();
+                if (holes >= 1 && holes <= 24) propose(g, c, light);
+                continue;
+            }
             candidates[0]++;
             MarkerObservation o = examine(g, c, light, method, rej);
             if (o != null) found.add(o);
+            else propose(g, c, light);
         }
         nanos[3] += System.nanoTime() - t2;
     }
@@ -192,6 +229,12 @@ public final class MarkerDetector {
             GrayConverter.convertRegion(fineFrame, gray, Math.max(0, (int) (bar.cx() - r)), Math.max(0, (int) (bar.cy() - r)),
                     Math.min(gray.width, (int) (bar.cx() + r) + 1), Math.min(gray.height, (int) (bar.cy() + r) + 1));
         }
+        return read(g, bar, light, method, rej);
+    }
+
+    /** Refines the outer rectangle around a bar hypothesis and reads the cells: a marker, or null with the reason in {@code rej}. */
+    private MarkerObservation read(GrayU8 g, FilledBar bar, boolean light, ThresholdSelector.Method method, List<Rejection> rej) {
+        double tol = cfg.aspectTolerance();
         EdgeRefiner.Result edges = refiner.refine(g, bar, light);
         if (edges == null) return reject(rej, bar, "outer edges not found");
         double[] k = edges.corners();
@@ -202,9 +245,11 @@ public final class MarkerDetector {
         if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
             Homography h = Homography.fit(MarkerCorners.OUTER, k);
             if (h == null) return reject(rej, bar, "degenerate corners");
-            r = reader.read(g, h, minContrast, light);
-            why = reader.lastFailure();
-        } else why = String.format("refined aspect %.2f, not 7:3", refinedAspect);
+            // Pixels at 255 (0) are evidence of nothing unless the print itself is that light (dark).
+            double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
+            r = reader.read(g, h, minContrast, light, lightLevel < 245, darkLevel > 10);
+            why = r == null ? SEEN + reader.lastFailure() : null;
+        } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
         if (!blurred(edges, bar)) {
             if (r == null) return reject(rej, bar, why);
         } else {
@@ -242,6 +287,61 @@ public final class MarkerDetector {
                 light ? Polarity.LIGHT : Polarity.DARK, method, r.bits(), edges.rmsPx());
     }
 
+    /** How a rejection starts when the outline was a marker's but its cells could not be read. */
+    static final String SEEN = "marker seen, cells unreadable: ";
+
+    /** Rejections whose outline was a marker's first: they say most about a frame with no marker. */
+    private static List<Rejection> seenFirst(List<Rejection> rej) {
+        List<Rejection> out = new ArrayList<>(rej.size());
+        for (Rejection r : rej) if (r.reason().startsWith(SEEN)) out.add(r);
+        for (Rejection r : rej) if (!r.reason().startsWith(SEEN)) out.add(r);
+        return out;
+    }
+
+    /** Remembers collection c (of the image being scanned) for the second path, in full-resolution pixels. */
+    private void propose(GrayU8 g, int c, boolean light) {
+        if (proposals.size() >= MAX_PROPOSALS) return;
+        int s = fineFrame == null ? 1 : 2;
+        Proposal p = new Proposal(pcs.minX(c) * s, pcs.minY(c) * s, pcs.maxX(c) * s + s - 1, pcs.maxY(c) * s + s - 1, light);
+        for (Proposal q : proposals) if (q.light() == light && overlapsMostly(p, q)) return;
+        proposals.add(p);
+    }
+
+    private static boolean overlapsMostly(Proposal a, Proposal b) {
+        int ix = Math.min(a.x1(), b.x1()) - Math.max(a.x0(), b.x0()) + 1, iy = Math.min(a.y1(), b.y1()) - Math.max(a.y0(), b.y0()) + 1;
+        if (ix <= 0 || iy <= 0) return false;
+        double inter = (double) ix * iy, aa = (double) (a.x1() - a.x0() + 1) * (a.y1() - a.y0() + 1), bb = (double) (b.x1() - b.x0() + 1) * (b.y1() - b.y0() + 1);
+        return inter >= 0.6 * Math.min(aa, bb);
+    }
+
+    /** Margin around a proposal's box: the marker may reach beyond a collection that glare broke. */
+    private static int margin(Proposal p) { return (int) (0.3 * Math.max(p.x1() - p.x0(), p.y1() - p.y0())) + 3; }
+
+    /**
+     * The second candidate path (issue 12): where the paper's pipeline met a marker-sized
+     * collection and made nothing of it, rectangles proposed from the region's gradients
+     * ({@link RectangleProposer}) are refined and read exactly like the first path's bars. A marker
+     * found again (both polarities, several passes) is kept once.
+     */
+    private void secondPath(GrayU8 g, ThresholdSelector.Method method, List<MarkerObservation> found, List<Rejection> rej) {
+        for (Proposal p : proposals) {
+            double pcx = (p.x0() + p.x1() + 1) / 2.0, pcy = (p.y0() + p.y1() + 1) / 2.0;
+            if (covered(found, pcx, pcy)) continue;
+            int m = margin(p);
+            for (FilledBar bar : proposer.propose(g, p.x0() - m, p.y0() - m, p.x1() + m + 1, p.y1() + m + 1, p.light(), cfg.minModulePx(), HYPOTHESES)) {
+                if (covered(found, bar.cx(), bar.cy())) break;
+                MarkerObservation o = read(g, bar, p.light(), method, rej);
+                if (o != null) { found.add(o); break; }
+            }
+        }
+    }
+
+    /** Whether (u, v) lies within the outer rectangle of a marker already found. */
+    private static boolean covered(List<MarkerObservation> found, double u, double v) {
+        for (MarkerObservation o : found) if (Math.hypot(o.u() - u, o.v() - v) < 3.5 * o.modulePx()) return true;
+        return false;
+    }
+
     /**
      * The blur model is costly and a marker is met again in every threshold pass: a failed reading is
      * remembered for the frame by its centre and polarity, and not repeated.
@@ -256,7 +356,8 @@ public final class MarkerDetector {
     }
 
     private static MarkerObservation reject(List<Rejection> rej, FilledBar bar, String why) {
-        if (rej.size() < MAX_REJECTIONS) rej.add(new Rejection(bar.cx(), bar.cy(), why));
+        // A marker seen with unreadable cells is the news of its frame: kept even past the cap.
+        if (rej.size() < MAX_REJECTIONS || (why.startsWith(SEEN) && rej.size() < 2 * MAX_REJECTIONS)) rej.add(new Rejection(bar.cx(), bar.cy(), why));
         return null;
     }
 

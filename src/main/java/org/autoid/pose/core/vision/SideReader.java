@@ -30,13 +30,26 @@ public final class SideReader {
      * @return the reading, or null with the reason left in {@link #lastFailure()}
      */
     public Reading read(GrayU8 g, Homography h, double minContrast, boolean light) {
+        return read(g, h, minContrast, light, false, false);
+    }
+
+    /**
+     * As {@link #read(GrayU8, Homography, double, boolean)}; with {@code clipHigh} ({@code clipLow})
+     * a pixel at 255 (0) is no evidence: glare that saturates the sensor says nothing about the
+     * print beneath. A frame band or quiet-zone reference reading one is replaced by its twin on the
+     * other side of the window; a cell sample reading one makes the cell unreadable. The caller
+     * sets them when the print itself is not clipped (its light level below 255, its dark above 0).
+     */
+    public Reading read(GrayU8 g, Homography h, double minContrast, boolean light, boolean clipHigh, boolean clipLow) {
+        this.clipHigh = clipHigh; this.clipLow = clipLow;
         failure = null;
         int[] fgCell = new int[5];
         double worst = 1;
         double sign = light ? 1 : -1;
         for (int i = 0; i < 5; i++) {
             double x = -2 + i;
-            double fg = (at(g, h, x, 1.0) + at(g, h, x, -1.0)) / 2, bg = (at(g, h, x, 2.0) + at(g, h, x, -2.0)) / 2;
+            double fg = reference(g, h, x, 1.0), bg = reference(g, h, x, 2.0);
+            if (fg == SATURATED || bg == SATURATED) { failure = (fg == SATURATED ? "frame band" : "quiet zone") + " beside cell " + i + " saturated (glare)"; return null; }
             if (Double.isNaN(fg) || Double.isNaN(bg)) { failure = "marker too near the image edge"; return null; }
             double contrast = sign * (fg - bg);
             if (contrast < minContrast) { failure = "frame band beside cell " + i + " has no contrast"; return null; }
@@ -47,6 +60,7 @@ public final class SideReader {
                 for (double dx : OFF) {
                     double v = at(g, h, x + dx, dy);
                     if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
+                    if (clippedAt(g, h, x + dx, dy)) { failure = "cell " + i + " saturated (glare)"; return null; }
                     double s = sign * (v - level) / (contrast / 2); // +1 = marker colour, -1 = surround
                     sum += s;
                     if (s > 0.25) clearlyFg++;
@@ -61,11 +75,16 @@ public final class SideReader {
             fgCell[i] = mean > 0 ? 1 : 0;
             worst = Math.min(worst, Math.abs(mean));
         }
-        // Ends of the frame band, beyond the start and stop cells, must be marker-coloured.
+        // Ends of the frame band, beyond the start and stop cells, must be marker-coloured. Glare that
+        // saturates one end leaves it unjudged; the other end must then pass.
+        int judged = 0;
         for (int end = -1; end <= 1; end += 2) {
             double v = at(g, h, 3.0 * end, 0), bg = at(g, h, 4.0 * end, 0);
+            if (clippedAt(g, h, 3.0 * end, 0) || clippedAt(g, h, 4.0 * end, 0)) continue;
             if (Double.isNaN(v) || Double.isNaN(bg) || sign * (v - bg) < minContrast) { failure = "frame band broken at the " + (end < 0 ? "start" : "stop") + " end"; return null; }
+            judged++;
         }
+        if (judged == 0) { failure = "frame band saturated (glare) at both ends"; return null; }
         boolean reversed;
         if (fgCell[0] == 1 && fgCell[4] == 0) reversed = false;
         else if (fgCell[0] == 0 && fgCell[4] == 1) reversed = true;
@@ -80,6 +99,24 @@ public final class SideReader {
     private double at(GrayU8 g, Homography h, double mx, double my) {
         h.map(mx, my, tmp);
         return Bilinear.sample(g, tmp[0], tmp[1]);
+    }
+
+    private static final double SATURATED = -1;
+    private boolean clipHigh, clipLow;
+
+    /** Mean of the samples at (x, ±y) that read no clipped pixel; {@link #SATURATED} if both do, NaN outside the image. */
+    private double reference(GrayU8 g, Homography h, double x, double y) {
+        double a = at(g, h, x, y), b = at(g, h, x, -y);
+        if (Double.isNaN(a) || Double.isNaN(b)) return Double.NaN;
+        boolean ca = clippedAt(g, h, x, y), cb = clippedAt(g, h, x, -y);
+        if (ca && cb) return SATURATED;
+        return ca ? b : cb ? a : (a + b) / 2;
+    }
+
+    private boolean clippedAt(GrayU8 g, Homography h, double mx, double my) {
+        if (!clipHigh && !clipLow) return false;
+        h.map(mx, my, tmp);
+        return Bilinear.clipped(g, tmp[0], tmp[1], clipHigh, clipLow);
     }
 
     public String lastFailure() { return failure; }
