@@ -58,11 +58,13 @@ public final class AccuracyCommand implements Callable<Integer> {
             ErrorTable exact = new ErrorTable(), paper = new ErrorTable();
             int falsePositives = 0, cellsUnreadable = 0;
             MarkerDetector det = new MarkerDetector();
+            scene = -1;
             for (SceneSpec spec0 : SceneSuites.suite(name, count, seed, w, h)) {
+                scene++;
                 SceneSpec spec = motionPx == null ? spec0 : spec0.toBuilder().motion(motionPx, spec0.motion().angleDeg()).build();
-                RenderedScene scene = RenderedScenes.renderWithJpeg(spec);
-                DetectionResult d = det.detect(scene.image());
-                GroundTruth gt = scene.truth();
+                RenderedScene rendered = RenderedScenes.renderWithJpeg(spec);
+                DetectionResult d = det.detect(rendered.image());
+                GroundTruth gt = rendered.truth();
                 if (gt == null) { if (d.found()) falsePositives++; continue; }
                 FramePose fp = new PoseFinder(new PoseSolver(new ExactCamera(spec.camera()), 0.12)).find(d, spec.box());
                 if (fp.status() == FrameStatus.NO_MARKER && fp.message().contains(CELLS_UNREADABLE)) cellsUnreadable++;
@@ -84,14 +86,17 @@ public final class AccuracyCommand implements Callable<Integer> {
     /** What a no-marker message says when the detector saw the marker's outline but could not read its cells. */
     static final String CELLS_UNREADABLE = "cells unreadable";
 
+    /** Index of the scene being scored in its suite, for --verbose. */
+    private int scene;
+
     private void score(ErrorTable t, FramePose fp, GroundTruth gt, DetectionResult d, String label) {
         if (fp.status() != FrameStatus.OK) {
             t.missed();
-            if (verbose && label != null) System.err.println("miss: side " + gt.sideUp() + " at " + gt.centre() + ": " + fp.message() + " " + d.rejections());
+            if (verbose && label != null) System.err.println("miss #" + scene + ": side " + gt.sideUp() + " at " + gt.centre() + ": " + fp.message() + " " + d.rejections());
             return;
         }
         var p = fp.estimate().pose();
-        if (verbose && label != null && p.sideUp().number != gt.sideUp()) System.err.println("WRONG side " + p.sideUp().number + " truth " + gt.sideUp());
+        if (verbose && label != null && p.sideUp().number != gt.sideUp()) System.err.println("WRONG #" + scene + ": side " + p.sideUp().number + " truth " + gt.sideUp());
         t.add(gt.sideUp(), gt.pose().centre().x(), gt.pose().centre().y(), gt.pose().yawDeg(), p.sideUp().number, p.centre().x(), p.centre().y(), p.yawDeg());
     }
 }

@@ -22,6 +22,40 @@ public final class EdgeRefiner {
     private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[5];
     /** Profiles that read a clipped pixel (255 or 0): kept aside, used only if an edge has too few others. */
     private final double[] cpx = new double[256], cpy = new double[256], cLevels = new double[3 * 256];
+    /** Where the surround is checked beyond the window, in modules from the edge. */
+    private static final double[] FAR = {0.8, 1.0};
+    /** How far (fraction of the contrast) the surround there may differ from the window's outside level. */
+    private static final double DISTURBED = 0.12;
+
+    /** Per profile of the current edge: inside level, outside level, transition width. */
+    private final double[] pl = new double[3 * 256], lv = new double[256];
+
+    /**
+     * Drops the profiles of one edge whose levels stand out from the edge's medians (outside by more
+     * than 15 % of the contrast, inside by 25 %): the halo of a highlight lifts the surround by a
+     * slope the area under the profile takes for edge. Shading across a marker moves the levels by
+     * far less; if fewer than half remain, all are kept.
+     */
+    private int keepConsistentLevels(int n) {
+        if (n < 6) return n;
+        double fg = median(0, n), bg = median(1, n), c = Math.abs(fg - bg);
+        int k = 0;
+        for (int i = 0; i < n; i++) if (Math.abs(pl[3 * i + 1] - bg) <= 0.15 * c && Math.abs(pl[3 * i] - fg) <= 0.25 * c) k++;
+        if (k < Math.max(3, n / 2) || k == n) return n;
+        int j = 0;
+        for (int i = 0; i < n; i++) {
+            if (Math.abs(pl[3 * i + 1] - bg) > 0.15 * c || Math.abs(pl[3 * i] - fg) > 0.25 * c) continue;
+            px[j] = px[i]; py[j] = py[i]; pl[3 * j] = pl[3 * i]; pl[3 * j + 1] = pl[3 * i + 1]; pl[3 * j + 2] = pl[3 * i + 2];
+            j++;
+        }
+        return j;
+    }
+
+    private double median(int field, int n) {
+        for (int i = 0; i < n; i++) lv[i] = pl[3 * i + field];
+        Arrays.sort(lv, 0, n);
+        return n % 2 == 1 ? lv[n / 2] : 0.5 * (lv[n / 2 - 1] + lv[n / 2]);
+    }
     private double[] profile = new double[64];
 
     /**
@@ -34,6 +68,7 @@ public final class EdgeRefiner {
         double module = bar.length() / 7;
         // Edge k: centre offset along its normal, normal (nx, ny), tangent (tx, ty), half extent.
         double[][] lines = new double[4][];
+        boolean[] washed = new boolean[4];
         double fgSum = 0, bgSum = 0, rmsSum = 0;
         double[] widths = new double[4];
         int levelN = 0, pts = 0;
@@ -76,16 +111,21 @@ public final class EdgeRefiner {
                         clipped++;
                         continue;
                     }
-                    px[got] = bx + e[0] * nx; py[got] = by + e[0] * ny; got++;
-                    fgSum += e[1]; bgSum += e[2]; levelN++;
-                    widthSum += e[3];
+                    px[got] = bx + e[0] * nx; py[got] = by + e[0] * ny;
+                    pl[3 * got] = e[1]; pl[3 * got + 1] = e[2]; pl[3 * got + 2] = e[3];
+                    got++;
                 }
+                // Washed out: most of this edge's profiles saw glare (clipped, or a lifted surround).
+                washed[k] = clipped > got;
+                got = keepConsistentLevels(got);
+                for (int i = 0; i < got; i++) { fgSum += pl[3 * i]; bgSum += pl[3 * i + 1]; levelN++; widthSum += pl[3 * i + 2]; }
                 // An edge seen only through clipped pixels (an overexposed print): they are all there is.
                 if (got < 3)
                     for (int i = 0; i < clipped; i++) {
-                        px[got] = cpx[i]; py[got] = cpy[i]; got++;
+                        px[got] = cpx[i]; py[got] = cpy[i];
                         fgSum += cLevels[3 * i]; bgSum += cLevels[3 * i + 1]; levelN++;
                         widthSum += cLevels[3 * i + 2];
+                        got++;
                     }
                 if (got < 3) return null;
                 widths[k] = widthSum / got;
@@ -96,6 +136,7 @@ public final class EdgeRefiner {
                 pts += (int) line[5];
             }
         }
+        rebuildWashedEdge(lines, washed, cx, cy);
         double[] corners = new double[8];
         // Corner order: marker (-3.5,-1.5), (3.5,-1.5), (3.5,1.5), (-3.5,1.5).
         int[][] pairs = {{3, 2}, {1, 2}, {1, 0}, {3, 0}};
@@ -108,10 +149,31 @@ public final class EdgeRefiner {
     }
 
     /**
+     * Glare that washes out one whole edge leaves three clean ones (issue 12): the washed edge is
+     * put where the marker's 7:3 shape puts it, parallel to its opposite edge at 3/7 (long edges)
+     * or 7/3 (short edges) of the clean pair's spacing. Perspective changes that ratio by a few
+     * per cent at the rig's tilt, far less than the pull of the glare on the edge itself.
+     */
+    private static void rebuildWashedEdge(double[][] lines, boolean[] washed, double cx, double cy) {
+        int k = -1, n = 0;
+        for (int i = 0; i < 4; i++) if (washed[i]) { k = i; n++; }
+        if (n != 1) return;
+        double[] opp = lines[(k + 2) % 4], a = lines[(k + 1) % 4], b = lines[(k + 3) % 4];
+        // Spacing of the clean perpendicular pair, along the normal of one of them.
+        double ax = -a[3], ay = a[2];
+        double spacing = Math.abs((b[0] - a[0]) * ax + (b[1] - a[1]) * ay);
+        double d = (k % 2 == 0 ? 3.0 / 7.0 : 7.0 / 3.0) * spacing;
+        double nx = -opp[3], ny = opp[2];
+        if ((cx - opp[0]) * nx + (cy - opp[1]) * ny < 0) { nx = -nx; ny = -ny; }
+        lines[k] = new double[] {opp[0] + d * nx, opp[1] + d * ny, opp[2], opp[3], opp[4], opp[5]};
+    }
+
+    /**
      * Edge offset along the normal from (bx, by): samples the profile over ±0.6 module, takes the
      * inside (marker) and outside (quiet zone) levels at its ends and integrates the normalised
-     * profile. Returns {offset, fgLevel, bgLevel, width, 1 if a sample read a clipped pixel else 0} or
-     * null when the contrast is too low.
+     * profile. Returns {offset, fgLevel, bgLevel, width, 1 if disturbed else 0} or null when the
+     * contrast is too low; disturbed: a sample read a clipped pixel, or the surround a module out
+     * is not at the outside level.
      */
     private double[] edgeAlong(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase, double[] out) {
         double reach = 0.6 * module, step = Math.max(0.1, Math.min(0.25, module / 20));
@@ -136,6 +198,17 @@ public final class EdgeRefiner {
         inside /= ni; outside /= no;
         double contrast = light ? inside - outside : outside - inside;
         if (contrast < 12) return null;
+        // Farther out on the quiet zone (0.8 and 1 module) the surround must stay at its level: where
+        // it does not, a highlight's halo (or another edge) slopes through the window and would move
+        // the edge. Such a profile is marked like a clipped one.
+        double far = 0;
+        for (double d : FAR) {
+            double v = Bilinear.sample(g, bx + d * module * nx, by + d * module * ny);
+            if (Double.isNaN(v)) { far = Double.NaN; break; }
+            if (!clipped) clipped = Bilinear.clipped(g, bx + d * module * nx, by + d * module * ny, true, true);
+            far += v / FAR.length;
+        }
+        if (!(Math.abs(far - outside) <= DISTURBED * contrast)) clipped = true;
         double sum = 0, spread = 0;
         for (int j = 0; j < m; j++) {
             double f = Math.max(0, Math.min(1, (s[j] - outside) / (inside - outside)));

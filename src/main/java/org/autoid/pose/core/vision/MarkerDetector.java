@@ -114,6 +114,11 @@ public final class MarkerDetector {
             fineFrame = null;
             if (!found.isEmpty()) break;
         }
+        if (glare(coarse)) {
+            fineFrame = frame;
+            glareScans(coarse, order, choice, found, rej, candidates, nanos);
+            fineFrame = null;
+        }
         if (!proposals.isEmpty()) {
             t = System.nanoTime();
             // The second path reads full-resolution gray: convert around each proposal only.
@@ -169,6 +174,7 @@ public final class MarkerDetector {
                 if (!found.isEmpty()) break;
             }
         }
+        if (glare(g)) glareScans(g, order, choice, found, rej, candidates, nanos);
         if (!proposals.isEmpty()) {
             t = System.nanoTime();
             secondPath(g, choice.method(), found, rej);
@@ -191,6 +197,11 @@ public final class MarkerDetector {
             int a = pcs.area(c);
             if (a < minArea || a > maxArea) continue;
             if (pcs.minX(c) <= 0 || pcs.minY(c) <= 0 || pcs.maxX(c) >= g.width - 1 || pcs.maxY(c) >= g.height - 1) continue;
+            // A marker already found (in an earlier pass) is not examined again.
+            if (!found.isEmpty()) {
+                double sc = fineFrame == null ? 1 : 2;
+                if (covered(found, sc * pcs.centroidX(c), sc * pcs.centroidY(c))) continue;
+            }
             // Cheap shape test on the raw collection before any per-pixel work.
             double[] m = pcs.centralMoments(c);
             FilledBar raw = FilledBar.fromMoments(a, 0, 0, 0, m[0], m[1], m[2]);
@@ -245,10 +256,12 @@ public final class MarkerDetector {
         if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
             Homography h = Homography.fit(MarkerCorners.OUTER, k);
             if (h == null) return reject(rej, bar, "degenerate corners");
-            // Pixels at 255 (0) are evidence of nothing unless the print itself is that light (dark).
+            // The print's own light and dark, as its edges measured them: the reader's guard against glare.
             double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
-            r = reader.read(g, h, minContrast, light, lightLevel < 245, darkLevel > 10);
+            r = reader.read(g, h, minContrast, light, lightLevel, darkLevel);
             why = r == null ? SEEN + reader.lastFailure() : null;
+            // Glare over the cells: the blur model would fit the lamp's light as well as the print's.
+            if (r == null && reader.lastFailureIsGlare()) return reject(rej, bar, why);
         } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
         if (!blurred(edges, bar)) {
             if (r == null) return reject(rej, bar, why);
@@ -286,6 +299,38 @@ public final class MarkerDetector {
         return new MarkerObservation(r.side(), centre[0], centre[1], angle, corners, module, quality,
                 light ? Polarity.LIGHT : Polarity.DARK, method, r.bits(), edges.rmsPx());
     }
+
+    /** Pixels at 255 in the histogram that mean glare in view (a clean frame has none; the rendered print is 230). */
+    private static final double GLARE_FRACTION = 1e-4;
+
+    /** Whether the last histogram shows clipped light (glare) in the image. */
+    private boolean glare(GrayU8 g) {
+        return hist[255] > Math.max(4, GLARE_FRACTION * g.width * g.height);
+    }
+
+    /**
+     * With glare in view a highlight can join the light print to a light table at the global
+     * threshold (one collection too large to be a candidate). The light class is split again by
+     * its own Otsu threshold, clipped pixels left out (they are evidence of nothing), and the
+     * dark class likewise for dark prints; both are scanned like the first path.
+     */
+    private void glareScans(GrayU8 g, Polarity[] order, ThresholdSelector.Choice choice, List<MarkerObservation> found,
+                            List<Rejection> rej, int[] candidates, long[] nanos) {
+        for (Polarity p : order) {
+            boolean light = p == Polarity.LIGHT;
+            // A ladder of thresholds: split the marker's class again, and again, until the print
+            // stands apart from a light table, then from lighter things (a hand) the glare touches.
+            int t = choice.value();
+            for (int step = 0; step < GLARE_STEPS; step++) {
+                int next = light ? ThresholdSelector.otsu(hist, t + 1, 254) : ThresholdSelector.otsu(hist, 1, t - 1);
+                if (light ? next <= t || next >= 250 : next >= t || next <= 5) break;
+                t = next;
+                scan(g, p, t, null, ThresholdSelector.Method.OTSU, found, rej, candidates, nanos);
+            }
+        }
+    }
+
+    private static final int GLARE_STEPS = 3;
 
     /** How a rejection starts when the outline was a marker's but its cells could not be read. */
     static final String SEEN = "marker seen, cells unreadable: ";

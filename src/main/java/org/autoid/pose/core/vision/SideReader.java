@@ -30,42 +30,61 @@ public final class SideReader {
      * @return the reading, or null with the reason left in {@link #lastFailure()}
      */
     public Reading read(GrayU8 g, Homography h, double minContrast, boolean light) {
-        return read(g, h, minContrast, light, false, false);
+        return read(g, h, minContrast, light, Double.NaN, Double.NaN);
     }
 
+    /** How much the dark-to-light ratio at a cell may exceed the print's before the cell counts as under glare. */
+    static final double GLARE_RATIO = 0.15;
+    private double printRatio = Double.NaN, printLight = Double.NaN;
+
     /**
-     * As {@link #read(GrayU8, Homography, double, boolean)}; with {@code clipHigh} ({@code clipLow})
-     * a pixel at 255 (0) is no evidence: glare that saturates the sensor says nothing about the
-     * print beneath. A frame band or quiet-zone reference reading one is replaced by its twin on the
-     * other side of the window; a cell sample reading one makes the cell unreadable. The caller
-     * sets them when the print itself is not clipped (its light level below 255, its dark above 0).
+     * As {@link #read(GrayU8, Homography, double, boolean)}, on guard against glare. Shading and
+     * exposure multiply the light, so the ratio of the dark print to the light print stays what
+     * the marker's edges measured ({@code darkLevel / lightLevel}); a specular highlight
+     * <em>adds</em> light and lifts that ratio. A cell whose references on both sides of the window
+     * show the ratio lifted by more than {@link #GLARE_RATIO} lies under glare and is unreadable:
+     * what it shows may be the lamp, not the print. Pixels clipped at 255 (0) are evidence of
+     * nothing: a reference reading one is replaced by its twin across the window, and the ends
+     * of the frame band are judged only where they are not clipped.
      */
-    public Reading read(GrayU8 g, Homography h, double minContrast, boolean light, boolean clipHigh, boolean clipLow) {
-        this.clipHigh = clipHigh; this.clipLow = clipLow;
+    public Reading read(GrayU8 g, Homography h, double minContrast, boolean light, double lightLevel, double darkLevel) {
+        this.clipHigh = lightLevel < 250; this.clipLow = darkLevel > 5;
+        this.printRatio = lightLevel > 0 ? Math.max(0, darkLevel) / lightLevel : Double.NaN;
+        this.printLight = lightLevel;
         failure = null;
         int[] fgCell = new int[5];
         double worst = 1;
         double sign = light ? 1 : -1;
+        double[] cellMean = new double[5], darkRef = new double[5], lightBeside = new double[5];
+        boolean[] clippedCell = new boolean[5];
         for (int i = 0; i < 5; i++) {
             double x = -2 + i;
             double fg = reference(g, h, x, 1.0), bg = reference(g, h, x, 2.0);
-            if (fg == SATURATED || bg == SATURATED) { failure = (fg == SATURATED ? "frame band" : "quiet zone") + " beside cell " + i + " saturated (glare)"; return null; }
             if (Double.isNaN(fg) || Double.isNaN(bg)) { failure = "marker too near the image edge"; return null; }
+            if (underGlare(g, h, x, light, false)) { failure = "glare over cell " + i + " (dark print lifted toward the light)"; return null; }
             double contrast = sign * (fg - bg);
             if (contrast < minContrast) { failure = "frame band beside cell " + i + " has no contrast"; return null; }
             double level = (fg + bg) / 2;
-            double sum = 0;
-            int clearlyFg = 0, clearlyBg = 0;
+            double sum = 0, lo = 255, hi = 0;
+            int clearlyFg = 0, clearlyBg = 0, clippedSamples = 0;
             for (double dy : OFF)
                 for (double dx : OFF) {
                     double v = at(g, h, x + dx, dy);
                     if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
-                    if (clippedAt(g, h, x + dx, dy)) { failure = "cell " + i + " saturated (glare)"; return null; }
+                    if (clippedAt(g, h, x + dx, dy)) clippedSamples++;
+                    lo = Math.min(lo, v); hi = Math.max(hi, v);
                     double s = sign * (v - level) / (contrast / 2); // +1 = marker colour, -1 = surround
                     sum += s;
                     if (s > 0.25) clearlyFg++;
                     else if (s < -0.25) clearlyBg++;
                 }
+            // Clipped pixels in a cell are no reading of the print when glare is the cause: a clipped
+            // cell that also falls off within itself (a lamp's spot on a dark cell), or whose
+            // surround is lifted toward the light on a side.
+            if (clippedSamples > 0 && (hi - lo > 0.25 * contrast || underGlare(g, h, x, light, true))) {
+                failure = "cell " + i + " saturated by glare";
+                return null;
+            }
             if (clearlyFg > 0 && clearlyBg > 0) {
                 failure = "cell " + i + " not uniform (" + clearlyFg + " of 9 samples marker-coloured, " + clearlyBg + " surround-coloured)";
                 return null;
@@ -74,13 +93,34 @@ public final class SideReader {
             if (Math.abs(mean) < 0.1) { failure = "cell " + i + " is neither light nor dark"; return null; }
             fgCell[i] = mean > 0 ? 1 : 0;
             worst = Math.min(worst, Math.abs(mean));
+            cellMean[i] = level + sign * mean * contrast / 2;
+            darkRef[i] = light ? bg : fg;
+            lightBeside[i] = lightBeside(g, h, x, light);
+            clippedCell[i] = clippedSamples > 0;
+        }
+        // A cell clipped at 255 where another cell of the same marker shows the print's light
+        // unclipped, and the dark print beside both says the light on them is alike (so neither a
+        // gradient nor a shadow explains the difference), is lit by the lamp, not printed light.
+        for (int i = 0; i < 5; i++) {
+            if (!clippedCell[i] || (fgCell[i] == 1) != light) continue;
+            for (int j = 0; j < 5; j++) {
+                // Cell j must show the print's light as the edges measured it: not in a shadow itself.
+                if (j == i || clippedCell[j] || (fgCell[j] == 1) != light || darkRef[j] < 4 || !(cellMean[j] >= 0.85 * printLight)) continue;
+                // More light on cell i than on j (a shadow or gradient between them) explains its clipping
+                // only if the print's light right beside cell i is clipped too.
+                double illum = darkRef[i] / darkRef[j];
+                if (Math.abs(illum - 1) > 0.25 && lightBeside[i] >= 250) continue;
+                double expected = Math.abs(illum - 1) > 0.25 ? lightBeside[i] : cellMean[j] * illum;
+                if (expected < 240) { failure = "cell " + i + " saturated by glare (cell " + j + " shows the print's light at " + Math.round(cellMean[j]) + ")"; return null; }
+            }
         }
         // Ends of the frame band, beyond the start and stop cells, must be marker-coloured. Glare that
         // saturates one end leaves it unjudged; the other end must then pass.
         int judged = 0;
         for (int end = -1; end <= 1; end += 2) {
             double v = at(g, h, 3.0 * end, 0), bg = at(g, h, 4.0 * end, 0);
-            if (clippedAt(g, h, 3.0 * end, 0) || clippedAt(g, h, 4.0 * end, 0)) continue;
+            // The dark side clipped at 255 (the quiet zone of a light marker, the band of a dark one) is glare.
+            if (clippedHigh(g, h, (light ? 4.0 : 3.0) * end, 0)) continue;
             if (Double.isNaN(v) || Double.isNaN(bg) || sign * (v - bg) < minContrast) { failure = "frame band broken at the " + (end < 0 ? "start" : "stop") + " end"; return null; }
             judged++;
         }
@@ -101,16 +141,44 @@ public final class SideReader {
         return Bilinear.sample(g, tmp[0], tmp[1]);
     }
 
-    private static final double SATURATED = -1;
     private boolean clipHigh, clipLow;
 
-    /** Mean of the samples at (x, ±y) that read no clipped pixel; {@link #SATURATED} if both do, NaN outside the image. */
+    /** Mean of the samples at (x, ±y), or the one of them that reads no clipped pixel; NaN outside the image. */
     private double reference(GrayU8 g, Homography h, double x, double y) {
         double a = at(g, h, x, y), b = at(g, h, x, -y);
         if (Double.isNaN(a) || Double.isNaN(b)) return Double.NaN;
         boolean ca = clippedAt(g, h, x, y), cb = clippedAt(g, h, x, -y);
-        if (ca && cb) return SATURATED;
-        return ca ? b : cb ? a : (a + b) / 2;
+        return ca == cb ? (a + b) / 2 : ca ? b : a;
+    }
+
+    /** The brightest unclipped reading of the print's light beside cell column x (frame band of a light marker, quiet zone of a dark one); 255 if both are clipped. */
+    private double lightBeside(GrayU8 g, Homography h, double x, boolean light) {
+        double y = light ? 1.0 : 2.0, best = -1;
+        for (int side = -1; side <= 1; side += 2)
+            if (!clippedAt(g, h, x, side * y)) best = Math.max(best, at(g, h, x, side * y));
+        return best < 0 ? 255 : best;
+    }
+
+    /**
+     * Glare at cell column x: on each side of the window (y = ±1 frame band, y = ±2 quiet zone)
+     * the dark-to-light ratio is lifted above the print's. One clean side clears the cell (a
+     * highlight beside the marker lifts one side only), unless the cell itself reads clipped
+     * pixels ({@code eitherSide}): then one lifted side suffices.
+     */
+    private boolean underGlare(GrayU8 g, Homography h, double x, boolean light, boolean eitherSide) {
+        if (Double.isNaN(printRatio)) return false;
+        int lifted = 0;
+        for (int side = -1; side <= 1; side += 2) {
+            double band = at(g, h, x, side), zone = at(g, h, x, 2.0 * side);
+            double lt = light ? band : zone, dk = light ? zone : band;
+            if (lt > 0 && dk / lt > printRatio + GLARE_RATIO) lifted++;
+        }
+        return eitherSide ? lifted > 0 : lifted == 2;
+    }
+
+    private boolean clippedHigh(GrayU8 g, Homography h, double mx, double my) {
+        h.map(mx, my, tmp);
+        return Bilinear.clipped(g, tmp[0], tmp[1], true, false);
     }
 
     private boolean clippedAt(GrayU8 g, Homography h, double mx, double my) {
@@ -120,4 +188,7 @@ public final class SideReader {
     }
 
     public String lastFailure() { return failure; }
+
+    /** Whether the last reading failed because of glare (clipped or lamp-lifted cells): no other reading of these cells is to be trusted. */
+    public boolean lastFailureIsGlare() { return failure != null && failure.contains("glare"); }
 }

@@ -66,6 +66,16 @@ public final class ThresholdSelector {
         return best;
     }
 
+    /**
+     * Otsu's threshold over the bins {@code lo..hi} only (the other bins ignored): splits one class
+     * of a first threshold again, e.g. a light table from the lighter print.
+     */
+    public static int otsu(int[] hist, int lo, int hi) {
+        int[] part = new int[256];
+        for (int i = Math.max(0, lo); i <= Math.min(255, hi); i++) part[i] = hist[i];
+        return otsu(part);
+    }
+
     private static boolean isLocalMax(double[] s, int i) {
         double v = s[i];
         if (v <= 0) return false;
