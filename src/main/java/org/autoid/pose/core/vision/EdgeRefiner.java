@@ -25,7 +25,7 @@ public final class EdgeRefiner {
     /** Where the surround is checked beyond the window, in modules from the edge. */
     private static final double[] FAR = {0.8, 1.0};
     /** How far (fraction of the contrast) the surround there may differ from the window's outside level. */
-    private static final double DISTURBED = 0.12;
+    private static final double DISTURBED = 0.07;
 
     /** Per profile of the current edge: inside level, outside level, transition width. */
     private final double[] pl = new double[3 * 256], lv = new double[256];

@@ -49,6 +49,13 @@ public final class MarkerDetector {
     private record Proposal(int x0, int y0, int x1, int y1, boolean light) {}
     private final List<Proposal> proposals = new ArrayList<>();
     private static final int MAX_PROPOSALS = 24, HYPOTHESES = 4;
+    /**
+     * Set while the new paths run (glare threshold ladder, second candidate path): their markers
+     * must also show a clear quiet zone on three sides and a module of at least {@link #NEW_PATH_MIN_MODULE_PX}.
+     */
+    private boolean newPath;
+    /** Below 3.5 px a 7:3 box of light strokes (table text at 640×480) reads as a marker too easily. */
+    private static final double NEW_PATH_MIN_MODULE_PX = 3.5;
     private final int[] hist = new int[256];
     private GrayU8 gray, coarse;
     /** Set while scanning the coarse image: candidates are refined on this frame's full-resolution gray. */
@@ -240,11 +247,11 @@ public final class MarkerDetector {
             GrayConverter.convertRegion(fineFrame, gray, Math.max(0, (int) (bar.cx() - r)), Math.max(0, (int) (bar.cy() - r)),
                     Math.min(gray.width, (int) (bar.cx() + r) + 1), Math.min(gray.height, (int) (bar.cy() + r) + 1));
         }
-        return read(g, bar, light, method, rej);
+        return read(g, bar, light, method, rej, false);
     }
 
     /** Refines the outer rectangle around a bar hypothesis and reads the cells: a marker, or null with the reason in {@code rej}. */
-    private MarkerObservation read(GrayU8 g, FilledBar bar, boolean light, ThresholdSelector.Method method, List<Rejection> rej) {
+    private MarkerObservation read(GrayU8 g, FilledBar bar, boolean light, ThresholdSelector.Method method, List<Rejection> rej, boolean second) {
         double tol = cfg.aspectTolerance();
         EdgeRefiner.Result edges = refiner.refine(g, bar, light);
         if (edges == null) return reject(rej, bar, "outer edges not found");
@@ -290,6 +297,10 @@ public final class MarkerDetector {
             }
         }
         double[] corners = r.reversed() ? new double[] {k[4], k[5], k[6], k[7], k[0], k[1], k[2], k[3]} : k;
+        if (second || newPath) {
+            String why2 = newPathCheck(g, corners, r.bits(), light, edges);
+            if (why2 != null) return reject(rej, bar, why2);
+        }
         double[] centre = diagonalCentre(corners);
         if (centre == null) return reject(rej, bar, "diagonals do not cross");
         double angle = axisAngle(corners, centre);
@@ -300,12 +311,14 @@ public final class MarkerDetector {
                 light ? Polarity.LIGHT : Polarity.DARK, method, r.bits(), edges.rmsPx());
     }
 
-    /** Pixels at 255 in the histogram that mean glare in view (a clean frame has none; the rendered print is 230). */
-    private static final double GLARE_FRACTION = 1e-4;
-
-    /** Whether the last histogram shows clipped light (glare) in the image. */
+    /**
+     * Whether the last histogram shows light at or next to clipping (250–255): glare in view, or an
+     * overexposed print. A clean frame has none (the print renders at 230, the paper's white).
+     */
     private boolean glare(GrayU8 g) {
-        return hist[255] > Math.max(4, GLARE_FRACTION * g.width * g.height);
+        int n = 0;
+        for (int i = 250; i < 256; i++) n += hist[i];
+        return n >= 3;
     }
 
     /**
@@ -321,16 +334,47 @@ public final class MarkerDetector {
             // A ladder of thresholds: split the marker's class again, and again, until the print
             // stands apart from a light table, then from lighter things (a hand) the glare touches.
             int t = choice.value();
+            newPath = true;
             for (int step = 0; step < GLARE_STEPS; step++) {
                 int next = light ? ThresholdSelector.otsu(hist, t + 1, 254) : ThresholdSelector.otsu(hist, 1, t - 1);
                 if (light ? next <= t || next >= 250 : next >= t || next <= 5) break;
                 t = next;
                 scan(g, p, t, null, ThresholdSelector.Method.OTSU, found, rej, candidates, nanos);
             }
+            newPath = false;
         }
     }
 
     private static final int GLARE_STEPS = 3;
+
+    /**
+     * What the new paths ask beyond the first (null = passes). Their rectangles come from edges
+     * alone, or from thresholds where a light table no longer frames things, and text or a paper
+     * label on a table can hold a marker-like 7:3 box: the module must be at least 3.5 px, the quiet
+     * zone clear on two sides at least (glare at a corner covers two), and there of the colour the
+     * marker's surround-coloured cells show (marker.md: the dark cells are the face).
+     */
+    private String newPathCheck(GrayU8 g, double[] corners, int[] bits, boolean light, EdgeRefiner.Result edges) {
+        double module = MarkerCorners.modulePx(corners);
+        if (module < NEW_PATH_MIN_MODULE_PX) return String.format(Locale.ROOT, "module %.1f px too small for the glare paths", module);
+        double[] qz = QuietZone.check(g, corners, light, edges.fgLevel(), edges.bgLevel());
+        if (qz[0] < 2) return "quiet zone clear on " + (int) qz[0] + " sides only (a marker's is clear all round)";
+        Homography h = Homography.fit(MarkerCorners.OUTER, corners);
+        if (h == null) return "degenerate corners";
+        double sum = 0;
+        int n = 0;
+        double[] p = new double[2];
+        for (int i = 0; i < 5; i++) {
+            if (bits[i] != 0) continue;
+            h.map(-2 + i, 0, p);
+            sum += Bilinear.sample(g, p[0], p[1]);
+            n++;
+        }
+        double cells = sum / n, contrast = Math.abs(edges.fgLevel() - edges.bgLevel());
+        if (!(Math.abs(cells - qz[1]) <= 0.3 * contrast))
+            return String.format(Locale.ROOT, "surround-coloured cells (%.0f) are not the quiet zone's colour (%.0f)", cells, qz[1]);
+        return null;
+    }
 
     /** How a rejection starts when the outline was a marker's but its cells could not be read. */
     static final String SEEN = "marker seen, cells unreadable: ";
@@ -375,7 +419,7 @@ public final class MarkerDetector {
             int m = margin(p);
             for (FilledBar bar : proposer.propose(g, p.x0() - m, p.y0() - m, p.x1() + m + 1, p.y1() + m + 1, p.light(), cfg.minModulePx(), HYPOTHESES)) {
                 if (covered(found, bar.cx(), bar.cy())) break;
-                MarkerObservation o = read(g, bar, p.light(), method, rej);
+                MarkerObservation o = read(g, bar, p.light(), method, rej, true);
                 if (o != null) { found.add(o); break; }
             }
         }
