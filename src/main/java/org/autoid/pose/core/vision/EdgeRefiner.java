@@ -22,6 +22,8 @@ public final class EdgeRefiner {
     private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[5];
     /** Profiles that read a clipped pixel (255 or 0): kept aside, used only if an edge has too few others. */
     private final double[] cpx = new double[256], cpy = new double[256], cLevels = new double[3 * 256];
+    private boolean guards;
+
     /** Where the surround is checked beyond the window, in modules from the edge. */
     private static final double[] FAR = {0.8, 1.0};
     /** How far (fraction of the contrast) the surround there may differ from the window's outside level. */
@@ -62,7 +64,16 @@ public final class EdgeRefiner {
      * @param light true when the marker is lighter than its surround
      * @return null when fewer than three good points remain on any edge
      */
-    public Result refine(GrayU8 g, FilledBar bar, boolean light) {
+    public Result refine(GrayU8 g, FilledBar bar, boolean light) { return refine(g, bar, light, false); }
+
+    /**
+     * As {@link #refine(GrayU8, FilledBar, boolean)}; with {@code glareGuards} (the frame shows light
+     * at clipping) profiles that read clipped pixels or a lifted surround are set aside, levels that
+     * stand out are dropped, and one washed-out edge is rebuilt from the other three. Without glare
+     * in view none of this runs, so clean frames cost what they did.
+     */
+    public Result refine(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) {
+        guards = glareGuards;
         double ca = Math.cos(bar.theta()), sa = Math.sin(bar.theta());
         double cx = bar.cx(), cy = bar.cy(), hl = bar.length() / 2, hw = bar.width() / 2;
         double module = bar.length() / 7;
@@ -103,7 +114,7 @@ public final class EdgeRefiner {
                     double bx = ox + t * tx, by = oy + t * ty;
                     double[] e = edgeAlong(g, bx, by, nx, ny, module, light, (i * 0.6180339887) % 1.0, edge);
                     if (e == null) continue;
-                    if (e[4] != 0) {
+                    if (guards && e[4] != 0) {
                         // A clipped pixel in the window (glare at 255, or 0) bends the profile's area:
                         // set aside, so saturation does not pull the edge.
                         cpx[clipped] = bx + e[0] * nx; cpy[clipped] = by + e[0] * ny;
@@ -117,7 +128,7 @@ public final class EdgeRefiner {
                 }
                 // Washed out: most of this edge's profiles saw glare (clipped, or a lifted surround).
                 washed[k] = clipped > got;
-                got = keepConsistentLevels(got);
+                if (guards) got = keepConsistentLevels(got);
                 for (int i = 0; i < got; i++) { fgSum += pl[3 * i]; bgSum += pl[3 * i + 1]; levelN++; widthSum += pl[3 * i + 2]; }
                 // An edge seen only through clipped pixels (an overexposed print): they are all there is.
                 if (got < 3)
@@ -136,7 +147,7 @@ public final class EdgeRefiner {
                 pts += (int) line[5];
             }
         }
-        rebuildWashedEdge(lines, washed, cx, cy);
+        if (guards) rebuildWashedEdge(lines, washed, cx, cy);
         double[] corners = new double[8];
         // Corner order: marker (-3.5,-1.5), (3.5,-1.5), (3.5,1.5), (-3.5,1.5).
         int[][] pairs = {{3, 2}, {1, 2}, {1, 0}, {3, 0}};
@@ -187,9 +198,9 @@ public final class EdgeRefiner {
         boolean clipped = false;
         for (int j = 0; j < m; j++) {
             double d = -reach + (j + phase) * step;
-            double v = Bilinear.sample(g, bx + d * nx, by + d * ny);
+            double v = guards ? Bilinear.sampleFlagged(g, bx + d * nx, by + d * ny) : Bilinear.sample(g, bx + d * nx, by + d * ny);
             if (Double.isNaN(v)) return null;
-            if (!clipped) clipped = Bilinear.clipped(g, bx + d * nx, by + d * ny, true, true);
+            if (v >= Bilinear.CLIPPED) { v -= Bilinear.CLIPPED; clipped = true; }
             s[j] = v;
             // Levels from the outer 40 % of the window on each side.
             if (d < -0.6 * reach) { inside += v; ni++; } else if (d > 0.6 * reach) { outside += v; no++; }
@@ -202,13 +213,13 @@ public final class EdgeRefiner {
         // it does not, a highlight's halo (or another edge) slopes through the window and would move
         // the edge. Such a profile is marked like a clipped one.
         double far = 0;
-        for (double d : FAR) {
-            double v = Bilinear.sample(g, bx + d * module * nx, by + d * module * ny);
+        if (guards) for (double d : FAR) {
+            double v = Bilinear.sampleFlagged(g, bx + d * module * nx, by + d * module * ny);
             if (Double.isNaN(v)) { far = Double.NaN; break; }
-            if (!clipped) clipped = Bilinear.clipped(g, bx + d * module * nx, by + d * module * ny, true, true);
+            if (v >= Bilinear.CLIPPED) { v -= Bilinear.CLIPPED; clipped = true; }
             far += v / FAR.length;
         }
-        if (!(Math.abs(far - outside) <= DISTURBED * contrast)) clipped = true;
+        if (guards && !(Math.abs(far - outside) <= DISTURBED * contrast)) clipped = true;
         double sum = 0, spread = 0;
         for (int j = 0; j < m; j++) {
             double f = Math.max(0, Math.min(1, (s[j] - outside) / (inside - outside)));

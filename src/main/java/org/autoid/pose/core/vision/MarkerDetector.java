@@ -54,6 +54,8 @@ public final class MarkerDetector {
      * must also show a clear quiet zone on three sides and a module of at least {@link #NEW_PATH_MIN_MODULE_PX}.
      */
     private boolean newPath;
+    /** The frame's histogram shows light at clipping: the edge fit and the cell reader run their glare guards. */
+    private boolean glareInView;
     /** Below 3.5 px a 7:3 box of light strokes (table text at 640×480) reads as a marker too easily. */
     private static final double NEW_PATH_MIN_MODULE_PX = 3.5;
     private final int[] hist = new int[256];
@@ -108,6 +110,7 @@ public final class MarkerDetector {
         if (coarse == null || coarse.width != frame.width / 2 || coarse.height != frame.height / 2) coarse = new GrayU8(frame.width / 2, frame.height / 2);
         GrayConverter.convertSubsampled(frame, coarse, hist);
         nanos[0] += System.nanoTime() - t;
+        glareInView = glare(coarse);
         t = System.nanoTime();
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist);
         nanos[1] += System.nanoTime() - t;
@@ -121,12 +124,15 @@ public final class MarkerDetector {
             fineFrame = null;
             if (!found.isEmpty()) break;
         }
-        if (glare(coarse)) {
+        if (glareInView) {
             fineFrame = frame;
             glareScans(coarse, order, choice, found, rej, candidates, nanos);
             fineFrame = null;
         }
-        if (!proposals.isEmpty()) {
+        // The second path: where nothing was found, or glare is in view (it may hide a marker next to
+        // one found). A clean frame with its marker found never runs it: a rejected candidate there
+        // is a side face's foreshortened marker.
+        if (!proposals.isEmpty() && (found.isEmpty() || glareInView)) {
             t = System.nanoTime();
             // The second path reads full-resolution gray: convert around each proposal only.
             for (Proposal pr : proposals) {
@@ -162,6 +168,7 @@ public final class MarkerDetector {
         long t = System.nanoTime();
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist);
         nanos[1] += System.nanoTime() - t;
+        glareInView = glare(g);
         Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
         int[] candidates = {0};
         List<MarkerObservation> found = new ArrayList<>();
@@ -181,8 +188,11 @@ public final class MarkerDetector {
                 if (!found.isEmpty()) break;
             }
         }
-        if (glare(g)) glareScans(g, order, choice, found, rej, candidates, nanos);
-        if (!proposals.isEmpty()) {
+        if (glareInView) glareScans(g, order, choice, found, rej, candidates, nanos);
+        // The second path: where nothing was found, or glare is in view (it may hide a marker next to
+        // one found). A clean frame with its marker found never runs it: a rejected candidate there
+        // is a side face's foreshortened marker.
+        if (!proposals.isEmpty() && (found.isEmpty() || glareInView)) {
             t = System.nanoTime();
             secondPath(g, choice.method(), found, rej);
             nanos[3] += System.nanoTime() - t;
@@ -215,14 +225,16 @@ public final class MarkerDetector {
             if (raw.aspect() < 1.4 || raw.aspect() > 3.6 || raw.rectangularity() < 0.6 || raw.rectangularity() > 1.15) {
                 // Not bar-shaped, but it has holes like a marker's cells: glare may have joined the
                 // light frame to something. The second path looks here.
-                int holes = filler.fill(pcs, c).holes();
-                if (holes >= 1 && holes <= 24) propose(g, c, light);
+                if (glareInView || found.isEmpty()) {
+                    int holes = filler.fill(pcs, c).holes();
+                    if (holes >= 1 && holes <= 24) propose(g, c, light);
+                }
                 continue;
             }
             candidates[0]++;
             MarkerObservation o = examine(g, c, light, method, rej);
             if (o != null) found.add(o);
-            else propose(g, c, light);
+            else if (glareInView || found.isEmpty()) propose(g, c, light);
         }
         nanos[3] += System.nanoTime() - t2;
     }
@@ -253,7 +265,7 @@ public final class MarkerDetector {
     /** Refines the outer rectangle around a bar hypothesis and reads the cells: a marker, or null with the reason in {@code rej}. */
     private MarkerObservation read(GrayU8 g, FilledBar bar, boolean light, ThresholdSelector.Method method, List<Rejection> rej, boolean second) {
         double tol = cfg.aspectTolerance();
-        EdgeRefiner.Result edges = refiner.refine(g, bar, light);
+        EdgeRefiner.Result edges = refiner.refine(g, bar, light, glareInView);
         if (edges == null) return reject(rej, bar, "outer edges not found");
         double[] k = edges.corners();
         double refinedAspect = MarkerCorners.aspect(k);
@@ -265,10 +277,10 @@ public final class MarkerDetector {
             if (h == null) return reject(rej, bar, "degenerate corners");
             // The print's own light and dark, as its edges measured them: the reader's guard against glare.
             double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
-            r = reader.read(g, h, minContrast, light, lightLevel, darkLevel);
+            r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
             why = r == null ? SEEN + reader.lastFailure() : null;
             // Glare over the cells: the blur model would fit the lamp's light as well as the print's.
-            if (r == null && reader.lastFailureIsGlare()) return reject(rej, bar, why);
+            if (r == null && glareInView && reader.lastFailureIsGlare()) return reject(rej, bar, why);
         } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
         if (!blurred(edges, bar)) {
             if (r == null) return reject(rej, bar, why);
@@ -312,12 +324,12 @@ public final class MarkerDetector {
     }
 
     /**
-     * Whether the last histogram shows light at or next to clipping (250–255): glare in view, or an
+     * Whether the last histogram shows light at or next to clipping (245–255): glare in view, or an
      * overexposed print. A clean frame has none (the print renders at 230, the paper's white).
      */
     private boolean glare(GrayU8 g) {
         int n = 0;
-        for (int i = 250; i < 256; i++) n += hist[i];
+        for (int i = 245; i < 256; i++) n += hist[i];
         return n >= 3;
     }
 

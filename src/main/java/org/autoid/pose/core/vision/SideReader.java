@@ -69,9 +69,9 @@ public final class SideReader {
             int clearlyFg = 0, clearlyBg = 0, clippedSamples = 0;
             for (double dy : OFF)
                 for (double dx : OFF) {
-                    double v = at(g, h, x + dx, dy);
+                    double v = clipHigh || clipLow ? atFlagged(g, h, x + dx, dy) : at(g, h, x + dx, dy);
                     if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
-                    if (clippedAt(g, h, x + dx, dy)) clippedSamples++;
+                    if (v >= Bilinear.CLIPPED) { v -= Bilinear.CLIPPED; if (clipHigh || clipLow) clippedSamples++; }
                     lo = Math.min(lo, v); hi = Math.max(hi, v);
                     double s = sign * (v - level) / (contrast / 2); // +1 = marker colour, -1 = surround
                     sum += s;
@@ -95,7 +95,7 @@ public final class SideReader {
             worst = Math.min(worst, Math.abs(mean));
             cellMean[i] = level + sign * mean * contrast / 2;
             darkRef[i] = light ? bg : fg;
-            lightBeside[i] = lightBeside(g, h, x, light);
+            lightBeside[i] = clipHigh || clipLow ? lightBeside(g, h, x, light) : 255;
             clippedCell[i] = clippedSamples > 0;
         }
         // A cell clipped at 255 where another cell of the same marker shows the print's light
@@ -145,17 +145,27 @@ public final class SideReader {
 
     /** Mean of the samples at (x, ±y), or the one of them that reads no clipped pixel; NaN outside the image. */
     private double reference(GrayU8 g, Homography h, double x, double y) {
-        double a = at(g, h, x, y), b = at(g, h, x, -y);
+        if (!clipHigh && !clipLow) return (at(g, h, x, y) + at(g, h, x, -y)) / 2;
+        double a = atFlagged(g, h, x, y), b = atFlagged(g, h, x, -y);
         if (Double.isNaN(a) || Double.isNaN(b)) return Double.NaN;
-        boolean ca = clippedAt(g, h, x, y), cb = clippedAt(g, h, x, -y);
+        boolean ca = a >= Bilinear.CLIPPED && (clipHigh || clipLow), cb = b >= Bilinear.CLIPPED && (clipHigh || clipLow);
+        if (a >= Bilinear.CLIPPED) a -= Bilinear.CLIPPED;
+        if (b >= Bilinear.CLIPPED) b -= Bilinear.CLIPPED;
         return ca == cb ? (a + b) / 2 : ca ? b : a;
+    }
+
+    private double atFlagged(GrayU8 g, Homography h, double mx, double my) {
+        h.map(mx, my, tmp);
+        return Bilinear.sampleFlagged(g, tmp[0], tmp[1]);
     }
 
     /** The brightest unclipped reading of the print's light beside cell column x (frame band of a light marker, quiet zone of a dark one); 255 if both are clipped. */
     private double lightBeside(GrayU8 g, Homography h, double x, boolean light) {
         double y = light ? 1.0 : 2.0, best = -1;
-        for (int side = -1; side <= 1; side += 2)
-            if (!clippedAt(g, h, x, side * y)) best = Math.max(best, at(g, h, x, side * y));
+        for (int side = -1; side <= 1; side += 2) {
+            double v = atFlagged(g, h, x, side * y);
+            if (!(v >= Bilinear.CLIPPED)) best = Math.max(best, v);
+        }
         return best < 0 ? 255 : best;
     }
 
