@@ -48,10 +48,11 @@ final class Bilinear {
     /**
      * Whether the bilinear sample at (x, y) reads a pixel clipped at 255 ({@code high}) or at 0
      * ({@code low}): such a pixel says only that the light was at least (at most) that much, so it
-     * is no measure of a level. Inside the image only.
+     * is no measure of a level. False outside the image (where {@link #sample} is NaN).
      */
     static boolean clipped(GrayU8 g, double x, double y, boolean high, boolean low) {
         double fx = x - 0.5, fy = y - 0.5;
+        if (!(fx >= -0.5 && fy >= -0.5 && fx <= g.width - 0.5 && fy <= g.height - 0.5)) return false;
         int x0 = (int) Math.floor(fx), y0 = (int) Math.floor(fy);
         int xa = Math.max(0, x0), xb = Math.min(g.width - 1, x0 + 1);
         int ya = Math.max(0, y0), yb = Math.min(g.height - 1, y0 + 1);

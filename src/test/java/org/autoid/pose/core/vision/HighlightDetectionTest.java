@@ -93,6 +93,17 @@ class HighlightDetectionTest {
         assertThat(read + unreadable + unclear.size()).isEqualTo(specs.size());
     }
 
+    /** The clip test asks about pixels outside the image too (a frame band end beyond the border): no pixel there, no clip, no exception. */
+    @Test
+    void theClipTestOutsideTheImageIsFalse() {
+        org.autoid.pose.core.vision.image.GrayU8 g = new org.autoid.pose.core.vision.image.GrayU8(8, 8);
+        java.util.Arrays.fill(g.data, (byte) 255);
+        assertThat(Bilinear.clipped(g, 4, 4, true, true)).isTrue();
+        assertThat(Bilinear.clipped(g, -3, -2.5, true, true)).isFalse();
+        assertThat(Bilinear.clipped(g, 4, 40, true, true)).isFalse();
+        assertThat(Bilinear.sampleFlagged(g, 4, 4)).isGreaterThanOrEqualTo(Bilinear.CLIPPED);
+    }
+
     /** Empty tables with clutter, vignetting and a highlight anywhere: a highlight never becomes a marker. */
     @Test
     void highlightsOnEmptyTablesGiveNoDetection() {
