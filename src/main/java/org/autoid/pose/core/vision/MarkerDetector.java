@@ -225,10 +225,12 @@ public final class MarkerDetector {
             if (raw.aspect() < 1.4 || raw.aspect() > 3.6 || raw.rectangularity() < 0.6 || raw.rectangularity() > 1.15) {
                 // Not bar-shaped, but it has holes like a marker's cells: glare may have joined the
                 // light frame to something. The second path looks here.
-                if (glareInView || found.isEmpty()) {
+                // With glare in view only those with holes like cells (the fill costs the bounding box);
+                // without, only while nothing is found, and unfilled, so a clean frame pays nothing.
+                if (glareInView) {
                     int holes = filler.fill(pcs, c).holes();
                     if (holes >= 1 && holes <= 24) propose(g, c, light);
-                }
+                } else if (found.isEmpty()) propose(g, c, light);
                 continue;
             }
             candidates[0]++;
