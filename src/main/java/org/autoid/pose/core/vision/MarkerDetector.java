@@ -366,7 +366,8 @@ public final class MarkerDetector {
      * alone, or from thresholds where a light table no longer frames things, and text or a paper
      * label on a table can hold a marker-like 7:3 box: the module must be at least 3.5 px, the quiet
      * zone clear on two sides at least (glare at a corner covers two), and there of the colour the
-     * marker's surround-coloured cells show (marker.md: the dark cells are the face).
+     * marker's surround-coloured cells show (marker.md: the dark cells are the face), and the frame
+     * band solid.
      */
     private String newPathCheck(GrayU8 g, double[] corners, int[] bits, boolean light, EdgeRefiner.Result edges) {
         double module = MarkerCorners.modulePx(corners);
@@ -385,6 +386,26 @@ public final class MarkerDetector {
             n++;
         }
         double cells = sum / n, contrast = Math.abs(edges.fgLevel() - edges.bgLevel());
+        // The frame band is a module wide and solid (glyph strokes on a label are thinner): sampled a
+        // quarter module in from both its borders, nearly all of it must be print-coloured.
+        double level = (edges.fgLevel() + edges.bgLevel()) / 2, sign = light ? 1 : -1;
+        int band = 0, printColoured = 0;
+        for (double x = -3; x <= 3 + 1e-9; x += 0.5)
+            for (double y : new double[] {-1.25, -0.75, 0.75, 1.25}) {
+                h.map(x, y, p);
+                double v = Bilinear.sample(g, p[0], p[1]);
+                band++;
+                if (sign * (v - level) > 0) printColoured++;
+            }
+        for (double x : new double[] {-3.25, -2.75, 2.75, 3.25})
+            for (double y = -1; y <= 1 + 1e-9; y += 0.5) {
+                h.map(x, y, p);
+                double v = Bilinear.sample(g, p[0], p[1]);
+                band++;
+                if (sign * (v - level) > 0) printColoured++;
+            }
+        if (printColoured < 0.85 * band)
+            return String.format(Locale.ROOT, "frame band not solid (%d of %d samples print-coloured)", printColoured, band);
         if (!(Math.abs(cells - qz[1]) <= 0.3 * contrast))
             return String.format(Locale.ROOT, "surround-coloured cells (%.0f) are not the quiet zone's colour (%.0f)", cells, qz[1]);
         return null;
