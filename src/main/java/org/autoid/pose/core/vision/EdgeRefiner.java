@@ -19,12 +19,52 @@ public final class EdgeRefiner {
         public double maxEdgeWidthPx() { return Math.max(Math.max(edgeWidthPx[0], edgeWidthPx[1]), Math.max(edgeWidthPx[2], edgeWidthPx[3])); }
     }
 
-    private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[4];
+    private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[5];
+    /** Profiles that read a clipped pixel (255 or 0): kept aside, used only if an edge has too few others. */
+    private final double[] cpx = new double[256], cpy = new double[256], cLevels = new double[3 * 256];
+    private boolean guards;
+
+    /** Where the surround is checked beyond the window, in modules from the edge. */
+    private static final double[] FAR = {0.8, 1.0};
+    /** How far (fraction of the contrast) the surround there may differ from the window's outside level. */
+    private static final double DISTURBED = 0.07;
+
+    /** Per profile of the current edge: inside level, outside level, transition width. */
+    private final double[] pl = new double[3 * 256], lv = new double[256];
+
+    /**
+     * Drops the profiles of one edge whose levels stand out from the edge's medians (outside by more
+     * than 15 % of the contrast, inside by 25 %): the halo of a highlight lifts the surround by a
+     * slope the area under the profile takes for edge. Shading across a marker moves the levels by
+     * far less; if fewer than half remain, all are kept.
+     */
+    private int keepConsistentLevels(int n) {
+        if (n < 6) return n;
+        double fg = median(0, n), bg = median(1, n), c = Math.abs(fg - bg);
+        int k = 0;
+        for (int i = 0; i < n; i++) if (Math.abs(pl[3 * i + 1] - bg) <= 0.15 * c && Math.abs(pl[3 * i] - fg) <= 0.25 * c) k++;
+        if (k < Math.max(3, n / 2) || k == n) return n;
+        int j = 0;
+        for (int i = 0; i < n; i++) {
+            if (Math.abs(pl[3 * i + 1] - bg) > 0.15 * c || Math.abs(pl[3 * i] - fg) > 0.25 * c) continue;
+            px[j] = px[i]; py[j] = py[i]; pl[3 * j] = pl[3 * i]; pl[3 * j + 1] = pl[3 * i + 1]; pl[3 * j + 2] = pl[3 * i + 2];
+            j++;
+        }
+        return j;
+    }
+
+    private double median(int field, int n) {
+        for (int i = 0; i < n; i++) lv[i] = pl[3 * i + field];
+        Arrays.sort(lv, 0, n);
+        return n % 2 == 1 ? lv[n / 2] : 0.5 * (lv[n / 2 - 1] + lv[n / 2]);
+    }
     private double[] profile = new double[64];
     // Reused between calls so a refinement allocates only its result.
     private final double[] sorted = new double[256];
     private final boolean[] keep = new boolean[256];
     private final double[][] lines = new double[4][6];
+    /** Per edge: most of its profiles saw glare (issue 12); cleared each call. */
+    private final boolean[] washed = new boolean[4];
     private final double[] point = new double[2];
     private static final int[][] CORNER_EDGES = {{3, 2}, {1, 2}, {1, 0}, {3, 0}};
 
@@ -32,11 +72,21 @@ public final class EdgeRefiner {
      * @param light true when the marker is lighter than its surround
      * @return null when fewer than three good points remain on any edge
      */
-    public Result refine(GrayU8 g, FilledBar bar, boolean light) {
+    public Result refine(GrayU8 g, FilledBar bar, boolean light) { return refine(g, bar, light, false); }
+
+    /**
+     * As {@link #refine(GrayU8, FilledBar, boolean)}; with {@code glareGuards} (the frame shows light
+     * at clipping) profiles that read clipped pixels or a lifted surround are set aside, levels that
+     * stand out are dropped, and one washed-out edge is rebuilt from the other three. Without glare
+     * in view none of this runs, so clean frames cost what they did.
+     */
+    public Result refine(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) {
+        guards = glareGuards;
         double ca = Math.cos(bar.theta()), sa = Math.sin(bar.theta());
         double cx = bar.cx(), cy = bar.cy(), hl = bar.length() / 2, hw = bar.width() / 2;
         double module = bar.length() / 7;
         // Edge k: centre offset along its normal, normal (nx, ny), tangent (tx, ty), half extent.
+        java.util.Arrays.fill(washed, false);
         double fgSum = 0, bgSum = 0, rmsSum = 0;
         double[] widths = new double[4];
         int levelN = 0, pts = 0;
@@ -62,7 +112,7 @@ public final class EdgeRefiner {
                 } else { ox = cx + dist * nx; oy = cy + dist * ny; }
                 // About three profiles per module along the edge: more adds time, not accuracy.
                 int n = (int) Math.max(6, Math.min(px.length, Math.round(2 * half * 0.8 * 3 / module)));
-                int got = 0;
+                int got = 0, clipped = 0;
                 double widthSum = 0;
                 double span = 0.8 * half - 0.5 * module;
                 if (span <= 0) span = 0.5 * half;
@@ -71,10 +121,30 @@ public final class EdgeRefiner {
                     double bx = ox + t * tx, by = oy + t * ty;
                     double[] e = edgeAlong(g, bx, by, nx, ny, module, light, (i * 0.6180339887) % 1.0, edge);
                     if (e == null) continue;
-                    px[got] = bx + e[0] * nx; py[got] = by + e[0] * ny; got++;
-                    fgSum += e[1]; bgSum += e[2]; levelN++;
-                    widthSum += e[3];
+                    if (guards && e[4] != 0) {
+                        // A clipped pixel in the window (glare at 255, or 0) bends the profile's area:
+                        // set aside, so saturation does not pull the edge.
+                        cpx[clipped] = bx + e[0] * nx; cpy[clipped] = by + e[0] * ny;
+                        cLevels[3 * clipped] = e[1]; cLevels[3 * clipped + 1] = e[2]; cLevels[3 * clipped + 2] = e[3];
+                        clipped++;
+                        continue;
+                    }
+                    px[got] = bx + e[0] * nx; py[got] = by + e[0] * ny;
+                    pl[3 * got] = e[1]; pl[3 * got + 1] = e[2]; pl[3 * got + 2] = e[3];
+                    got++;
                 }
+                // Washed out: most of this edge's profiles saw glare (clipped, or a lifted surround).
+                washed[k] = clipped > got;
+                if (guards) got = keepConsistentLevels(got);
+                for (int i = 0; i < got; i++) { fgSum += pl[3 * i]; bgSum += pl[3 * i + 1]; levelN++; widthSum += pl[3 * i + 2]; }
+                // An edge seen only through clipped pixels (an overexposed print): they are all there is.
+                if (got < 3)
+                    for (int i = 0; i < clipped; i++) {
+                        px[got] = cpx[i]; py[got] = cpy[i];
+                        fgSum += cLevels[3 * i]; bgSum += cLevels[3 * i + 1]; levelN++;
+                        widthSum += cLevels[3 * i + 2];
+                        got++;
+                    }
                 if (got < 3) return null;
                 widths[k] = widthSum / got;
                 double[] line = fitLine(got, lines[k]);
@@ -83,6 +153,7 @@ public final class EdgeRefiner {
                 pts += (int) line[5];
             }
         }
+        if (guards) rebuildWashedEdge(lines, washed, cx, cy);
         double[] corners = new double[8];
         // Corner order: marker (-3.5,-1.5), (3.5,-1.5), (3.5,1.5), (-3.5,1.5).
         for (int i = 0; i < 4; i++) {
@@ -94,9 +165,31 @@ public final class EdgeRefiner {
     }
 
     /**
+     * Glare that washes out one whole edge leaves three clean ones (issue 12): the washed edge is
+     * put where the marker's 7:3 shape puts it, parallel to its opposite edge at 3/7 (long edges)
+     * or 7/3 (short edges) of the clean pair's spacing. Perspective changes that ratio by a few
+     * per cent at the rig's tilt, far less than the pull of the glare on the edge itself.
+     */
+    private static void rebuildWashedEdge(double[][] lines, boolean[] washed, double cx, double cy) {
+        int k = -1, n = 0;
+        for (int i = 0; i < 4; i++) if (washed[i]) { k = i; n++; }
+        if (n != 1) return;
+        double[] opp = lines[(k + 2) % 4], a = lines[(k + 1) % 4], b = lines[(k + 3) % 4];
+        // Spacing of the clean perpendicular pair, along the normal of one of them.
+        double ax = -a[3], ay = a[2];
+        double spacing = Math.abs((b[0] - a[0]) * ax + (b[1] - a[1]) * ay);
+        double d = (k % 2 == 0 ? 3.0 / 7.0 : 7.0 / 3.0) * spacing;
+        double nx = -opp[3], ny = opp[2];
+        if ((cx - opp[0]) * nx + (cy - opp[1]) * ny < 0) { nx = -nx; ny = -ny; }
+        lines[k] = new double[] {opp[0] + d * nx, opp[1] + d * ny, opp[2], opp[3], opp[4], opp[5]};
+    }
+
+    /**
      * Edge offset along the normal from (bx, by): samples the profile over ±0.6 module, takes the
      * inside (marker) and outside (quiet zone) levels at its ends and integrates the normalised
-     * profile. Returns {offset, fgLevel, bgLevel, width} or null when the contrast is too low.
+     * profile. Returns {offset, fgLevel, bgLevel, width, 1 if disturbed else 0} or null when the
+     * contrast is too low; disturbed: a sample read a clipped pixel, or the surround a module out
+     * is not at the outside level.
      */
     private double[] edgeAlong(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase, double[] out) {
         double reach = 0.6 * module, step = Math.max(0.1, Math.min(0.25, module / 20));
@@ -107,10 +200,11 @@ public final class EdgeRefiner {
         double[] s = profile;
         double inside = 0, outside = 0;
         int ni = 0, no = 0;
-        // The whole profile inside the image (the usual case): bilinear without clamping or NaN checks,
-        // the same values as Bilinear.sample there.
+        boolean clipped = false;
+        // The whole profile inside the image and no glare guards (the usual case): bilinear without
+        // clamping, NaN or clip checks, the same values as Bilinear.sample there.
         double d0 = -reach + phase * step, d1 = -reach + (m - 1 + phase) * step;
-        boolean within = Bilinear.unclamped(g, bx + d0 * nx, by + d0 * ny) && Bilinear.unclamped(g, bx + d1 * nx, by + d1 * ny);
+        boolean within = !guards && Bilinear.unclamped(g, bx + d0 * nx, by + d0 * ny) && Bilinear.unclamped(g, bx + d1 * nx, by + d1 * ny);
         byte[] px8 = g.data;
         int stride = g.stride, off = g.offset;
         for (int j = 0; j < m; j++) {
@@ -124,8 +218,9 @@ public final class EdgeRefiner {
                 double bot = (px8[i + stride] & 0xFF) * (1 - ax) + (px8[i + stride + 1] & 0xFF) * ax;
                 v = top * (1 - ay) + bot * ay;
             } else {
-                v = Bilinear.sample(g, bx + d * nx, by + d * ny);
+                v = guards ? Bilinear.sampleFlagged(g, bx + d * nx, by + d * ny) : Bilinear.sample(g, bx + d * nx, by + d * ny);
                 if (Double.isNaN(v)) return null;
+                if (v >= Bilinear.CLIPPED) { v -= Bilinear.CLIPPED; clipped = true; }
             }
             s[j] = v;
             // Levels from the outer 40 % of the window on each side.
@@ -135,6 +230,17 @@ public final class EdgeRefiner {
         inside /= ni; outside /= no;
         double contrast = light ? inside - outside : outside - inside;
         if (contrast < 12) return null;
+        // Farther out on the quiet zone (0.8 and 1 module) the surround must stay at its level: where
+        // it does not, a highlight's halo (or another edge) slopes through the window and would move
+        // the edge. Such a profile is marked like a clipped one.
+        double far = 0;
+        if (guards) for (double d : FAR) {
+            double v = Bilinear.sampleFlagged(g, bx + d * module * nx, by + d * module * ny);
+            if (Double.isNaN(v)) { far = Double.NaN; break; }
+            if (v >= Bilinear.CLIPPED) { v -= Bilinear.CLIPPED; clipped = true; }
+            far += v / FAR.length;
+        }
+        if (guards && !(Math.abs(far - outside) <= DISTURBED * contrast)) clipped = true;
         double sum = 0, spread = 0;
         for (int j = 0; j < m; j++) {
             double f = Math.max(0, Math.min(1, (s[j] - outside) / (inside - outside)));
@@ -147,6 +253,7 @@ public final class EdgeRefiner {
         out[0] = -reach + (sum - 0.5 + phase) * step; out[1] = inside; out[2] = outside;
         // ∫ f(1 − f) over a linear ramp of width w is w/6: the ramp-equivalent transition width.
         out[3] = 6 * spread * step;
+        out[4] = clipped ? 1 : 0;
         return out;
     }
 

@@ -41,6 +41,23 @@ public final class MarkerDetector {
     private record BlurFailure(double cx, double cy, boolean light, String why, boolean contradicts) {}
     private final List<BlurFailure> blurFailures = new ArrayList<>();
     private final LocalThreshold local = new LocalThreshold();
+    private final RectangleProposer proposer = new RectangleProposer();
+    /**
+     * A marker-sized collection the paper's pipeline could not make a marker of (full-resolution
+     * bounding box, inclusive): where the second candidate path looks.
+     */
+    private record Proposal(int x0, int y0, int x1, int y1, boolean light) {}
+    private final List<Proposal> proposals = new ArrayList<>();
+    private static final int MAX_PROPOSALS = 24, HYPOTHESES = 4;
+    /**
+     * Set while the new paths run (glare threshold ladder, second candidate path): their markers
+     * must also show a clear quiet zone on three sides and a module of at least {@link #NEW_PATH_MIN_MODULE_PX}.
+     */
+    private boolean newPath;
+    /** The frame's histogram shows light at clipping: the edge fit and the cell reader run their glare guards. */
+    private boolean glareInView;
+    /** Below 3.5 px a 7:3 box of light strokes (table text at 640×480) reads as a marker too easily. */
+    private static final double NEW_PATH_MIN_MODULE_PX = 3.5;
     private final int[] hist = new int[256];
     // Work space of the gray and threshold kernels, kept so a frame allocates only its result.
     private final int[] histScratch = new int[GrayConverter.SCRATCH];
@@ -64,12 +81,14 @@ public final class MarkerDetector {
 
     public DetectionResult detect(RgbU8 frame) {
         forgetBlurFailures();
+        proposals.clear();
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
         long[] coarseNanos = null;
         if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
             DetectionResult r = detectCoarse(frame);
             if (r.found()) return r;
             coarseNanos = r.stageNanos();
+            proposals.clear(); // the full-resolution pass finds them again, in its own pixels
         }
         long t0 = System.nanoTime();
         GrayConverter.convert(frame, gray, hist, histScratch);
@@ -94,6 +113,7 @@ public final class MarkerDetector {
         if (coarse == null || coarse.width != frame.width / 2 || coarse.height != frame.height / 2) coarse = new GrayU8(frame.width / 2, frame.height / 2);
         GrayConverter.convertSubsampled(frame, coarse, hist, histScratch);
         nanos[0] += System.nanoTime() - t;
+        glareInView = glare(coarse);
         t = System.nanoTime();
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;
@@ -107,13 +127,35 @@ public final class MarkerDetector {
             fineFrame = null;
             if (!found.isEmpty()) break;
         }
+        if (glareInView) {
+            fineFrame = frame;
+            glareScans(coarse, order, choice, found, rej, candidates, nanos);
+            fineFrame = null;
+        }
+        // The second path: where nothing was found, or glare is in view (it may hide a marker next to
+        // one found). A clean frame with its marker found never runs it: a rejected candidate there
+        // is a side face's foreshortened marker.
+        if (!proposals.isEmpty() && (found.isEmpty() || glareInView)) {
+            t = System.nanoTime();
+            // The second path reads full-resolution gray: convert around each proposal only.
+            for (Proposal pr : proposals) {
+                int m = margin(pr);
+                GrayConverter.convertRegion(frame, gray, Math.max(0, pr.x0() - m - 2), Math.max(0, pr.y0() - m - 2),
+                        Math.min(gray.width, pr.x1() + m + 3), Math.min(gray.height, pr.y1() + m + 3));
+            }
+            nanos[0] += System.nanoTime() - t;
+            t = System.nanoTime();
+            secondPath(gray, choice.method(), found, rej);
+            nanos[3] += System.nanoTime() - t;
+        }
         found.sort(Comparator.comparingDouble(MarkerObservation::quality).reversed());
-        return new DetectionResult(found, choice, false, candidates[0], rej, nanos);
+        return new DetectionResult(found, choice, false, candidates[0], seenFirst(rej), nanos);
     }
 
     /** Detection on a gray frame (the histogram is computed here). */
     public DetectionResult detect(GrayU8 g) {
         forgetBlurFailures();
+        proposals.clear();
         long t0 = System.nanoTime();
         GrayConverter.histogram(g, hist);
         return detectGray(g, System.nanoTime() - t0);
@@ -129,6 +171,7 @@ public final class MarkerDetector {
         long t = System.nanoTime();
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;
+        glareInView = glare(g);
         Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
         int[] candidates = {0};
         List<MarkerObservation> found = new ArrayList<>();
@@ -148,8 +191,17 @@ public final class MarkerDetector {
                 if (!found.isEmpty()) break;
             }
         }
+        if (glareInView) glareScans(g, order, choice, found, rej, candidates, nanos);
+        // The second path: where nothing was found, or glare is in view (it may hide a marker next to
+        // one found). A clean frame with its marker found never runs it: a rejected candidate there
+        // is a side face's foreshortened marker.
+        if (!proposals.isEmpty() && (found.isEmpty() || glareInView)) {
+            t = System.nanoTime();
+            secondPath(g, choice.method(), found, rej);
+            nanos[3] += System.nanoTime() - t;
+        }
         found.sort(Comparator.comparingDouble(MarkerObservation::quality).reversed());
-        return new DetectionResult(found, choice, usedLocal, candidates[0], rej, nanos);
+        return new DetectionResult(found, choice, usedLocal, candidates[0], seenFirst(rej), nanos);
     }
 
     private void scan(GrayU8 g, Polarity p, int threshold, LocalThreshold lt, ThresholdSelector.Method method,
@@ -165,13 +217,29 @@ public final class MarkerDetector {
             int a = pcs.area(c);
             if (a < minArea || a > maxArea) continue;
             if (pcs.minX(c) <= 0 || pcs.minY(c) <= 0 || pcs.maxX(c) >= g.width - 1 || pcs.maxY(c) >= g.height - 1) continue;
+            // A marker already found (in an earlier pass) is not examined again.
+            if (!found.isEmpty()) {
+                double sc = fineFrame == null ? 1 : 2;
+                if (covered(found, sc * pcs.centroidX(c), sc * pcs.centroidY(c))) continue;
+            }
             // Cheap shape test on the raw collection before any per-pixel work.
             double[] m = pcs.centralMoments(c);
             FilledBar raw = FilledBar.fromMoments(a, 0, 0, 0, m[0], m[1], m[2]);
-            if (raw.aspect() < 1.4 || raw.aspect() > 3.6 || raw.rectangularity() < 0.6 || raw.rectangularity() > 1.15) continue;
+            if (raw.aspect() < 1.4 || raw.aspect() > 3.6 || raw.rectangularity() < 0.6 || raw.rectangularity() > 1.15) {
+                // Not bar-shaped, but it has holes like a marker's cells: glare may have joined the
+                // light frame to something. The second path looks here.
+                // With glare in view only those with holes like cells (the fill costs the bounding box);
+                // without, only while nothing is found, and unfilled, so a clean frame pays nothing.
+                if (glareInView) {
+                    int holes = filler.fill(pcs, c).holes();
+                    if (holes >= 1 && holes <= 24) propose(g, c, light);
+                } else if (found.isEmpty()) propose(g, c, light);
+                continue;
+            }
             candidates[0]++;
             MarkerObservation o = examine(g, c, light, method, rej);
             if (o != null) found.add(o);
+            else if (glareInView || found.isEmpty()) propose(g, c, light);
         }
         nanos[3] += System.nanoTime() - t2;
     }
@@ -196,7 +264,13 @@ public final class MarkerDetector {
             GrayConverter.convertRegion(fineFrame, gray, Math.max(0, (int) (bar.cx() - r)), Math.max(0, (int) (bar.cy() - r)),
                     Math.min(gray.width, (int) (bar.cx() + r) + 1), Math.min(gray.height, (int) (bar.cy() + r) + 1));
         }
-        EdgeRefiner.Result edges = refiner.refine(g, bar, light);
+        return read(g, bar, light, method, rej, false);
+    }
+
+    /** Refines the outer rectangle around a bar hypothesis and reads the cells: a marker, or null with the reason in {@code rej}. */
+    private MarkerObservation read(GrayU8 g, FilledBar bar, boolean light, ThresholdSelector.Method method, List<Rejection> rej, boolean second) {
+        double tol = cfg.aspectTolerance();
+        EdgeRefiner.Result edges = refiner.refine(g, bar, light, glareInView);
         if (edges == null) return reject(rej, bar, "outer edges not found");
         double[] k = edges.corners();
         double refinedAspect = MarkerCorners.aspect(k);
@@ -206,8 +280,12 @@ public final class MarkerDetector {
         if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
             Homography h = Homography.fit(MarkerCorners.OUTER, k);
             if (h == null) return reject(rej, bar, "degenerate corners");
-            r = reader.read(g, h, minContrast, light);
-            why = reader.lastFailure();
+            // The print's own light and dark, as its edges measured them: the reader's guard against glare.
+            double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
+            r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
+            why = r == null ? SEEN + reader.lastFailure() : null;
+            // Glare over the cells: the blur model would fit the lamp's light as well as the print's.
+            if (r == null && glareInView && reader.lastFailureIsGlare()) return reject(rej, bar, why);
         } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
         if (!blurred(edges, bar)) {
             if (r == null) return reject(rej, bar, why);
@@ -236,6 +314,10 @@ public final class MarkerDetector {
             }
         }
         double[] corners = r.reversed() ? new double[] {k[4], k[5], k[6], k[7], k[0], k[1], k[2], k[3]} : k;
+        if (second || newPath) {
+            String why2 = newPathCheck(g, corners, r.bits(), light, edges);
+            if (why2 != null) return reject(rej, bar, why2);
+        }
         double[] centre = diagonalCentre(corners);
         if (centre == null) return reject(rej, bar, "diagonals do not cross");
         double angle = axisAngle(corners, centre);
@@ -244,6 +326,147 @@ public final class MarkerDetector {
         double quality = r.margin() * shape * Math.exp(-edges.rmsPx());
         return new MarkerObservation(r.side(), centre[0], centre[1], angle, corners, module, quality,
                 light ? Polarity.LIGHT : Polarity.DARK, method, r.bits(), edges.rmsPx());
+    }
+
+    /**
+     * Whether the last histogram shows light at or next to clipping (245–255): glare in view, or an
+     * overexposed print. A clean frame has none (the print renders at 230, the paper's white).
+     */
+    private boolean glare(GrayU8 g) {
+        int n = 0;
+        for (int i = 245; i < 256; i++) n += hist[i];
+        return n >= 3;
+    }
+
+    /**
+     * With glare in view a highlight can join the light print to a light table at the global
+     * threshold (one collection too large to be a candidate). The light class is split again by
+     * its own Otsu threshold, clipped pixels left out (they are evidence of nothing), and the
+     * dark class likewise for dark prints; both are scanned like the first path.
+     */
+    private void glareScans(GrayU8 g, Polarity[] order, ThresholdSelector.Choice choice, List<MarkerObservation> found,
+                            List<Rejection> rej, int[] candidates, long[] nanos) {
+        for (Polarity p : order) {
+            boolean light = p == Polarity.LIGHT;
+            // A ladder of thresholds: split the marker's class again, and again, until the print
+            // stands apart from a light table, then from lighter things (a hand) the glare touches.
+            int t = choice.value();
+            newPath = true;
+            for (int step = 0; step < GLARE_STEPS; step++) {
+                int next = light ? ThresholdSelector.otsu(hist, t + 1, 254) : ThresholdSelector.otsu(hist, 1, t - 1);
+                if (light ? next <= t || next >= 250 : next >= t || next <= 5) break;
+                t = next;
+                scan(g, p, t, null, ThresholdSelector.Method.OTSU, found, rej, candidates, nanos);
+            }
+            newPath = false;
+        }
+    }
+
+    private static final int GLARE_STEPS = 3;
+
+    /**
+     * What the new paths ask beyond the first (null = passes). Their rectangles come from edges
+     * alone, or from thresholds where a light table no longer frames things, and text or a paper
+     * label on a table can hold a marker-like 7:3 box: the module must be at least 3.5 px, the quiet
+     * zone clear on two sides at least (glare at a corner covers two), and there of the colour the
+     * marker's surround-coloured cells show (marker.md: the dark cells are the face), and the frame
+     * band solid.
+     */
+    private String newPathCheck(GrayU8 g, double[] corners, int[] bits, boolean light, EdgeRefiner.Result edges) {
+        double module = MarkerCorners.modulePx(corners);
+        if (module < NEW_PATH_MIN_MODULE_PX) return String.format(Locale.ROOT, "module %.1f px too small for the glare paths", module);
+        double[] qz = QuietZone.check(g, corners, light, edges.fgLevel(), edges.bgLevel());
+        if (qz[0] < 2) return "quiet zone clear on " + (int) qz[0] + " sides only (a marker's is clear all round)";
+        Homography h = Homography.fit(MarkerCorners.OUTER, corners);
+        if (h == null) return "degenerate corners";
+        double sum = 0;
+        int n = 0;
+        double[] p = new double[2];
+        for (int i = 0; i < 5; i++) {
+            if (bits[i] != 0) continue;
+            h.map(-2 + i, 0, p);
+            sum += Bilinear.sample(g, p[0], p[1]);
+            n++;
+        }
+        double cells = sum / n, contrast = Math.abs(edges.fgLevel() - edges.bgLevel());
+        // The frame band is a module wide and solid (glyph strokes on a label are thinner): sampled a
+        // quarter module in from both its borders, nearly all of it must be print-coloured.
+        double level = (edges.fgLevel() + edges.bgLevel()) / 2, sign = light ? 1 : -1;
+        int band = 0, printColoured = 0;
+        for (double x = -3; x <= 3 + 1e-9; x += 0.5)
+            for (double y : new double[] {-1.25, -0.75, 0.75, 1.25}) {
+                h.map(x, y, p);
+                double v = Bilinear.sample(g, p[0], p[1]);
+                band++;
+                if (sign * (v - level) > 0) printColoured++;
+            }
+        for (double x : new double[] {-3.25, -2.75, 2.75, 3.25})
+            for (double y = -1; y <= 1 + 1e-9; y += 0.5) {
+                h.map(x, y, p);
+                double v = Bilinear.sample(g, p[0], p[1]);
+                band++;
+                if (sign * (v - level) > 0) printColoured++;
+            }
+        if (printColoured < 0.85 * band)
+            return String.format(Locale.ROOT, "frame band not solid (%d of %d samples print-coloured)", printColoured, band);
+        if (!(Math.abs(cells - qz[1]) <= 0.3 * contrast))
+            return String.format(Locale.ROOT, "surround-coloured cells (%.0f) are not the quiet zone's colour (%.0f)", cells, qz[1]);
+        return null;
+    }
+
+    /** How a rejection starts when the outline was a marker's but its cells could not be read. */
+    static final String SEEN = "marker seen, cells unreadable: ";
+
+    /** Rejections whose outline was a marker's first: they say most about a frame with no marker. */
+    private static List<Rejection> seenFirst(List<Rejection> rej) {
+        List<Rejection> out = new ArrayList<>(rej.size());
+        for (Rejection r : rej) if (r.reason().startsWith(SEEN)) out.add(r);
+        for (Rejection r : rej) if (!r.reason().startsWith(SEEN)) out.add(r);
+        return out;
+    }
+
+    /** Remembers collection c (of the image being scanned) for the second path, in full-resolution pixels. */
+    private void propose(GrayU8 g, int c, boolean light) {
+        if (proposals.size() >= MAX_PROPOSALS) return;
+        int s = fineFrame == null ? 1 : 2;
+        Proposal p = new Proposal(pcs.minX(c) * s, pcs.minY(c) * s, pcs.maxX(c) * s + s - 1, pcs.maxY(c) * s + s - 1, light);
+        for (Proposal q : proposals) if (q.light() == light && overlapsMostly(p, q)) return;
+        proposals.add(p);
+    }
+
+    private static boolean overlapsMostly(Proposal a, Proposal b) {
+        int ix = Math.min(a.x1(), b.x1()) - Math.max(a.x0(), b.x0()) + 1, iy = Math.min(a.y1(), b.y1()) - Math.max(a.y0(), b.y0()) + 1;
+        if (ix <= 0 || iy <= 0) return false;
+        double inter = (double) ix * iy, aa = (double) (a.x1() - a.x0() + 1) * (a.y1() - a.y0() + 1), bb = (double) (b.x1() - b.x0() + 1) * (b.y1() - b.y0() + 1);
+        return inter >= 0.6 * Math.min(aa, bb);
+    }
+
+    /** Margin around a proposal's box: the marker may reach beyond a collection that glare broke. */
+    private static int margin(Proposal p) { return (int) (0.3 * Math.max(p.x1() - p.x0(), p.y1() - p.y0())) + 3; }
+
+    /**
+     * The second candidate path (issue 12): where the paper's pipeline met a marker-sized
+     * collection and made nothing of it, rectangles proposed from the region's gradients
+     * ({@link RectangleProposer}) are refined and read exactly like the first path's bars. A marker
+     * found again (both polarities, several passes) is kept once.
+     */
+    private void secondPath(GrayU8 g, ThresholdSelector.Method method, List<MarkerObservation> found, List<Rejection> rej) {
+        for (Proposal p : proposals) {
+            double pcx = (p.x0() + p.x1() + 1) / 2.0, pcy = (p.y0() + p.y1() + 1) / 2.0;
+            if (covered(found, pcx, pcy)) continue;
+            int m = margin(p);
+            for (FilledBar bar : proposer.propose(g, p.x0() - m, p.y0() - m, p.x1() + m + 1, p.y1() + m + 1, p.light(), cfg.minModulePx(), HYPOTHESES)) {
+                if (covered(found, bar.cx(), bar.cy())) break;
+                MarkerObservation o = read(g, bar, p.light(), method, rej, true);
+                if (o != null) { found.add(o); break; }
+            }
+        }
+    }
+
+    /** Whether (u, v) lies within the outer rectangle of a marker already found. */
+    private static boolean covered(List<MarkerObservation> found, double u, double v) {
+        for (MarkerObservation o : found) if (Math.hypot(o.u() - u, o.v() - v) < 3.5 * o.modulePx()) return true;
+        return false;
     }
 
     /**
@@ -260,7 +483,8 @@ public final class MarkerDetector {
     }
 
     private static MarkerObservation reject(List<Rejection> rej, FilledBar bar, String why) {
-        if (rej.size() < MAX_REJECTIONS) rej.add(new Rejection(bar.cx(), bar.cy(), why));
+        // A marker seen with unreadable cells is the news of its frame: kept even past the cap.
+        if (rej.size() < MAX_REJECTIONS || (why.startsWith(SEEN) && rej.size() < 2 * MAX_REJECTIONS)) rej.add(new Rejection(bar.cx(), bar.cy(), why));
         return null;
     }
 
