@@ -27,7 +27,7 @@ import java.util.function.UnaryOperator;
  * The classroom's faults (docs/teaching.md), each a switch that is undone by switching it off:
  * on the simulated station's reader (tag out of the field, replies dropped, replies garbled),
  * on the Auto-ID chain's lookups (ONS answers nothing, the PML server serves a broken document)
- * and on the simulated camera (motion blur). Reader and camera faults act on the running station,
+ * and on the simulated camera (motion blur, a lamp's highlight). Reader and camera faults act on the running station,
  * so every view shows how the station handles them; ONS and PML faults act on the Auto-ID tab's
  * chain (the station's own lookup is cached per product class, as a real one would be).
  * FX thread for the properties; the devices they act on are thread-safe.
@@ -44,6 +44,7 @@ public final class ClassroomFaults {
     private final BooleanProperty onsSilent = new SimpleBooleanProperty(this, "onsSilent");
     private final BooleanProperty brokenPml = new SimpleBooleanProperty(this, "brokenPml");
     private final BooleanProperty motionBlur = new SimpleBooleanProperty(this, "motionBlur");
+    private final BooleanProperty highlight = new SimpleBooleanProperty(this, "highlight");
     private final ReadOnlyBooleanWrapper available = new ReadOnlyBooleanWrapper(this, "available");
     private final Runnable changed;
     private SimulatedStation station;
@@ -51,8 +52,8 @@ public final class ClassroomFaults {
     /** @param changed told after any switch changes (the Auto-ID tab runs its chain again) */
     ClassroomFaults(Runnable changed) {
         this.changed = changed;
-        for (BooleanProperty p : List.of(tagOut, dropReplies, garbleReplies, motionBlur)) p.addListener((o, a, b) -> applyDevices());
-        for (BooleanProperty p : List.of(tagOut, dropReplies, garbleReplies, onsSilent, brokenPml, motionBlur))
+        for (BooleanProperty p : List.of(tagOut, dropReplies, garbleReplies, motionBlur, highlight)) p.addListener((o, a, b) -> applyDevices());
+        for (BooleanProperty p : List.of(tagOut, dropReplies, garbleReplies, onsSilent, brokenPml, motionBlur, highlight))
             p.addListener((o, a, b) -> this.changed.run());
     }
 
@@ -62,6 +63,7 @@ public final class ClassroomFaults {
     public BooleanProperty onsSilentProperty() { return onsSilent; }
     public BooleanProperty brokenPmlProperty() { return brokenPml; }
     public BooleanProperty motionBlurProperty() { return motionBlur; }
+    public BooleanProperty highlightProperty() { return highlight; }
     /** Reader and camera faults need the simulated station. */
     public ReadOnlyBooleanProperty availableProperty() { return available.getReadOnlyProperty(); }
 
@@ -74,7 +76,7 @@ public final class ClassroomFaults {
 
     /** Switches every fault off. */
     public void clearAll() {
-        for (BooleanProperty p : List.of(tagOut, dropReplies, garbleReplies, onsSilent, brokenPml, motionBlur)) p.set(false);
+        for (BooleanProperty p : List.of(tagOut, dropReplies, garbleReplies, onsSilent, brokenPml, motionBlur, highlight)) p.set(false);
     }
 
     private void applyDevices() {
@@ -87,9 +89,24 @@ public final class ClassroomFaults {
         if (garbleReplies.get()) plan.corruptEvery(2);
         if (tagOut.get()) s.simulator().clearTags();
         else if (s.tagInField() && s.simulator().field().all().isEmpty()) s.simulator().setTags(List.of(SimTag.of(s.epcHex(), 1)));
-        UnaryOperator<org.autoid.pose.core.sim.SceneSpec> fx = motionBlur.get()
-                ? spec -> spec.toBuilder().motion(BLUR_PX, BLUR_DEG).build() : UnaryOperator.identity();
-        s.camera().setEffects(fx);
+        boolean blur = motionBlur.get(), lamp = highlight.get();
+        s.camera().setEffects(blur || lamp ? spec -> effects(spec, blur, lamp) : UnaryOperator.identity());
+    }
+
+    private static org.autoid.pose.core.sim.SceneSpec effects(org.autoid.pose.core.sim.SceneSpec spec, boolean blur, boolean lamp) {
+        var b = spec.toBuilder();
+        if (blur) b.motion(BLUR_PX, BLUR_DEG);
+        if (lamp && spec.boxVisible()) {
+            // An overhead lamp's highlight on the glossy carton, beyond one end of the marker (issue 12's
+            // renderer); the same one on every frame of a placement (fixed seed).
+            try {
+                b.highlight(org.autoid.pose.core.sim.RealLight.besideMarker(spec, org.autoid.pose.core.sim.RealLight.Beside.END,
+                        new java.util.SplittableRandom(7)));
+            } catch (RuntimeException e) {
+                // the marker is not in view (or too small for a highlight beside it): nothing to light
+            }
+        }
+        return b.build();
     }
 
     /** The ONS as the chain sees it: the station's resolver, or one that answers nothing. */

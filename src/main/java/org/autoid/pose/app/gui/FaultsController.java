@@ -5,7 +5,7 @@ import javafx.scene.control.ToggleButton;
 
 /** The classroom faults panel: one toggle per {@link ClassroomFaults} switch. */
 public final class FaultsController {
-    @FXML private ToggleButton tagOut, dropReplies, garbleReplies, onsSilent, brokenPml, motionBlur;
+    @FXML private ToggleButton tagOut, dropReplies, garbleReplies, onsSilent, brokenPml, motionBlur, highlight;
     private ClassroomFaults faults;
 
     void init(GuiContext ctx) {
@@ -16,8 +16,9 @@ public final class FaultsController {
         onsSilent.selectedProperty().bindBidirectional(faults.onsSilentProperty());
         brokenPml.selectedProperty().bindBidirectional(faults.brokenPmlProperty());
         motionBlur.selectedProperty().bindBidirectional(faults.motionBlurProperty());
+        highlight.selectedProperty().bindBidirectional(faults.highlightProperty());
         // reader and camera faults act on the simulated station only
-        for (ToggleButton b : new ToggleButton[] {tagOut, dropReplies, garbleReplies, motionBlur}) {
+        for (ToggleButton b : new ToggleButton[] {tagOut, dropReplies, garbleReplies, motionBlur, highlight}) {
             b.disableProperty().bind(faults.availableProperty().not());
         }
     }
@@ -30,4 +31,5 @@ public final class FaultsController {
     public ToggleButton onsSilent() { return onsSilent; }
     public ToggleButton brokenPml() { return brokenPml; }
     public ToggleButton motionBlur() { return motionBlur; }
+    public ToggleButton highlight() { return highlight; }
 }

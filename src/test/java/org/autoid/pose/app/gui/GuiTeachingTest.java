@@ -144,6 +144,26 @@ class GuiTeachingTest extends GuiTestSupport {
         fxRun(() -> f.motionBlur().fire());
         waitUntil("sharp frames again", 20, () -> edgeEnergyNow() > 0.8 * sharp);
         waitForStationPose();
+
+        // a lamp's highlight beside the marker: clipped pixels next to it, and the station still reads it
+        int clippedBefore = clippedNear(waitForStationPose());
+        fxRun(() -> f.highlight().fire());
+        waitUntil("the highlight in the frames", 20, () -> clippedNear(window.context().model().getFrameResult()) > clippedBefore + 20);
+        FrameResult lit = waitForFrame("a pose under the highlight", 20, fr -> fr.pose().status() == FrameStatus.OK
+                && clippedNear(fr) > clippedBefore + 20);
+        assertThat(lit.pose().estimate().pose().sideUp().number).isEqualTo(1);
+        fxRun(() -> f.highlight().fire());
+        waitUntil("the highlight gone", 20, () -> clippedNear(window.context().model().getFrameResult()) <= clippedBefore + 5);
+    }
+
+    /** Green values at 250 or more around the marker (the highlight clips). */
+    private static int clippedNear(FrameResult fr) {
+        RgbU8 img = fr.frame();
+        GroundTruthBox b = GroundTruthBox.around(fr);
+        int n = 0;
+        for (int y = b.y0; y < b.y1; y++)
+            for (int x = b.x0; x < b.x1; x++) if ((img.data[img.offset + y * img.stride + 3 * x + 1] & 0xFF) >= 250) n++;
+        return n;
     }
 
     @Test
