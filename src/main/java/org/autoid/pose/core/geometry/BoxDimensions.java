@@ -3,7 +3,9 @@ package org.autoid.pose.core.geometry;
 /**
  * A box's Length, Width, Height in metres (PML measurements, paper Fig. 11) and the module of
  * its markers. The module defaults to marker.md's rule
- * {@code u = min over faces(min(long edge / 9, short edge / 5))} unless the PML states one.
+ * {@code u = min(Length / 9, Width / 9, Height / 5)} unless the PML states one: the marker with its
+ * quiet zone (9u along its axis, 5u across) must fit every face with the axes marker.md fixes per side
+ * (along: Length for sides 1-4, Width for 5 and 6; across: Width for 1 and 2, Height for 3-6).
  */
 public record BoxDimensions(double length, double width, double height, double module) {
     public BoxDimensions {
@@ -19,13 +21,7 @@ public record BoxDimensions(double length, double width, double height, double m
     }
 
     public static double defaultModule(double l, double w, double h) {
-        double[][] faces = {{l, w}, {l, h}, {w, h}};
-        double u = Double.MAX_VALUE;
-        for (double[] f : faces) {
-            double lo = Math.min(f[0], f[1]), hi = Math.max(f[0], f[1]);
-            u = Math.min(u, Math.min(hi / 9, lo / 5));
-        }
-        return u;
+        return Math.min(Math.min(l / 9, w / 9), h / 5);
     }
 
     /** Size along a box-frame axis: 0 = x (Length), 1 = y (Width), 2 = z (Height). */

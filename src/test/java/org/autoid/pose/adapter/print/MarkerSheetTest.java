@@ -53,7 +53,8 @@ class MarkerSheetTest {
             "0.10, 0.05, 0.05, 0.005, a4, dark",
             "0.15, 0.04, 0.03, 0, letter, light",   // wider than the page: laid out turned by 90°
             "0.06, 0.08, 0.04, 0, a4, light",       // Width > Length
-            "0.04, 0.04, 0.08, 0.004, letter, dark" // tall box, module from the PML
+            "0.04, 0.04, 0.08, 0.004, letter, dark", // tall box, module from the PML
+            "0.08, 0.04, 0.05, 0, letter, light"     // narrower than tall: the rule gives 4.44 mm (issue 13, point 8)
     })
     void netFoldsIntoTheBoxWithEveryMarkerOnItsSideAtTrueScale(double l, double w, double h, double module, String page, String pol) throws Exception {
         BoxDimensions box = module > 0 ? new BoxDimensions(l, w, h, module) : BoxDimensions.of(l, w, h);
@@ -312,10 +313,13 @@ class MarkerSheetTest {
     void refusesAStatedModuleTooLargeForAFace() {
         assertThatThrownBy(() -> BoxNet.draw(new BoxDimensions(0.04, 0.04, 0.08, 0.0045), PageSize.LETTER, true))
                 .hasMessageContaining("4.500 mm").hasMessageContaining("quiet zone").hasMessageContaining("at most 4.444 mm");
-        // marker.md's default rule picks 5.556 mm for 0.08 × 0.04 × 0.05 m (the 40 × 50 end face's 50 / 9), but side 5's
-        // marker runs along the 40 mm Width: it needs 9u = 50 mm. Refused, naming the module that fits (40 / 9 = 4.444 mm).
-        assertThatThrownBy(() -> BoxNet.draw(BoxDimensions.of(0.08, 0.04, 0.05), PageSize.LETTER, true))
+        // A stated 5.556 mm on 0.08 × 0.04 × 0.05 m (what the old face-edge rule gave): side 5.s marker runs along the
+        // 40 mm Width and needs 9u = 50 mm. Refused, naming the module that fits (40 / 9 = 4.444 mm), which marker.md.s
+        // rule u = min(L/9, W/9, H/5) now gives by default.
+        assertThatThrownBy(() -> BoxNet.draw(new BoxDimensions(0.08, 0.04, 0.05, 0.05 / 9), PageSize.LETTER, true))
                 .hasMessageContaining("side 5").hasMessageContaining("at most 4.444 mm");
+        assertThat(BoxDimensions.of(0.08, 0.04, 0.05).module()).isCloseTo(0.04 / 9, within(1e-12));
+        BoxNet.draw(BoxDimensions.of(0.08, 0.04, 0.05), PageSize.LETTER, true);
         BoxNet.draw(new BoxDimensions(0.08, 0.04, 0.05, 0.0044), PageSize.LETTER, true);
     }
 

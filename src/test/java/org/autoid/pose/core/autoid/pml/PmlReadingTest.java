@@ -31,6 +31,13 @@ class PmlReadingTest {
     }
 
     @Test
+    void defaultModuleFollowsTheMarkerAxesNotTheFaceEdges() {
+        // marker.md: u = min(L/9, W/9, H/5); side 5.s marker runs along the 40 mm Width.
+        ObjectInfo o = PmlReading.toObjectInfo(doc(m("Length", "0.08"), m("Width", "0.04"), m("Height", "0.05")), "t");
+        assertThat(o.dimensions().module()).isCloseTo(0.04 / 9, within(1e-12)); // 4.44 mm
+    }
+
+    @Test
     void explicitModuleWins() {
         ObjectInfo o = PmlReading.toObjectInfo(new PmlDocument(Optional.of("urn:epc:id:gid:95100000.12345.1"), Optional.of("box"),
                 List.of(m("Length", "0.10"), m("Width", "0.05"), m("Height", "0.05"), m("Module", "0.005"))), "t");
