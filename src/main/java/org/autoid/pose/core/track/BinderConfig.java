@@ -1,0 +1,17 @@
+package org.autoid.pose.core.track;
+
+/**
+ * @param arrivalWindowS a tag arrival and a track birth this close in time can be the same box (default 2 s)
+ * @param tooCloseM      two bound tracks nearer than this are unbound: their boxes cannot be kept apart
+ * @param zoneSettleS    a track must have been in the same zones this long before the read the zone rule uses
+ *                       (the read may be one poll old; a box that just crossed into another zone waits)
+ */
+public record BinderConfig(double arrivalWindowS, double tooCloseM, double zoneSettleS) {
+    public static final BinderConfig DEFAULT = new BinderConfig(2.0, 0.03, 0.3);
+
+    public BinderConfig {
+        if (!(arrivalWindowS > 0)) throw new IllegalArgumentException("arrival window must be > 0 s, was " + arrivalWindowS);
+        if (!(tooCloseM >= 0)) throw new IllegalArgumentException("too-close distance must be >= 0 m, was " + tooCloseM);
+        if (!(zoneSettleS >= 0)) throw new IllegalArgumentException("zone settle time must be >= 0 s, was " + zoneSettleS);
+    }
+}
