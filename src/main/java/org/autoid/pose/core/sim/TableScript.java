@@ -75,9 +75,9 @@ public final class TableScript {
                 {-0.07, 0.0}, {0.17, 0.0}, {0.05, 0.0}, {-0.01, -0.09}, {0.11, -0.09}, {-0.01, 0.09}, {0.11, 0.09},
                 {-0.11, 0.09}, {0.21, 0.09}, {-0.11, -0.09}};
         List<Actor> actors = new ArrayList<>();
-        double t = 0.5;
+        double t = 0.6;
         for (int i = 0; i < n; i++) {
-            if (!(o.someTogether() && i % 3 == 2)) t = 0.5 + i * o.arrivalGapS(); // every third arrives with the one before
+            if (!(o.someTogether() && i % 3 == 2)) t = 0.6 + i * o.arrivalGapS(); // every third arrives with the one before
             else t = actors.get(i - 1).arriveS();
             BoxDimensions box = o.sameClass() ? SceneSuites.paperBox()
                     : new BoxDimensions(0.10, 0.05, 0.05, 0.0040 + 0.0003 * i);

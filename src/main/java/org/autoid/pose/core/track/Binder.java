@@ -36,6 +36,8 @@ public final class Binder {
     private final Map<Long, Bound> byTrack = new HashMap<>();
     private final Map<Long, Long> heirs = new HashMap<>();
     private final Map<Long, Double> inheritedAt = new HashMap<>();
+    private final Map<Long, Double> heldSince = new HashMap<>();
+    private double lastReadAt = Double.NEGATIVE_INFINITY;
     private final Map<Long, ZoneMemo> zoneMemo = new HashMap<>();
     private final Map<String, String> departReasons = new HashMap<>();
     private final List<BindingEvent> events = new ArrayList<>();
@@ -56,8 +58,21 @@ public final class Binder {
         departReasons.put(epc, reason);
     }
 
+    /** As {@link #update(TrackFrame, List, double)}, taking the last read as the newest read of a tag in the field. */
     public BinderFrame update(TrackFrame f, List<FieldTag> field) {
+        double r = Double.NEGATIVE_INFINITY;
+        for (FieldTag ft : field) r = Math.max(r, ft.readAt());
+        return update(f, field, Math.max(r, lastReadAt));
+    }
+
+    /**
+     * One frame. {@code lastReadAt} is when the reader last answered a read successfully (the
+     * frames' clock): a track first seen after it may be a box whose tag has not been read yet, so
+     * no rule binds it, and a binding carried across a loss after it is held.
+     */
+    public BinderFrame update(TrackFrame f, List<FieldTag> field, double lastReadAt) {
         double t = f.time();
+        this.lastReadAt = lastReadAt;
         Map<String, FieldTag> tags = new LinkedHashMap<>();
         for (FieldTag ft : field) tags.put(ft.epc(), ft);
         Map<Long, Track> live = new LinkedHashMap<>();
@@ -137,6 +152,13 @@ public final class Binder {
             }
         }
         inheritedAt.keySet().retainAll(live.keySet());
+        for (Bound b : byTrack.values()) {
+            Track tr = live.get(b.track);
+            if (tr != null && tr.reacquiredAt() == t) heldSince.put(tr.id(), t);
+        }
+        // a read after the re-acquisition that brought no tag of the class: the hold ends
+        heldSince.keySet().retainAll(byTrack.keySet());
+        heldSince.values().removeIf(since -> since <= lastReadAt - cfg.readLagS());
         // inheritance: a newborn inside the gate of exactly one lost bound track
         for (long id : f.births()) {
             Track nb = live.get(id);
@@ -152,6 +174,7 @@ public final class Binder {
             }
             if (blocked || lostBound.size() != 1) continue;
             Track l = lostBound.get(0);
+            if (!whereRead(tags.get(byTrack.get(l.id()).epc), nb)) continue;
             double[] p = tracker.predict(l, t);
             double g = tracker.gate(l.lastSeenAt(), t);
             for (long o : f.births())
@@ -166,6 +189,7 @@ public final class Binder {
             bind(t, old.epc, id, old.rule, String.format(Locale.ROOT, "inherited from track %d (lost %.2f s ago)", l.id(), t - l.lastSeenAt()));
             heirs.put(l.id(), id);
             inheritedAt.put(id, t);
+            heldSince.put(id, t);
         }
         // the rules
         Map<String, String> reasons = new HashMap<>();
@@ -183,8 +207,12 @@ public final class Binder {
         for (FieldTag e : tags.values()) {
             if (e.box() == null) continue;
             Bound b = byEpc.get(e.epc());
-            if (b != null) out.add(new TagBinding(e.epc(), b.track, b.rule, List.of(), "bound to track " + b.track + " by " + b.rule.word));
-            else out.add(new TagBinding(e.epc(), -1, null, candidates(e, live, contested), reasons.getOrDefault(e.epc(), "")));
+            if (b != null) {
+                boolean held = heldSince.containsKey(b.track);
+                out.add(new TagBinding(e.epc(), b.track, b.rule, held, List.of(), held
+                        ? String.format(Locale.ROOT, "bound to track %d by %s, held until a read after its re-acquisition", b.track, b.rule.word)
+                        : "bound to track " + b.track + " by " + b.rule.word));
+            } else out.add(new TagBinding(e.epc(), -1, null, false, candidates(e, live, contested), reasons.getOrDefault(e.epc(), "")));
         }
         BinderFrame bf = new BinderFrame(out, events);
         events.clear();
@@ -215,11 +243,12 @@ public final class Binder {
         Track only = fitting.size() == 1 && tentative.isEmpty() ? fitting.get(0) : null;
         if (only != null && unbound.contains(only)) {
             List<String> rivals = rivals(e, only, tags);
-            if (rivals.isEmpty() && only.seen() && !contested.contains(only.id())) {
+            if (rivals.isEmpty() && only.seen() && !contested.contains(only.id()) && whereRead(e, only) && coveredByRead(only)) {
                 bind(t, e.epc(), only.id(), BindingRule.MODULE, "the only track that fits, and the only EPC that fits it");
                 return null;
             }
-            why.add("module: " + (rivals.isEmpty() ? "track " + only.id() + (only.seen() ? " contested" : " not seen now")
+            why.add("module: " + (rivals.isEmpty() ? "track " + only.id() + (!only.seen() ? " not seen now" : contested.contains(only.id()) ? " contested"
+                    : !coveredByRead(only) ? " appeared after the last read" : " outside the zones that read it")
                     : "EPCs " + rivals + " fit track " + only.id() + " too"));
         } else {
             why.add("module: " + (fitting.size() + tentative.size()) + " tracks fit");
@@ -239,14 +268,15 @@ public final class Binder {
             }
             if (born.size() == 1 && others.isEmpty()) {
                 Track c = born.get(0);
-                List<String> rivals = unboundRivals(e, c, tags);
-                if (rivals.isEmpty() && c.seen() && !contested.contains(c.id())) {
+                List<String> rivals = unboundRivals(e, c, tags, live);
+                if (rivals.isEmpty() && c.seen() && !contested.contains(c.id()) && whereRead(e, c) && coveredByRead(c)) {
                     bind(t, e.epc(), c.id(), BindingRule.ARRIVAL, String.format(Locale.ROOT,
                             "track %d born %.2f s from the arrival, the only candidate", c.id(), c.bornAt() - e.arrivedAt()));
                     return null;
                 }
-                why.add("arrival: " + (rivals.isEmpty() ? "track " + c.id() + (c.seen() ? " contested" : " not seen now")
-                        : "EPCs " + rivals + " arrived unbound too"));
+                why.add("arrival: " + (rivals.isEmpty() ? "track " + c.id() + (!c.seen() ? " not seen now" : contested.contains(c.id()) ? " contested"
+                        : !coveredByRead(c) ? " appeared after the last read" : " outside the zones that read it")
+                        : "EPCs " + rivals + " may be that box too"));
             } else {
                 why.add(String.format(Locale.ROOT, "arrival: %d tracks born within %.1f s of it (%s), %d other unbound (%s)",
                         born.size(), cfg.arrivalWindowS(), ids(born), others.size(), ids(others)));
@@ -269,17 +299,31 @@ public final class Binder {
         if (c.state() == TrackState.TENTATIVE || !c.seen() || contested.contains(c.id()))
             return "track " + c.id() + " is " + (contested.contains(c.id()) ? "contested" : c.state() == TrackState.TENTATIVE ? "not born yet" : "not seen now");
         ZoneMemo m = zoneMemo.get(c.id());
+        if (!coveredByRead(c)) return "track " + c.id() + " appeared after the last read";
         if (m == null || m.since > e.readAt() - cfg.zoneSettleS())
             return String.format(Locale.ROOT, "track %d changed zones after the last read", c.id());
         List<String> rivals = new ArrayList<>();
         for (FieldTag o : tags.values()) {
-            if (o.epc().equals(e.epc()) || byEpc.containsKey(o.epc())) continue;
+            if (o.epc().equals(e.epc()) || seenBound(o.epc(), live)) continue;
             if (o.box() != null && !c.fits(o.box())) continue;
             if (o.antennas().isEmpty() || !Collections.disjoint(o.antennas(), m.antennas)) rivals.add(o.epc());
         }
         if (!rivals.isEmpty()) return "EPCs " + rivals + " may be track " + c.id() + " too";
         bind(t, e.epc(), c.id(), BindingRule.ZONE, String.format(Locale.ROOT, "read only on %s, whose zones hold only track %d", where, c.id()));
         return null;
+    }
+
+    /**
+     * With zones, a tag can only be where an antenna that read it covers: a track elsewhere is some
+     * other box (one outside every zone is read by no antenna, so its tag may be missing from the field).
+     */
+    private boolean whereRead(FieldTag e, Track tr) {
+        return zones.isEmpty() || zones.inAny(e.antennas(), tr.x(), tr.y());
+    }
+
+    /** A read has been made since the track appeared: had its box a tag in range, the field would hold it. */
+    private boolean coveredByRead(Track tr) {
+        return tr.firstSeenAt() <= lastReadAt - cfg.readLagS();
     }
 
     /** Other EPCs in the field (bound or not) whose box fits the track, or whose box is not known yet. */
@@ -290,11 +334,22 @@ public final class Binder {
         return r;
     }
 
-    private List<String> unboundRivals(FieldTag e, Track tr, Map<String, FieldTag> tags) {
+    /**
+     * Other EPCs whose box may be this track: unbound ones that fit it (or whose box is not known
+     * yet), and bound ones whose track is not seen now (their box may have come back elsewhere).
+     */
+    private List<String> unboundRivals(FieldTag e, Track tr, Map<String, FieldTag> tags, Map<Long, Track> live) {
         List<String> r = new ArrayList<>();
         for (FieldTag o : tags.values())
-            if (!o.epc().equals(e.epc()) && !byEpc.containsKey(o.epc()) && (o.box() == null || tr.fits(o.box()))) r.add(o.epc());
+            if (!o.epc().equals(e.epc()) && !seenBound(o.epc(), live) && (o.box() == null || tr.fits(o.box()))) r.add(o.epc());
         return r;
+    }
+
+    private boolean seenBound(String epc, Map<Long, Track> live) {
+        Bound b = byEpc.get(epc);
+        if (b == null) return false;
+        Track tr = live.get(b.track);
+        return tr != null && tr.seen();
     }
 
     private static String ids(List<Track> ts) {

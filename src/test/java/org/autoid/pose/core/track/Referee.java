@@ -23,7 +23,7 @@ final class Referee {
 
     BinderFrame play(TableWorld.Step s) {
         TrackFrame tf = tracker.update(s.t(), s.sightings());
-        BinderFrame bf = binder.update(tf, s.field());
+        BinderFrame bf = binder.update(tf, s.field(), s.lastReadAt());
         events.addAll(bf.events());
         frames++;
         Map<String, TableWorld.Box> byEpc = new HashMap<>();
@@ -31,7 +31,7 @@ final class Referee {
         for (TagBinding tb : bf.tags()) {
             TableWorld.Box truth = byEpc.get(tb.epc());
             framesSinceRead.merge(tb.epc(), 1, Integer::sum);
-            if (tb.bound()) {
+            if (tb.reportable()) {
                 Track tr = tf.track(tb.trackId());
                 if (tr != null && tr.seen()) {
                     int owner = s.owner().get(tr.sighting());
@@ -44,12 +44,12 @@ final class Referee {
                 if (everBound.put(tb.epc(), true) == null) bindLatencyFrames.add(framesSinceRead.get(tb.epc()));
             }
         }
+        java.util.Set<String> inField = new java.util.HashSet<>();
+        for (TagBinding tb : bf.tags()) inField.add(tb.epc());
+        framesSinceRead.keySet().retainAll(inField);
+        everBound.keySet().retainAll(inField);
         for (TableWorld.Box b : s.boxes()) {
-            if (!b.present()) {
-                framesSinceRead.remove(b.epc());
-                everBound.remove(b.epc());
-                continue;
-            }
+            if (!b.present()) continue;
             boxFrames++;
             if (b.occluded() || !s.owner().contains(b.index())) continue;
             visibleBoxFrames++;
@@ -60,6 +60,7 @@ final class Referee {
                 continue;
             }
             visibleBound++;
+            if (!tb.reportable()) continue;
             Track tr = tf.track(tb.trackId());
             if (tr != null && tr.seen() && s.owner().get(tr.sighting()) == b.index()) correct++;
         }

@@ -22,7 +22,7 @@ final class TableWorld {
     record Box(int index, String epc, BoxDimensions box, boolean present, int side, double x, double y, double yaw, boolean occluded) {}
 
     /** What happened in one frame. */
-    record Step(double t, List<Sighting> sightings, List<Integer> owner, List<FieldTag> field, List<Box> boxes) {}
+    record Step(double t, List<Sighting> sightings, List<Integer> owner, List<FieldTag> field, List<Box> boxes, double lastReadAt) {}
 
     private final double pollS = 0.25;
     private final int misses = 3;
@@ -32,7 +32,7 @@ final class TableWorld {
     private final Map<String, double[]> arrival = new LinkedHashMap<>(); // epc -> {arrivedAt, missCount}
     private final Map<String, Set<Integer>> antennas = new HashMap<>();
     private final Map<String, Double> readAt = new HashMap<>();
-    private double nextPoll = 0;
+    private double nextPoll = 0, lastPoll = Double.NEGATIVE_INFINITY;
 
     TableWorld(AntennaZones zones, double noiseM, long seed) {
         this.zones = zones;
@@ -44,6 +44,7 @@ final class TableWorld {
     Step step(double t, List<Box> boxes, double missProbability) {
         while (nextPoll <= t) {
             poll(nextPoll, boxes);
+            lastPoll = nextPoll;
             nextPoll += pollS;
         }
         List<Sighting> s = new ArrayList<>();
@@ -70,7 +71,7 @@ final class TableWorld {
             field.add(new FieldTag(e.getKey(), box, e.getValue()[0], antennas.getOrDefault(e.getKey(), Set.of()),
                     readAt.getOrDefault(e.getKey(), e.getValue()[0])));
         }
-        return new Step(t, s, owner, field, boxes);
+        return new Step(t, s, owner, field, boxes, lastPoll);
     }
 
     private void poll(double t, List<Box> boxes) {
