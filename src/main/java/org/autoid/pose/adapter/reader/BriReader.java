@@ -119,7 +119,9 @@ public final class BriReader implements TagReader {
         Map<String, TagRead> tags = new LinkedHashMap<>();
         for (BriLine line : reply.lines()) {
             if (line instanceof BriLine.Tag t) {
-                tags.putIfAbsent(t.epcHex(), new TagRead(t.epcHex(), t.antenna(), now));
+                // One sighting per EPC and antenna: with several antennas, which ones see a tag is what
+                // places it (antenna zones); a tag listed twice by the same antenna is one sighting.
+                tags.putIfAbsent(t.epcHex() + "@" + t.antenna(), new TagRead(t.epcHex(), t.antenna(), now));
             } else if (!(line instanceof BriLine.NoTag)) {
                 // READ ANT,EPCID only prints tag lines; anything else means the reply is not trustworthy.
                 log.error("reply to {} from {} discarded: unexpected line '{}'", READ_COMMAND, name, BriReply.text(line));

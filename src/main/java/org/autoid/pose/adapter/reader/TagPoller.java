@@ -35,6 +35,12 @@ public final class TagPoller implements AutoCloseable {
 
         /** A read failed; the poller carries on. */
         default void onReadFailed(ReaderException e) {}
+
+        /**
+         * A read succeeded with these sightings (one per EPC and antenna: a tag two antennas see is
+         * there twice), before its arrivals and departures are reported. What antenna zones need.
+         */
+        default void onRead(Set<TagRead> seen) {}
     }
 
     private final TagReader reader;
@@ -125,6 +131,8 @@ public final class TagPoller implements AutoCloseable {
             log.error("read failed unexpectedly", e);
             return;
         }
+        Set<TagRead> read = seen;
+        safely(() -> listener.onRead(read));
         update(seen);
     }
 

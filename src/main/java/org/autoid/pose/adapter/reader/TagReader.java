@@ -12,7 +12,7 @@ public interface TagReader extends AutoCloseable {
     /**
      * Reads the field once. Connects (or reconnects, respecting the back-off) when needed.
      *
-     * @return the EPCs in the field, one entry per EPC (empty when there is no tag)
+     * @return the EPCs in the field, one entry per EPC and antenna that saw it (empty when there is no tag)
      * @throws ReaderException when this read failed; the reader stays usable, call again later
      */
     Set<TagRead> read() throws ReaderException;

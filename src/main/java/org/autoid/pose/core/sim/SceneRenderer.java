@@ -38,7 +38,16 @@ public final class SceneRenderer {
     }
 
     /**
-     * Which side's face is seen at each pixel centre (i + 0.5, j + 0.5), row-major: the side number
+     * Renders the spec's scene with more boxes on the table (each with its own dimensions, module and
+     * pose; the spec's own box too when visible) and hands held over it (flat, opaque, skin-coloured).
+     * The image has no ground truth of its own: take each box's with {@link #groundTruth} of a spec
+     * holding that box alone.
+     */
+    public static RgbU8 renderSeveral(SceneSpec spec, List<Placed> boxes, List<TableScript.Hand> hands) {
+        return new Job(spec, boxes, hands).run();
+    }
+
+    /** Which side's face is seen at each pixel centre (i + 0.5, j + 0.5), row-major: the side number
      * 1..6, or 0 for the table or nothing. A segmentation ground truth (e.g. to count how much of
      * a foreshortened side face is visible); costs one sample per pixel.
      */
@@ -105,6 +114,9 @@ public final class SceneRenderer {
         return (AMBIENT + DIFFUSE * lam) / (AMBIENT + DIFFUSE * LIGHT_DIR.z());
     }
 
+    /** A box in a scene of several: its dimensions (and module) and its pose. */
+    public record Placed(BoxDimensions box, Pose pose) {}
+
     /** One render: all state in flat primitives so that the per-sample loop allocates nothing. */
     private static final class Job {
         final SceneSpec spec;
@@ -112,27 +124,23 @@ public final class SceneRenderer {
         // camera (geometry.md, exact model)
         final double cx, cy, fx, fy, k, camZ;
         final double rx, ry, rz, dx, dy, dz, fxv, fyv, fzv;
-        // box: rotation box→world (row-major), half extents, camera centre in the box frame
-        final boolean box;
-        final double[] m = new double[9];
-        final double hx, hy, hz, ox, oy, oz, invModule;
-        // per face (index = side number - 1): marker axes in the box frame, cell code, colours by class
-        final double[][] fa = new double[6][3], fb = new double[6][3];
-        final int[] code = new int[6];
-        final float[][] faceCol = new float[6 * 3][]; // [face*3 + class] → rgb
+        // the boxes (the spec's own first, when visible), and hands held over the table
+        final Part[] parts;
+        final double[][] hands; // x, y, cos, sin, half length, half width, height
+        final float[] handCol = {196, 150, 120};
         final float[] tableCol;
         // clutter on the table
         final Item[] items;
         final SplittableRandom noiseRng;
-        // The box's image in undistorted normalized coordinates lies inside the bounding box of its
-        // projected corners (a perspective image of a convex body is the hull of its corners' images):
-        // rays outside it skip the slab test.
-        double bxMin = Double.POSITIVE_INFINITY, bxMax = Double.NEGATIVE_INFINITY, byMin = Double.POSITIVE_INFINITY, byMax = Double.NEGATIVE_INFINITY;
         final RayTable rays;
         // current sample's colour
         float sr, sg, sb;
 
         Job(SceneSpec spec) {
+            this(spec, List.of(), List.of());
+        }
+
+        Job(SceneSpec spec, List<Placed> extra, List<TableScript.Hand> handList) {
             this.spec = spec;
             CameraParams p = spec.camera();
             w = p.width(); h = p.height();
@@ -142,52 +150,15 @@ public final class SceneRenderer {
             rx = r.x(); ry = r.y(); rz = r.z(); dx = d.x(); dy = d.y(); dz = d.z(); fxv = f.x(); fyv = f.y(); fzv = f.z();
             SceneSpec.Colours col = spec.colours();
             tableCol = rgb(col.tableRgb());
-            box = spec.boxVisible();
-            BoxDimensions bd = spec.box();
-            hx = bd.length() / 2; hy = bd.width() / 2; hz = bd.height() / 2;
-            invModule = 1 / bd.module();
-            if (box) {
-                Pose pose = spec.pose();
-                for (int i = 0; i < 3; i++) for (int j = 0; j < 3; j++) m[i * 3 + j] = pose.rotation().get(i, j);
-                Vec3 q = new Vec3(0, 0, camZ).minus(pose.centre());
-                // Rᵀ·q: the camera centre in the box frame.
-                ox = m[0] * q.x() + m[3] * q.y() + m[6] * q.z();
-                oy = m[1] * q.x() + m[4] * q.y() + m[7] * q.z();
-                oz = m[2] * q.x() + m[5] * q.y() + m[8] * q.z();
-                float[] face = rgb(col.faceRgb());
-                float[] light = grey(col.markerLight()), dark = grey(col.markerDark());
-                boolean inverted = spec.polarity() == Polarity.DARK;
-                for (Side s : Side.values()) {
-                    int fi = s.number - 1;
-                    Vec3 a = s.markerAxis, b = s.markerYAxis();
-                    fa[fi] = new double[] {a.x(), a.y(), a.z()};
-                    fb[fi] = new double[] {b.x(), b.y(), b.z()};
-                    code[fi] = MarkerPattern.code(s.number);
-                    float sh = (float) shade(pose.rotation().apply(s.normal));
-                    // LIGHT: light print on the dark face. DARK (marker.md "Polarity"): a light label covers
-                    // the face (so the quiet zone is light) and the marker's light and dark swap.
-                    float[] outside = inverted ? light : face, lit = inverted ? dark : light, unlit = inverted ? light : dark;
-                    faceCol[fi * 3 + MarkerPattern.OUTSIDE] = scaled(outside, sh);
-                    faceCol[fi * 3 + MarkerPattern.LIGHT] = scaled(lit, sh);
-                    faceCol[fi * 3 + MarkerPattern.DARK] = scaled(unlit, sh);
-                }
-                boolean allInFront = true;
-                for (int sx = -1; sx <= 1; sx += 2)
-                    for (int sy = -1; sy <= 1; sy += 2)
-                        for (int sz = -1; sz <= 1; sz += 2) {
-                            Vec3 q2 = cam.toCamera(pose.toWorld(new Vec3(sx * hx, sy * hy, sz * hz)));
-                            if (q2.z() <= 1e-9) { allInFront = false; continue; }
-                            double qx = q2.x() / q2.z(), qy = q2.y() / q2.z();
-                            bxMin = Math.min(bxMin, qx); bxMax = Math.max(bxMax, qx);
-                            byMin = Math.min(byMin, qy); byMax = Math.max(byMax, qy);
-                        }
-                if (!allInFront) { // part of the box behind the camera: no culling
-                    bxMin = byMin = Double.NEGATIVE_INFINITY; bxMax = byMax = Double.POSITIVE_INFINITY;
-                } else { // a hair of slack for rounding
-                    bxMin -= 1e-9; byMin -= 1e-9; bxMax += 1e-9; byMax += 1e-9;
-                }
-            } else {
-                ox = oy = oz = 0;
+            List<Part> ps = new ArrayList<>();
+            if (spec.boxVisible()) ps.add(new Part(spec, cam, spec.box(), spec.pose()));
+            for (Placed pl : extra) ps.add(new Part(spec, cam, pl.box(), pl.pose()));
+            parts = ps.toArray(new Part[0]);
+            hands = new double[handList.size()][];
+            for (int i = 0; i < hands.length; i++) {
+                TableScript.Hand hd = handList.get(i);
+                double a = Math.toRadians(hd.yawDeg());
+                hands[i] = new double[] {hd.x(), hd.y(), Math.cos(a), Math.sin(a), hd.lengthM() / 2, hd.widthM() / 2, hd.heightM()};
             }
             rays = RayTable.of(new RayTable.Key(w, h, cx, cy, fx, fy, k));
             // One root per frame: clutter and noise get independent streams, both fixed by the seed.
@@ -215,56 +186,49 @@ public final class SceneRenderer {
             return sampleNormalized(xn, yn);
         }
 
-        /** As {@link #sample}, for an already undistorted normalized image point (x, y). */
+        /**
+         * As {@link #sample}, for an already undistorted normalized image point (x, y). Keys: 16 + face·4 +
+         * class for the first box (what {@link #sideMap} reads), 1000 + box·24 + face·4 + class for the others,
+         * 900 + i for hand i, 64 + ... for clutter, 1 for the table.
+         */
         int sampleNormalized(double xn, double yn) {
             double wx = rx * xn + dx * yn + fxv, wy = ry * xn + dy * yn + fyv, wz = rz * xn + dz * yn + fzv;
-            if (box && xn >= bxMin && xn <= bxMax && yn >= byMin && yn <= byMax) {
+            if (wz < 0) {
+                for (int i = 0; i < hands.length; i++) {
+                    double[] hd = hands[i];
+                    double t = (hd[6] - camZ) / wz;
+                    double ddx = t * wx - hd[0], ddy = t * wy - hd[1];
+                    double lx = ddx * hd[2] + ddy * hd[3], ly = -ddx * hd[3] + ddy * hd[2];
+                    if (Math.abs(lx) <= hd[4] && Math.abs(ly) <= hd[5]) {
+                        sr = handCol[0]; sg = handCol[1]; sb = handCol[2];
+                        return 900 + i;
+                    }
+                }
+            }
+            double best = Double.POSITIVE_INFINITY;
+            int bestPart = -1, bestFace = -1;
+            for (int b = 0; b < parts.length; b++) {
+                Part pt = parts[b];
+                if (xn < pt.bxMin || xn > pt.bxMax || yn < pt.byMin || yn > pt.byMax) continue;
+                double tn = pt.hit(wx, wy, wz);
+                if (pt.face >= 0 && tn < best) { best = tn; bestPart = b; bestFace = pt.face; }
+            }
+            if (bestPart >= 0) {
+                Part pt = parts[bestPart];
+                int face = bestFace;
+                double[] m = pt.m;
                 double bx = m[0] * wx + m[3] * wy + m[6] * wz;
                 double by = m[1] * wx + m[4] * wy + m[7] * wz;
                 double bz = m[2] * wx + m[5] * wy + m[8] * wz;
-                // Slab test: entry = the largest of the per-axis near distances; its axis and sign name the face.
-                double tNear = Double.NEGATIVE_INFINITY, tFar = Double.POSITIVE_INFINITY;
-                int face = -1;
-                boolean miss = false;
-                // x slab → sides 5 (−x) / 6 (+x)
-                if (Math.abs(bx) < 1e-15) { if (Math.abs(ox) > hx) miss = true; }
-                else {
-                    double t1 = (-hx - ox) / bx, t2 = (hx - ox) / bx;
-                    double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
-                    if (tn > tNear) { tNear = tn; face = bx < 0 ? 5 : 4; }
-                    if (tf < tFar) tFar = tf;
-                }
-                // y slab → sides 3 (−y) / 4 (+y)
-                if (!miss) {
-                    if (Math.abs(by) < 1e-15) { if (Math.abs(oy) > hy) miss = true; }
-                    else {
-                        double t1 = (-hy - oy) / by, t2 = (hy - oy) / by;
-                        double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
-                        if (tn > tNear) { tNear = tn; face = by < 0 ? 3 : 2; }
-                        if (tf < tFar) tFar = tf;
-                    }
-                }
-                // z slab → sides 1 (+z) / 2 (−z)
-                if (!miss) {
-                    if (Math.abs(bz) < 1e-15) { if (Math.abs(oz) > hz) miss = true; }
-                    else {
-                        double t1 = (-hz - oz) / bz, t2 = (hz - oz) / bz;
-                        double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
-                        if (tn > tNear) { tNear = tn; face = bz < 0 ? 0 : 1; }
-                        if (tf < tFar) tFar = tf;
-                    }
-                }
-                if (!miss && face >= 0 && tNear <= tFar && tNear > 0) {
-                    double px = ox + tNear * bx, py = oy + tNear * by, pz = oz + tNear * bz;
-                    double[] a = fa[face], b = fb[face];
-                    // The face centre lies on the normal, so in-face coordinates are plain dot products.
-                    double mx = (px * a[0] + py * a[1] + pz * a[2]) * invModule;
-                    double my = (px * b[0] + py * b[1] + pz * b[2]) * invModule;
-                    int cls = MarkerPattern.classify(mx, my, code[face]);
-                    float[] c = faceCol[face * 3 + cls];
-                    sr = c[0]; sg = c[1]; sb = c[2];
-                    return 16 + face * 4 + cls;
-                }
+                double px = pt.ox + best * bx, py = pt.oy + best * by, pz = pt.oz + best * bz;
+                double[] a = pt.fa[face], b = pt.fb[face];
+                // The face centre lies on the normal, so in-face coordinates are plain dot products.
+                double mx = (px * a[0] + py * a[1] + pz * a[2]) * pt.invModule;
+                double my = (px * b[0] + py * b[1] + pz * b[2]) * pt.invModule;
+                int cls = MarkerPattern.classify(mx, my, pt.code[face]);
+                float[] c = pt.faceCol[face * 3 + cls];
+                sr = c[0]; sg = c[1]; sb = c[2];
+                return bestPart == 0 && spec.boxVisible() ? 16 + face * 4 + cls : 1000 + bestPart * 24 + face * 4 + cls;
             }
             if (wz < 0) {
                 double t = -camZ / wz;
@@ -327,6 +291,102 @@ public final class SceneRenderer {
             if (spec.blurSigma() > 0) Effects.gaussianBlur(img, w, h, spec.blurSigma());
             if (spec.motion().active()) img = Effects.motionBlur(img, w, h, spec.motion());
             return Effects.finish(img, w, h, spec.gain(), spec.noiseSigma(), noiseRng);
+        }
+    }
+
+    /** One box of a render: rotation box→world (row-major), half extents, camera centre in the box frame, faces. */
+    private static final class Part {
+        final double[] m = new double[9];
+        final double hx, hy, hz, ox, oy, oz, invModule;
+        // per face (index = side number - 1): marker axes in the box frame, cell code, colours by class
+        final double[][] fa = new double[6][3], fb = new double[6][3];
+        final int[] code = new int[6];
+        final float[][] faceCol = new float[6 * 3][]; // [face*3 + class] → rgb
+        // The box's image in undistorted normalized coordinates lies inside the bounding box of its
+        // projected corners (a perspective image of a convex body is the hull of its corners' images):
+        // rays outside it skip the slab test.
+        double bxMin = Double.POSITIVE_INFINITY, bxMax = Double.NEGATIVE_INFINITY, byMin = Double.POSITIVE_INFINITY, byMax = Double.NEGATIVE_INFINITY;
+        int face; // the face of the last hit, -1 for a miss
+
+        Part(SceneSpec spec, ExactCamera cam, BoxDimensions bd, Pose pose) {
+            hx = bd.length() / 2; hy = bd.width() / 2; hz = bd.height() / 2;
+            invModule = 1 / bd.module();
+            double camZ = spec.camera().heightM();
+            for (int i = 0; i < 3; i++) for (int j = 0; j < 3; j++) m[i * 3 + j] = pose.rotation().get(i, j);
+            Vec3 q = new Vec3(0, 0, camZ).minus(pose.centre());
+            // Rᵀ·q: the camera centre in the box frame.
+            ox = m[0] * q.x() + m[3] * q.y() + m[6] * q.z();
+            oy = m[1] * q.x() + m[4] * q.y() + m[7] * q.z();
+            oz = m[2] * q.x() + m[5] * q.y() + m[8] * q.z();
+            SceneSpec.Colours col = spec.colours();
+            float[] faceRgb = Job.rgb(col.faceRgb());
+            float[] light = Job.grey(col.markerLight()), dark = Job.grey(col.markerDark());
+            boolean inverted = spec.polarity() == Polarity.DARK;
+            for (Side s : Side.values()) {
+                int fi = s.number - 1;
+                Vec3 a = s.markerAxis, b = s.markerYAxis();
+                fa[fi] = new double[] {a.x(), a.y(), a.z()};
+                fb[fi] = new double[] {b.x(), b.y(), b.z()};
+                code[fi] = MarkerPattern.code(s.number);
+                float sh = (float) shade(pose.rotation().apply(s.normal));
+                // LIGHT: light print on the dark face. DARK (marker.md "Polarity"): a light label covers
+                // the face (so the quiet zone is light) and the marker's light and dark swap.
+                float[] outside = inverted ? light : faceRgb, lit = inverted ? dark : light, unlit = inverted ? light : dark;
+                faceCol[fi * 3 + MarkerPattern.OUTSIDE] = Job.scaled(outside, sh);
+                faceCol[fi * 3 + MarkerPattern.LIGHT] = Job.scaled(lit, sh);
+                faceCol[fi * 3 + MarkerPattern.DARK] = Job.scaled(unlit, sh);
+            }
+            boolean allInFront = true;
+            for (int sx = -1; sx <= 1; sx += 2)
+                for (int sy = -1; sy <= 1; sy += 2)
+                    for (int sz = -1; sz <= 1; sz += 2) {
+                        Vec3 q2 = cam.toCamera(pose.toWorld(new Vec3(sx * hx, sy * hy, sz * hz)));
+                        if (q2.z() <= 1e-9) { allInFront = false; continue; }
+                        double qx = q2.x() / q2.z(), qy = q2.y() / q2.z();
+                        bxMin = Math.min(bxMin, qx); bxMax = Math.max(bxMax, qx);
+                        byMin = Math.min(byMin, qy); byMax = Math.max(byMax, qy);
+                    }
+            if (!allInFront) { // part of the box behind the camera: no culling
+                bxMin = byMin = Double.NEGATIVE_INFINITY; bxMax = byMax = Double.POSITIVE_INFINITY;
+            } else { // a hair of slack for rounding
+                bxMin -= 1e-9; byMin -= 1e-9; bxMax += 1e-9; byMax += 1e-9;
+            }
+        }
+
+        /** Slab test of the world ray (wx, wy, wz) from the camera: the entry distance; sets {@link #face} (-1: miss). */
+        double hit(double wx, double wy, double wz) {
+            double bx = m[0] * wx + m[3] * wy + m[6] * wz;
+            double by = m[1] * wx + m[4] * wy + m[7] * wz;
+            double bz = m[2] * wx + m[5] * wy + m[8] * wz;
+            // Slab test: entry = the largest of the per-axis near distances; its axis and sign name the face.
+            double tNear = Double.NEGATIVE_INFINITY, tFar = Double.POSITIVE_INFINITY;
+            face = -1;
+            // x slab → sides 5 (−x) / 6 (+x)
+            if (Math.abs(bx) < 1e-15) { if (Math.abs(ox) > hx) return Double.NaN; }
+            else {
+                double t1 = (-hx - ox) / bx, t2 = (hx - ox) / bx;
+                double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
+                if (tn > tNear) { tNear = tn; face = bx < 0 ? 5 : 4; }
+                if (tf < tFar) tFar = tf;
+            }
+            // y slab → sides 3 (−y) / 4 (+y)
+            if (Math.abs(by) < 1e-15) { if (Math.abs(oy) > hy) { face = -1; return Double.NaN; } }
+            else {
+                double t1 = (-hy - oy) / by, t2 = (hy - oy) / by;
+                double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
+                if (tn > tNear) { tNear = tn; face = by < 0 ? 3 : 2; }
+                if (tf < tFar) tFar = tf;
+            }
+            // z slab → sides 1 (+z) / 2 (−z)
+            if (Math.abs(bz) < 1e-15) { if (Math.abs(oz) > hz) { face = -1; return Double.NaN; } }
+            else {
+                double t1 = (-hz - oz) / bz, t2 = (hz - oz) / bz;
+                double tn = Math.min(t1, t2), tf = Math.max(t1, t2);
+                if (tn > tNear) { tNear = tn; face = bz < 0 ? 0 : 1; }
+                if (tf < tFar) tFar = tf;
+            }
+            if (face < 0 || !(tNear <= tFar) || !(tNear > 0)) { face = -1; return Double.NaN; }
+            return tNear;
         }
     }
 

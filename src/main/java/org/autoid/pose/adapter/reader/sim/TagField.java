@@ -12,9 +12,10 @@ public final class TagField {
         tags = List.copyOf(newTags);
     }
 
+    /** Puts a tag in front of its antenna (replacing the same EPC on the same antenna). */
     public synchronized void add(SimTag tag) {
         List<SimTag> t = new ArrayList<>(tags);
-        t.removeIf(x -> x.epcHex().equals(tag.epcHex()));
+        t.removeIf(x -> x.epcHex().equals(tag.epcHex()) && x.antenna() == tag.antenna());
         t.add(tag);
         tags = List.copyOf(t);
     }
@@ -29,12 +30,16 @@ public final class TagField {
         return tags;
     }
 
-    /** Tags in the field at {@code nowMs} on one of {@code antennas}; one entry per EPC. */
+    /**
+     * Tags in the field at {@code nowMs} on one of {@code antennas}: one entry per EPC and antenna, so
+     * a tag in front of two antennas (a box where two antennas' zones overlap) is reported by both,
+     * each line with its own {@code ANT} field.
+     */
     public List<SimTag> visible(long nowMs, Collection<Integer> antennas) {
         List<SimTag> out = new ArrayList<>();
         for (SimTag t : tags) {
             if (t.inFieldAt(nowMs) && antennas.contains(t.antenna())
-                    && out.stream().noneMatch(o -> o.epcHex().equals(t.epcHex()))) {
+                    && out.stream().noneMatch(o -> o.epcHex().equals(t.epcHex()) && o.antenna() == t.antenna())) {
                 out.add(t);
             }
         }

@@ -34,4 +34,18 @@ class BriSimulatorApiTest {
             assertThat(sim.connections()).hasSize(1);
         }
     }
+
+    @Test
+    void aTagInFrontOfTwoAntennasIsReportedByEachWithItsAntField() throws Exception {
+        try (BriSimulator sim = new BriSimulator();
+             BriReader reader = sim.newInProcessReader(BriReaderConfig.defaults().withAntennas(List.of(1, 2, 3)))) {
+            sim.setTags(List.of(SimTag.of(EPC, 1), SimTag.of(EPC, 2)));
+            assertThat(reader.read()).extracting(TagRead::antenna).containsExactlyInAnyOrder(1, 2);
+            assertThat(reader.execute("READ ANT,EPCID").texts()).containsExactly("1 H" + EPC, "2 H" + EPC); // as BRI prints them
+            sim.addTag(SimTag.of(EPC, 3));
+            assertThat(reader.read()).extracting(TagRead::antenna).containsExactlyInAnyOrder(1, 2, 3);
+            sim.setTags(List.of(SimTag.of(EPC, 2)));
+            assertThat(reader.read()).singleElement().satisfies(t -> assertThat(t.antenna()).isEqualTo(2));
+        }
+    }
 }
