@@ -77,6 +77,35 @@ public interface CameraChoice {
         }
     }
 
+    /**
+     * A {@link SimulatedTable}: several boxes on the simulated table ({@link org.autoid.pose.core.sim.TableScript#demo}),
+     * read by the simulated reader on the antennas whose zones hold them (issue 13). Opened by the
+     * {@link StationBuilder} like the rig, because it shares its scene with the simulated reader.
+     *
+     * @param camera  the camera the scene is rendered through; null: the paper's rig at width×height
+     * @param script  the boxes: how many, the same class or not
+     * @param zones   the antennas' zones (none: one antenna reads the whole table)
+     */
+    record SimulatedTableRig(int width, int height, double fps, CameraParams camera, org.autoid.pose.core.sim.TableScript.Options script,
+                             org.autoid.pose.core.track.AntennaZones zones) implements CameraChoice {
+        public SimulatedTableRig {
+            Objects.requireNonNull(script, "script");
+            Objects.requireNonNull(zones, "zones");
+        }
+
+        @Override
+        public FrameSource open(Owned owned) {
+            return owned.add(table()).camera();
+        }
+
+        SimulatedTable table() {
+            var scene = SimulatedStation.scene(width, height, 2);
+            if (camera != null) scene = scene.toBuilder().camera(camera).build();
+            var s = org.autoid.pose.core.sim.TableScript.demo(script, scene.camera().heightM());
+            return new SimulatedTable(scene, s, zones, fps);
+        }
+    }
+
     /** Image files: a folder in name order (or one file) at {@code fps}, looping or played once. */
     record Folder(Path dir, double fps, boolean loop) implements CameraChoice {
         public Folder {

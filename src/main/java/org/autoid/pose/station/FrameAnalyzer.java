@@ -13,13 +13,21 @@ import org.autoid.pose.core.geometry.PoseSolver;
 import org.autoid.pose.core.pose.BoxMatcher;
 import org.autoid.pose.core.pose.FramePose;
 import org.autoid.pose.core.pose.PoseFinder;
+import org.autoid.pose.core.track.AntennaZones;
+import org.autoid.pose.core.track.BinderConfig;
+import org.autoid.pose.core.track.FieldTag;
+import org.autoid.pose.core.track.TableTracker;
+import org.autoid.pose.core.track.TrackerConfig;
 import org.autoid.pose.core.vision.DetectionResult;
 import org.autoid.pose.core.vision.DetectorConfig;
 import org.autoid.pose.core.vision.MarkerDetector;
 import org.autoid.pose.core.vision.image.RgbU8;
 
+import java.time.Instant;
 import java.util.ArrayList;
+import java.util.Collection;
 import java.util.List;
+import java.util.Set;
 import java.util.Objects;
 import java.util.Optional;
 
@@ -41,6 +49,45 @@ public final class FrameAnalyzer {
 
         /** The lookup's state for the EPC's class (a live station may start a lookup elsewhere). */
         LookupState state(Epc epc, String epcHex);
+
+        /** Every box class the lookups have found so far: markers of these boxes are tracked even while their tag is not in the field. */
+        default Collection<BoxDimensions> knownBoxes() {
+            return List.of();
+        }
+    }
+
+    /**
+     * What the reader said about the field, for identity on the table (issue 13): when each tag
+     * arrived, on which antennas and when the last successful read saw it, when the reader last
+     * answered at all, and why a tag that is gone left.
+     */
+    public interface ReadState {
+        Instant arrivedAt(TagRead tag);
+
+        Set<Integer> antennas(TagRead tag);
+
+        Instant readAt(TagRead tag);
+
+        /** The last successful read (null: none yet). */
+        Instant lastReadAt();
+
+        /** Why a tag no longer in the field left ({@code reader offline}), or null for an ordinary departure. */
+        default String departureReason(String epcHex) {
+            return null;
+        }
+
+        /** From the field alone: arrival and last read = the sighting's time, its one antenna. */
+        static ReadState of(List<TagRead> field) {
+            Instant last = null;
+            for (TagRead t : field) if (last == null || t.time().isAfter(last)) last = t.time();
+            Instant l = last;
+            return new ReadState() {
+                public Instant arrivedAt(TagRead tag) { return tag.time(); }
+                public Set<Integer> antennas(TagRead tag) { return tag.antenna() > 0 ? Set.of(tag.antenna()) : Set.of(); }
+                public Instant readAt(TagRead tag) { return tag.time(); }
+                public Instant lastReadAt() { return l; }
+            };
+        }
     }
 
     /**
@@ -50,31 +97,44 @@ public final class FrameAnalyzer {
      * @param results     one per tag in the field, in the field's order
      * @param detectNanos time spent detecting
      * @param poseNanos   time spent on the lookups' answers and matching markers to boxes
+     * @param identity    the tracker's and binder's frame (tracks, bindings, their events, their cost); null when detection could not run
      */
-    public record Analysis(DetectionResult detection, List<TagResult> results, long detectNanos, long poseNanos) {
+    public record Analysis(DetectionResult detection, List<TagResult> results, long detectNanos, long poseNanos, TableTracker.Step identity) {
         public Analysis {
             results = List.copyOf(results);
+        }
+
+        public Analysis(DetectionResult detection, List<TagResult> results, long detectNanos, long poseNanos) {
+            this(detection, results, detectNanos, poseNanos, null);
         }
     }
 
     private final CameraParams camera;
     private final MarkerDetector detector;
     private final BoxMatcher matcher;
+    private final TableTracker identity;
+    private final long origin = Instant.now().getEpochSecond();
+    private double lastT = Double.NEGATIVE_INFINITY;
+
+    public FrameAnalyzer(CameraParams camera, boolean paperModel, double moduleTolerance, DetectorConfig detector) {
+        this(camera, paperModel, moduleTolerance, detector, AntennaZones.NONE);
+    }
 
     /**
      * @param paperModel      the paper's camera model instead of the exact one
      * @param moduleTolerance relative module fit accepted ({@link PoseSolver})
      */
-    public FrameAnalyzer(CameraParams camera, boolean paperModel, double moduleTolerance, DetectorConfig detector) {
+    public FrameAnalyzer(CameraParams camera, boolean paperModel, double moduleTolerance, DetectorConfig detector, AntennaZones zones) {
         this.camera = Objects.requireNonNull(camera, "camera");
         this.detector = new MarkerDetector(detector);
         CameraModel cm = paperModel ? new PaperCamera(camera) : new ExactCamera(camera);
         this.matcher = new BoxMatcher(new PoseFinder(new PoseSolver(cm, moduleTolerance)));
+        this.identity = new TableTracker(matcher, TrackerConfig.DEFAULT, BinderConfig.DEFAULT, zones);
     }
 
     /** The analyzer a station with this configuration uses. */
     public static FrameAnalyzer of(StationConfig cfg) {
-        return new FrameAnalyzer(cfg.camera(), cfg.paperModel(), cfg.moduleTolerance(), cfg.detector());
+        return new FrameAnalyzer(cfg.camera(), cfg.paperModel(), cfg.moduleTolerance(), cfg.detector(), cfg.antennaZones());
     }
 
     public CameraParams camera() {
@@ -83,6 +143,19 @@ public final class FrameAnalyzer {
 
     /** Analyzes one frame against the tags in the reader's field (in arrival order). */
     public Analysis analyze(Frame frame, List<TagRead> field, Lookups lookups) {
+        return analyze(frame, field, lookups, ReadState.of(field));
+    }
+
+    /** Seconds on the frames' clock (from the analyzer's creation), never going back. */
+    private double seconds(Instant i) {
+        return i == null ? Double.NEGATIVE_INFINITY : (i.getEpochSecond() - origin) + i.getNano() / 1e9;
+    }
+
+    /**
+     * Analyzes one frame: markers, lookups, then identity on the table — the markers tracked, the
+     * EPCs bound to tracks (module, arrival, zone), each tag's pose from the marker of its track.
+     */
+    public Analysis analyze(Frame frame, List<TagRead> field, Lookups lookups, ReadState reads) {
         long t0 = System.nanoTime();
         RgbU8 image = frame.image();
         boolean sizeOk = image.width == camera.width() && image.height == camera.height();
@@ -118,16 +191,32 @@ public final class FrameAnalyzer {
                 infos.add(info);
             }
         }
-        if (!boxes.isEmpty()) {
-            List<FramePose> poses = matcher.match(det, boxes);
-            for (int k = 0; k < poses.size(); k++) {
+        TableTracker.Step step = null;
+        if (det != null) {
+            List<FieldTag> tags = new ArrayList<>();
+            for (int k = 0; k < boxes.size(); k++) {
+                TagRead r = field.get(resolvedIdx.get(k));
+                tags.add(new FieldTag(r.epcHex(), boxes.get(k), seconds(reads.arrivedAt(r)), reads.antennas(r), seconds(reads.readAt(r))));
+            }
+            java.util.Set<String> here = new java.util.HashSet<>();
+            for (TagRead r : field) here.add(r.epcHex());
+            for (String bound : identity.bindings().keySet()) {
+                String why = here.contains(bound) ? null : reads.departureReason(bound);
+                if (why != null) identity.departing(bound, why);
+            }
+            double t = Math.max(lastT, seconds(frame.time()));
+            lastT = t;
+            step = identity.step(t, det, tags, lookups.knownBoxes(), seconds(reads.lastReadAt()));
+            for (int k = 0; k < boxes.size(); k++) {
                 int i = resolvedIdx.get(k);
-                FramePose fp = poses.get(k);
                 String hex = field.get(i).epcHex();
-                out[i] = new TagResult(hex, lookups.decode(hex), Optional.of(infos.get(k)), status(fp), fp, fp.message());
+                TableTracker.Outcome o = step.outcomes().get(hex);
+                FramePose fp = o.pose();
+                out[i] = new TagResult(hex, lookups.decode(hex), Optional.of(infos.get(k)), status(fp), fp, o.message(), o.trackId(),
+                        o.boundBy() == null ? null : o.boundBy().word);
             }
         }
-        return new Analysis(det, List.of(out), tDet - t0, System.nanoTime() - tDet);
+        return new Analysis(det, List.of(out), tDet - t0, System.nanoTime() - tDet, step);
     }
 
     private static TagResult.Status status(FramePose fp) {

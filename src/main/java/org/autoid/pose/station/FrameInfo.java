@@ -20,17 +20,27 @@ import java.util.Objects;
  *                    single slot before detection took them (latest frame wins)
  * @param source      the frame source's description
  * @param name        the frame's own name (a file), or null
+ * @param reader      the reader's state while it is not connected (e.g. {@code reconnecting}), else null
  */
 public record FrameInfo(long seq, Instant time, RgbU8 image, DetectionResult detection, Timings timings,
-                        long dropped, String source, String name) {
+                        long dropped, String source, String name, String reader) {
     public FrameInfo {
         Objects.requireNonNull(time, "time");
         Objects.requireNonNull(image, "image");
         Objects.requireNonNull(timings, "timings");
     }
 
+    public FrameInfo(long seq, Instant time, RgbU8 image, DetectionResult detection, Timings timings, long dropped, String source,
+                     String name) {
+        this(seq, time, image, detection, timings, dropped, source, name, null);
+    }
+
     static FrameInfo of(Frame f, DetectionResult d, Timings t, long dropped, String source) {
         return new FrameInfo(f.seq(), f.time(), f.image(), d, t, dropped, source, f.name());
+    }
+
+    static FrameInfo of(Frame f, DetectionResult d, Timings t, long dropped, String source, String reader) {
+        return new FrameInfo(f.seq(), f.time(), f.image(), d, t, dropped, source, f.name(), reader);
     }
 
     /**
@@ -41,6 +51,11 @@ public record FrameInfo(long seq, Instant time, RgbU8 image, DetectionResult det
      * @param detectMs  marker detection
      * @param poseMs    matching markers to boxes and solving the poses
      * @param latencyMs from capture to this event (end to end)
+     * @param trackMs   of {@code poseMs}: the tracker and binder (issue 13)
      */
-    public record Timings(double captureMs, double waitMs, double detectMs, double poseMs, double latencyMs) {}
+    public record Timings(double captureMs, double waitMs, double detectMs, double poseMs, double latencyMs, double trackMs) {
+        public Timings(double captureMs, double waitMs, double detectMs, double poseMs, double latencyMs) {
+            this(captureMs, waitMs, detectMs, poseMs, latencyMs, 0);
+        }
+    }
 }

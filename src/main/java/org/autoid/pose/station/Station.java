@@ -71,7 +71,16 @@ public final class Station implements AutoCloseable {
         public LookupState state(Epc epc, String epcHex) {
             return lookup.state(epc, epcHex);
         }
+
+        @Override
+        public java.util.Collection<org.autoid.pose.core.geometry.BoxDimensions> knownBoxes() {
+            java.util.Set<org.autoid.pose.core.geometry.BoxDimensions> out = new java.util.LinkedHashSet<>();
+            for (ObjectInfoEvent e : objects.values()) e.info().ifPresent(i -> out.add(i.dimensions()));
+            return out;
+        }
     };
+    /** Issue 13: antennas per tag, last read, departure reasons (what the tracker and binder need). */
+    private final FieldReads reads = new FieldReads();
     private final CountDownLatch sourceEnded = new CountDownLatch(1);
     private final AtomicLong captured = new AtomicLong(), processed = new AtomicLong(), frameErrors = new AtomicLong(),
             delivered = new AtomicLong();
@@ -123,10 +132,17 @@ public final class Station implements AutoCloseable {
 
             @Override
             public void onDeparture(TagRead lastSeen) {
-                synchronized (field) {
-                    field.remove(lastSeen.epcHex());
-                }
-                publish(new TagDepartedEvent(Instant.now(), lastSeen));
+                departed(lastSeen, TagDepartedEvent.DEPARTED);
+            }
+
+            @Override
+            public void onReaderOffline(TagRead lastSeen) {
+                departed(lastSeen, TagDepartedEvent.READER_OFFLINE);
+            }
+
+            @Override
+            public void onRead(java.util.Set<TagRead> seen) {
+                reads.read(seen, Instant.now());
             }
 
             @Override
@@ -243,7 +259,16 @@ public final class Station implements AutoCloseable {
 
     // ---- threads ----
 
+    private void departed(TagRead lastSeen, String reason) {
+        reads.departed(lastSeen.epcHex(), reason);
+        synchronized (field) {
+            field.remove(lastSeen.epcHex());
+        }
+        publish(new TagDepartedEvent(Instant.now(), lastSeen, reason));
+    }
+
     private void arrived(TagRead tag) {
+        reads.arrived(tag);
         synchronized (field) {
             field.put(tag.epcHex(), tag);
         }
@@ -358,10 +383,17 @@ public final class Station implements AutoCloseable {
     FrameEvent process(FrameAnalyzer analyzer, LatestFrameSlot.Taken t) {
         Frame f = t.frame();
         long tTake = System.nanoTime();
-        FrameAnalyzer.Analysis a = analyzer.analyze(f, field(), lookups);
+        FrameAnalyzer.Analysis a = analyzer.analyze(f, field(), lookups, reads);
         FrameInfo.Timings tm = new FrameInfo.Timings(f.captureMs(), (tTake - f.captureNanos()) / 1e6, a.detectNanos() / 1e6,
-                a.poseNanos() / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6);
-        return FrameEvent.of(FrameInfo.of(f, a.detection(), tm, t.droppedBefore(), sourceName), a.results());
+                a.poseNanos() / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6, a.identity() == null ? 0 : a.identity().nanos() / 1e6);
+        if (a.identity() != null)
+            for (org.autoid.pose.core.track.BindingEvent b : a.identity().bindings().events())
+                publish(new TagBindingEvent(f.time(), b.kind() == org.autoid.pose.core.track.BindingEvent.Kind.BOUND ? "bound" : "unbound",
+                        b.epc(), b.trackId(), b.rule() == null ? null : b.rule().word, b.reason()));
+        ConnectionStatus rs = readerStatus;
+        String reader = rs == null || rs.state() == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED ? null
+                : rs.state().name().toLowerCase(java.util.Locale.ROOT);
+        return FrameEvent.of(FrameInfo.of(f, a.detection(), tm, t.droppedBefore(), sourceName, reader), a.results());
     }
 
     private void publish(StationEvent e) {

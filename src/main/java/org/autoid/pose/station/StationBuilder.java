@@ -87,21 +87,30 @@ public final class StationBuilder {
         TagReader tr = null;
         try {
             SimulatedStation sim = null;
+            TagReader tableReader = null;
+            org.autoid.pose.core.track.AntennaZones tableZones = org.autoid.pose.core.track.AntennaZones.NONE;
             CameraParams solveWith = cameraParams;
             if (camera instanceof CameraChoice.SimulatedRig rig) {
                 String epc = reader instanceof ReaderChoice.Simulator s ? s.epcHex() : SimulatedStation.SAMPLE_EPC_HEX;
                 sim = owned.add(rig.station(epc));
                 src = sim.camera();
                 if (solveWith == null) solveWith = sim.cameraParams();
+            } else if (camera instanceof CameraChoice.SimulatedTableRig rig) { // issue 13: several boxes, 1-4 antennas
+                SimulatedTable table = owned.add(rig.table());
+                src = table.camera();
+                if (solveWith == null) solveWith = table.cameraParams();
+                if (reader instanceof ReaderChoice.Simulator) tableReader = table.newInProcessReader();
+                tableZones = table.zones();
             } else {
                 if (solveWith == null) throw new IllegalStateException("camera parameters are needed for " + camera);
                 src = camera.open(owned);
             }
             src = frames.apply(src);
             // The simulated reader on the simulated rig reads the rig's scene; anywhere else it has its tag always in the field.
-            tr = sim != null && reader instanceof ReaderChoice.Simulator ? sim.newInProcessReader() : reader.open(owned);
+            tr = tableReader != null ? tableReader
+                    : sim != null && reader instanceof ReaderChoice.Simulator ? sim.newInProcessReader() : reader.open(owned);
             OnsResolver resolver = ons.open();
-            StationConfig.Builder b = StationConfig.builder(src, tr, solveWith).ons(resolver);
+            StationConfig.Builder b = StationConfig.builder(src, tr, solveWith).ons(resolver).antennaZones(tableZones);
             settings.accept(b);
             return new BuiltStation(new Station(b.build()), sim, owned);
         } catch (IOException | FrameSourceException | RuntimeException e) {

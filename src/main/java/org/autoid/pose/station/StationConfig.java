@@ -8,6 +8,8 @@ import org.autoid.pose.adapter.reader.TagReader;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.vision.DetectorConfig;
 
+import org.autoid.pose.core.track.AntennaZones;
+
 import java.time.Duration;
 import java.util.Objects;
 
@@ -30,11 +32,12 @@ import java.util.Objects;
  * @param startupWait     capture starts only once a tag is in the field and its lookup has finished, or after
  *                        this long (zero: at once, for live cameras; a folder played once wants its first
  *                        frames to count)
+ * @param antennaZones    which part of the table each reader antenna covers ({@code --antenna-zones}); none by default
  */
 public record StationConfig(FrameSource source, TagReader reader, CameraParams camera, boolean paperModel,
                             DetectorConfig detector, OnsResolver ons, PmlClient pml, Duration pollPeriod, int misses,
                             Duration lookupTimeout, Duration lookupRetry, double moduleTolerance,
-                            Duration startupWait) {
+                            Duration startupWait, AntennaZones antennaZones) {
     public StationConfig {
         Objects.requireNonNull(source, "source");
         Objects.requireNonNull(reader, "reader");
@@ -46,6 +49,7 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         Objects.requireNonNull(lookupTimeout, "lookupTimeout");
         Objects.requireNonNull(lookupRetry, "lookupRetry");
         Objects.requireNonNull(startupWait, "startupWait");
+        antennaZones = antennaZones == null ? AntennaZones.NONE : antennaZones;
     }
 
     /** Defaults: exact model, auto polarity, the embedded ONS table, 250 ms polls, 3 misses, 5 s lookup timeout, 2 s retry, 12 % module tolerance. */
@@ -66,6 +70,7 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         private Duration lookupTimeout = Duration.ofSeconds(5);
         private Duration lookupRetry = Duration.ofSeconds(2);
         private double moduleTolerance = 0.12;
+        private AntennaZones antennaZones = AntennaZones.NONE;
         private Duration startupWait = Duration.ZERO;
 
         private Builder(FrameSource source, TagReader reader, CameraParams camera) {
@@ -84,11 +89,12 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         public Builder lookupRetry(Duration v) { lookupRetry = v; return this; }
         public Builder moduleTolerance(double v) { moduleTolerance = v; return this; }
         public Builder startupWait(Duration v) { startupWait = v; return this; }
+        public Builder antennaZones(AntennaZones v) { antennaZones = v; return this; }
 
         public StationConfig build() {
             return new StationConfig(source, reader, camera, paperModel, detector,
                     ons != null ? ons : StaticOnsTable.embedded(), pml != null ? pml : new PmlClient(),
-                    pollPeriod, misses, lookupTimeout, lookupRetry, moduleTolerance, startupWait);
+                    pollPeriod, misses, lookupTimeout, lookupRetry, moduleTolerance, startupWait, antennaZones);
         }
     }
 }

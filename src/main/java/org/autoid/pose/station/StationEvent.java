@@ -8,7 +8,7 @@ import java.time.Instant;
  * Auto-ID lookups and the state of the devices as they change.
  */
 public sealed interface StationEvent
-        permits FrameEvent, TagArrivedEvent, TagDepartedEvent, ObjectInfoEvent, CameraEvent, ReaderEvent {
+        permits FrameEvent, TagArrivedEvent, TagDepartedEvent, ObjectInfoEvent, CameraEvent, ReaderEvent, TagBindingEvent {
     /** When the event was made. */
     Instant time();
 }

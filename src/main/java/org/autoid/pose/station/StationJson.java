@@ -12,7 +12,7 @@ import java.util.List;
  * Frame events as the station's JSON lines: the batch's keys in the batch's order
  * ({@link PoseRecord}), then {@code frame_seq}, {@code time}, {@code t_capture_ms},
  * {@code t_wait_ms}, {@code t_detect_ms}, {@code t_pose_ms}, {@code latency_ms},
- * {@code dropped}, {@code tags}. {@code image} is the frame's file when it has one, else the source and the frame number. One line per tag in the field (so a frame with two boxes gives
+ * {@code dropped}, {@code tags}, then {@code track_id}, {@code bound_by} (and {@code reader} while it is not connected). {@code image} is the frame's file when it has one, else the source and the frame number. One line per tag in the field (so a frame with two boxes gives
  * two lines with the same {@code frame_seq}); a frame with no tag gives one line with status
  * {@code no-tag}.
  */
@@ -28,7 +28,7 @@ public final class StationJson {
         if (e.results().isEmpty()) {
             PoseRecord r = new PoseRecord(image, "no-tag", "no tag in the reader's field", null, null, null, null, null, null,
                     null, null, null, null, null, null, null, null, null);
-            out.add(withTimings(MAPPER.valueToTree(r), e, 0));
+            out.add(identity(withTimings(MAPPER.valueToTree(r), e, 0), null, e));
             return out;
         }
         for (TagResult t : e.results()) {
@@ -37,9 +37,23 @@ public final class StationJson {
             if (fp != null) r = PoseRecord.of(image, t.epcText(), fp, moduleTolerance);
             else r = new PoseRecord(image, t.status().word, t.message(), t.epcText(), null, null, null, null, null, null,
                     null, null, null, null, null, null, null, null);
-            out.add(withTimings(MAPPER.valueToTree(r), e, e.results().size()));
+            out.add(identity(withTimings(MAPPER.valueToTree(r), e, e.results().size()), t, e));
         }
         return out;
+    }
+
+    /**
+     * Issue 13, after the existing keys: {@code track_id} (the table track the pose comes from, null for
+     * none) and {@code bound_by} ({@code module}, {@code arrival}, {@code zone}, null when unbound); then,
+     * only while the reader is not connected, {@code reader} with its state.
+     */
+    private static ObjectNode identity(ObjectNode o, TagResult t, FrameEvent e) {
+        if (t == null || t.trackId() < 0) o.putNull("track_id");
+        else o.put("track_id", t.trackId());
+        if (t == null || t.boundBy() == null) o.putNull("bound_by");
+        else o.put("bound_by", t.boundBy());
+        if (e.frame().reader() != null) o.put("reader", e.frame().reader());
+        return o;
     }
 
     private static ObjectNode withTimings(ObjectNode o, FrameEvent e, int tags) {

@@ -16,9 +16,11 @@ import java.util.Optional;
  * @param status  the outcome
  * @param pose    the pose finder's answer (null unless the status is OK, NO_MARKER or AMBIGUOUS)
  * @param message why (the pose finder's reason, the lookup's error, ...)
+ * @param trackId the table track the result comes from ({@code core.track}), -1 for none
+ * @param boundBy the rule that bound the EPC to that track ({@code module}, {@code arrival}, {@code zone}), or null
  */
 public record TagResult(String epcHex, Optional<Epc> epc, Optional<ObjectInfo> info, Status status, FramePose pose,
-                        String message) {
+                        String message, long trackId, String boundBy) {
     public enum Status {
         OK("ok"), NO_MARKER("no-marker"), AMBIGUOUS("ambiguous"), LOOKUP_PENDING("lookup-pending"),
         LOOKUP_FAILED("lookup-failed"), ERROR("error");
@@ -36,6 +38,10 @@ public record TagResult(String epcHex, Optional<Epc> epc, Optional<ObjectInfo> i
         Objects.requireNonNull(info, "info");
         Objects.requireNonNull(status, "status");
         message = message == null ? "" : message;
+    }
+
+    public TagResult(String epcHex, Optional<Epc> epc, Optional<ObjectInfo> info, Status status, FramePose pose, String message) {
+        this(epcHex, epc, info, status, pose, message, -1, null);
     }
 
     /** The EPC as a pure-identity URI when decoded, else the reader's hex. */

@@ -41,6 +41,15 @@ public final class TagPoller implements AutoCloseable {
          * there twice), before its arrivals and departures are reported. What antenna zones need.
          */
         default void onRead(Set<TagRead> seen) {}
+
+        /**
+         * No read has succeeded for as long as the departure rule waits ({@code misses × period}):
+         * the tag is taken out of the field, because an outage must not keep boxes present forever
+         * (issue 13). Default: an ordinary departure.
+         */
+        default void onReaderOffline(TagRead lastSeen) {
+            onDeparture(lastSeen);
+        }
     }
 
     private final TagReader reader;
@@ -51,6 +60,7 @@ public final class TagPoller implements AutoCloseable {
 
     private final Map<String, TagRead> present = new LinkedHashMap<>();
     private final Map<String, Integer> misses = new LinkedHashMap<>();
+    private long lastSuccessNanos = System.nanoTime();
     private ScheduledExecutorService executor;
     private volatile Thread pollerThread;
     private boolean stopped;
@@ -126,14 +136,28 @@ public final class TagPoller implements AutoCloseable {
         } catch (ReaderException e) {
             log.debug("read failed: {}", e.getMessage());
             safely(() -> listener.onReadFailed(e));
+            offlineCheck();
             return;
         } catch (RuntimeException e) {
             log.error("read failed unexpectedly", e);
             return;
         }
+        synchronized (this) {
+            lastSuccessNanos = System.nanoTime();
+        }
         Set<TagRead> read = seen;
         safely(() -> listener.onRead(read));
         update(seen);
+    }
+
+    /** After the departure rule's time without a successful read, every tag leaves (reason: reader offline). */
+    private synchronized void offlineCheck() {
+        if (present.isEmpty() || System.nanoTime() - lastSuccessNanos < missesBeforeDeparture * period.toNanos()) return;
+        for (String epc : List.copyOf(present.keySet())) {
+            TagRead last = present.remove(epc);
+            misses.remove(epc);
+            safely(() -> listener.onReaderOffline(last));
+        }
     }
 
     private synchronized boolean isStopped() {

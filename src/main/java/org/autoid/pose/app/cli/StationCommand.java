@@ -27,6 +27,10 @@ import org.autoid.pose.station.StationEvent;
 import org.autoid.pose.station.StationJson;
 import org.autoid.pose.station.TagArrivedEvent;
 import org.autoid.pose.station.TagDepartedEvent;
+import org.autoid.pose.station.TagBindingEvent;
+import org.autoid.pose.station.CameraChoice;
+import org.autoid.pose.core.track.AntennaZones;
+import org.autoid.pose.app.cli.options.TableOptions;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -67,6 +71,7 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
     @Option(names = "--read-point", defaultValue = EpcisWriter.DEFAULT_READ_POINT, description = "EPCIS readPoint id (default ${DEFAULT-VALUE}).") String readPoint;
     @Option(names = "--biz-step", description = "EPCIS bizStep (e.g. inspecting); omitted by default.") String bizStep;
     @Mixin StopOptions stop;
+    @Mixin TableOptions table;
     @Option(names = "--quiet", description = "No device/lookup lines on stderr.") boolean quiet;
     @Option(names = "--bench", description = "Measure the simulated station: end-to-end latency and frames/s at --size and --fps for --duration.") boolean bench;
     @Option(names = "--json", description = "--bench: one JSON line instead of the table.") boolean json;
@@ -83,6 +88,11 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
         } catch (IllegalArgumentException e) {
             throw UsageErrors.of(spec, "--epc: " + e.getMessage());
         }
+        table.check(cameraOptions.simulated());
+        if (bench && table.boxes() != null) {
+            return new TableBenchCommand(cameraOptions.size(), cameraOptions.fpsGiven() ? cameraOptions.fps() : StationBenchCommand.DEFAULT_FPS,
+                    stop.duration(), table.script(), table.zones(), json).run(spec.commandLine().getOut(), err);
+        }
         if (bench) {
             return new StationBenchCommand(cameraOptions.size(), cameraOptions.fpsGiven() ? cameraOptions.fps() : StationBenchCommand.DEFAULT_FPS,
                     stop.duration() != null ? stop.duration() : StationBenchCommand.DEFAULT_DURATION, json).run(spec.commandLine().getOut());
@@ -93,9 +103,17 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
             if (!quiet) err.println("pose station: no --camera file: assuming the paper's rig at " + cameraOptions.size());
         }
         Duration startupWait = cameraOptions.folderOnce() ? lookupTimeout.plusSeconds(1) : Duration.ZERO;
-        StationBuilder builder = new StationBuilder(cameraOptions.choice(cam)).cameraParams(cam)
-                .reader(readerOptions.choice(BriReaderConfig.defaults(), epcHex)).ons(onsOptions.choice())
-                .settings(b -> b.paperModel(model.paper()).lookupTimeout(lookupTimeout).pollPeriod(readerOptions.period()).startupWait(startupWait));
+        // Issue 13: several simulated boxes, antenna zones (the reader then asks for the zones' antennas).
+        AntennaZones zones = table.zones();
+        CameraChoice camera = table.boxes() == null ? cameraOptions.choice(cam)
+                : new CameraChoice.SimulatedTableRig(cameraOptions.size().width(), cameraOptions.size().height(), cameraOptions.fps(), cam,
+                        table.script(), zones);
+        BriReaderConfig readerConfig = zones.isEmpty() ? BriReaderConfig.defaults()
+                : BriReaderConfig.defaults().withAntennas(List.copyOf(zones.zones().keySet()));
+        StationBuilder builder = new StationBuilder(camera).cameraParams(cam)
+                .reader(readerOptions.choice(readerConfig, epcHex)).ons(onsOptions.choice())
+                .settings(b -> b.paperModel(model.paper()).lookupTimeout(lookupTimeout).pollPeriod(readerOptions.period()).startupWait(startupWait)
+                        .antennaZones(zones));
         BuiltStation built;
         try {
             built = builder.build();
@@ -153,6 +171,13 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
                     if (!c.message().contains("frames sent")) deviceFailed.set(true);
                     done.countDown();
                 }
+                if (e instanceof TagBindingEvent b) {
+                    if (!quiet) {
+                        err.println(bindingLine(b));
+                        err.flush();
+                    }
+                    return;
+                }
                 String line = describe(e);
                 if (line != null && !quiet) {
                     err.println("pose station: " + line);
@@ -184,6 +209,25 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
         return stop.count() != null && frames.get() < stop.count() && stop.duration() == null ? ExitCodes.SOME_FAILED : ExitCodes.OK;
     }
 
+    /** A binding event as one JSON line on stderr (issue 13): event, time, epc, track_id, bound_by, reason. */
+    static String bindingLine(TagBindingEvent b) {
+        ObjectNode o = new com.fasterxml.jackson.databind.ObjectMapper().createObjectNode();
+        o.put("event", b.kind());
+        o.put("time", b.time().toString());
+        String uri;
+        try {
+            uri = Epc.fromHex(b.epcHex()).toPureUri();
+        } catch (RuntimeException x) {
+            uri = b.epcHex();
+        }
+        o.put("epc", uri);
+        o.put("track_id", b.trackId());
+        if (b.boundBy() == null) o.putNull("bound_by");
+        else o.put("bound_by", b.boundBy());
+        o.put("reason", b.reason());
+        return StationJson.toLine(o);
+    }
+
     static String describe(StationEvent e) {
         if (e instanceof CameraEvent c) {
             return switch (c.state()) {
@@ -195,7 +239,8 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
         }
         if (e instanceof ReaderEvent r) return r.readError().isEmpty() ? "reader " + r.status() : "reader read failed: " + r.readError();
         if (e instanceof TagArrivedEvent a) return "tag arrived: " + a.epc().map(Epc::toPureUri).orElse(a.tag().epcHex());
-        if (e instanceof TagDepartedEvent d) return "tag departed: " + d.lastSeen().epcHex();
+        if (e instanceof TagDepartedEvent d)
+            return "tag departed: " + d.lastSeen().epcHex() + (TagDepartedEvent.DEPARTED.equals(d.reason()) ? "" : " (" + d.reason() + ")");
         if (e instanceof ObjectInfoEvent o) {
             return o.ok() ? String.format(Locale.ROOT, "lookup %s: %s (%.0f ms)", o.epcHex(), o.info().get().dimensions(), o.lookupMs())
                     : "lookup failed: " + o.error();

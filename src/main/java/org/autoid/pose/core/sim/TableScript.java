@@ -28,6 +28,9 @@ public final class TableScript {
     /** An interval in a cycle during which a hand hovers over one box's marker. */
     public record HandPass(int box, double fromS, double toS) {}
 
+    /** The second product of the embedded ONS table (box-small.pml): 0.08 × 0.04 × 0.05 m, 4 mm module. */
+    public static final BoxDimensions SMALL_BOX = new BoxDimensions(0.08, 0.04, 0.05, 0.004);
+
     private final List<Actor> actors;
     private final List<HandPass> hands;
     private final double cycleS, moveFromS, moveToS, periodS, ax, ay, cx, cy;
@@ -64,9 +67,9 @@ public final class TableScript {
     }
 
     /**
-     * The demo script for the paper's rig: {@code boxes} boxes (the sample box 0.10 × 0.05 × 0.05 m, or
-     * each its own module when not {@code sameClass}) with EPCs {@code urn:epc:id:gid:95100000.12345.(i+1)}
-     * (class 12345 + i when not the same class), in view of the rig's camera.
+     * The demo script for the paper's rig: {@code boxes} boxes, all the sample box (0.10 × 0.05 × 0.05 m,
+     * 5 mm module, EPC class 12345) or, when not {@code sameClass}, every other one {@link #SMALL_BOX}
+     * (class 12346); EPCs {@code urn:epc:id:gid:95100000.CLASS.(i+1)}, in view of the rig's camera.
      */
     public static TableScript demo(Options o, double cameraHeightM) {
         int n = o.boxes();
@@ -79,10 +82,10 @@ public final class TableScript {
         for (int i = 0; i < n; i++) {
             if (!(o.someTogether() && i % 3 == 2)) t = 0.6 + i * o.arrivalGapS(); // every third arrives with the one before
             else t = actors.get(i - 1).arriveS();
-            BoxDimensions box = o.sameClass() ? SceneSuites.paperBox()
-                    : new BoxDimensions(0.10, 0.05, 0.05, 0.0040 + 0.0003 * i);
-            String epc = org.autoid.pose.core.autoid.Epc.parse("urn:epc:id:gid:95100000." + (o.sameClass() ? 12345 : 12345 + i)
-                    + "." + (i + 1)).toHex();
+            // Not the same class: every other box is the embedded ONS table's second product (box-small.pml).
+            boolean small = !o.sameClass() && i % 2 == 1;
+            BoxDimensions box = small ? SMALL_BOX : SceneSuites.paperBox();
+            String epc = org.autoid.pose.core.autoid.Epc.parse("urn:epc:id:gid:95100000." + (small ? 12346 : 12345) + "." + (i + 1)).toHex();
             actors.add(new Actor(epc, box, t, 0, slots[i][0], slots[i][1], 20 + 37 * i, Side.TOP));
         }
         double arrived = actors.stream().mapToDouble(Actor::arriveS).max().orElse(0) + 1.0;

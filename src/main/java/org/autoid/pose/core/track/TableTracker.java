@@ -48,6 +48,11 @@ public final class TableTracker {
         return binder.zones();
     }
 
+    /** The current bindings, EPC → track id. */
+    public Map<String, Long> bindings() {
+        return binder.bindings();
+    }
+
     /** Names the reason of a coming departure ({@code reader offline}); see {@link Binder#departing}. */
     public void departing(String epc, String reason) {
         binder.departing(epc, reason);
