@@ -390,7 +390,7 @@ public final class Station implements AutoCloseable {
             for (org.autoid.pose.core.track.BindingEvent b : a.identity().bindings().events())
                 publish(new TagBindingEvent(f.time(), b.kind() == org.autoid.pose.core.track.BindingEvent.Kind.BOUND ? "bound" : "unbound",
                         b.epc(), b.trackId(), b.rule() == null ? null : b.rule().word, b.reason()));
-        ConnectionStatus rs = readerStatus;
+        ConnectionStatus rs = cfg.reader().status(); // as it is now (the listener's copy may lag)
         String reader = rs == null || rs.state() == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED ? null
                 : rs.state().name().toLowerCase(java.util.Locale.ROOT);
         return FrameEvent.of(FrameInfo.of(f, a.detection(), tm, t.droppedBefore(), sourceName, reader), a.results());

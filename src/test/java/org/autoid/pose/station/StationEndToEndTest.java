@@ -122,13 +122,24 @@ class StationEndToEndTest {
                 await(events, ev -> ev.stream().anyMatch(e -> e instanceof ReaderEvent r
                         && (!r.readError().isEmpty() || r.status().state() == ConnectionState.RECONNECTING)), Duration.ofSeconds(10));
                 int unplugged = events.size();
-                // Frames go on while the reader is away (the tag stays in the field: failed reads are not departures).
-                await(events, ev -> posesAfter(unplugged).size() >= 2, Duration.ofSeconds(10));
-                // Plugged back in.
+                // Issue 13: after the departure rule's time (2 misses x 60 ms) without a successful read the field
+                // empties, reason "reader offline", and the frames carry the reader's state while it is not connected.
+                await(events, ev -> ev.subList(unplugged, ev.size()).stream().anyMatch(e -> e instanceof TagDepartedEvent d
+                        && d.reason().equals(TagDepartedEvent.READER_OFFLINE)), Duration.ofSeconds(10));
+                int offline = events.size();
+                await(events, ev -> ev.subList(offline, ev.size()).stream().anyMatch(e -> e instanceof NoTagEvent n && n.frame().reader() != null),
+                        Duration.ofSeconds(10));
+                assertThat(posesAfter(offline + 1)).isEmpty();
+                NoTagEvent nt = events.subList(offline, events.size()).stream().filter(e -> e instanceof NoTagEvent n && n.frame().reader() != null)
+                        .map(e -> (NoTagEvent) e).findFirst().orElseThrow();
+                assertThat(StationJson.lines(nt, 0.12).get(0).get("reader").asText()).isIn("reconnecting", "disconnected", "failed");
+                // Plugged back in: the tag arrives again and poses follow.
                 pty.start();
                 sim.simulator().serveSerial(pty.deviceEnd());
                 await(events, ev -> ev.subList(unplugged, ev.size()).stream().anyMatch(e -> e instanceof ReaderEvent r
                         && r.status().state() == ConnectionState.CONNECTED), Duration.ofSeconds(15));
+                int replugged = events.size();
+                await(events, ev -> posesAfter(replugged).size() >= 2, Duration.ofSeconds(10));
                 // The reader works again: the box leaves the field and the tag departs.
                 sim.place(Placement.none());
                 await(events, ev -> ev.stream().anyMatch(e -> e instanceof TagDepartedEvent), Duration.ofSeconds(10));

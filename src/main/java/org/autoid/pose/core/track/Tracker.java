@@ -173,7 +173,9 @@ public final class Tracker {
             double g = gate(tr.lastSeenAt, t);
             for (int s = 0; s < sightings.size(); s++) {
                 if (used[s] || !compatible(tr, sightings.get(s))) continue;
-                double d = sightings.get(s).distance(p[0], p[1]);
+                // The motion model's prediction, or the box stopped where it was last seen (a hand stops
+                // it; a stalled camera delivers less motion than the clock says): the nearer of the two.
+                double d = Math.min(sightings.get(s).distance(p[0], p[1]), sightings.get(s).distance(tr.x, tr.y));
                 if (d <= g) pairs.add(new Pair(tr, s, d));
             }
         }

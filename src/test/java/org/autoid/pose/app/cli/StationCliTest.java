@@ -45,15 +45,16 @@ class StationCliTest {
 
     static final List<String> KEYS = List.of("image", "status", "message", "epc", "side_up", "side_down", "x_m", "y_m", "z_m",
             "yaw_deg", "qw", "qx", "qy", "qz", "u_px", "v_px", "angle_img_deg", "quality", "frame_seq", "time", "t_capture_ms",
-            "t_wait_ms", "t_detect_ms", "t_pose_ms", "latency_ms", "dropped", "tags");
+            "t_wait_ms", "t_detect_ms", "t_pose_ms", "latency_ms", "dropped", "tags", "track_id", "bound_by"); // issue 13: after the existing keys
 
     @Test
     void simulatedStationPrintsJsonLinesWithTheBatchKeysFirstAndWritesEpcis() throws Exception {
         Path epcis = dir.resolve("events.jsonl");
-        Run r = run("--station", "--sim", "--count", "12", "--fps", "30", "--epcis", epcis.toString(), "--biz-step", "inspecting");
+        // 40 frames: the first lookup (JAXB's start-up) can take a second on a loaded machine
+        Run r = run("--station", "--sim", "--count", "40", "--fps", "30", "--epcis", epcis.toString(), "--biz-step", "inspecting");
         assertThat(r.code()).as(r.err()).isZero();
         List<JsonNode> l = lines(r.out());
-        assertThat(l).hasSize(12);
+        assertThat(l).hasSize(40);
         for (JsonNode n : l) {
             List<String> keys = new ArrayList<>();
             for (Iterator<String> it = n.fieldNames(); it.hasNext(); ) keys.add(it.next());
@@ -63,6 +64,10 @@ class StationCliTest {
         assertThat(ok).isNotEmpty();
         assertThat(ok.get(0).get("epc").asText()).isEqualTo("urn:epc:id:gid:95100000.12345.1");
         assertThat(ok.get(0).get("z_m").asDouble()).isEqualTo(0.025);
+        assertThat(ok).allSatisfy(n -> {
+            assertThat(n.get("bound_by").asText()).isEqualTo("module"); // one box: the only EPC whose PML fits
+            assertThat(n.get("track_id").asLong()).isPositive();
+        });
         assertThat(r.err()).contains("tag arrived").contains("frames captured");
         List<JsonNode> ev = lines(Files.readString(epcis));
         assertThat(ev).hasSize(ok.size());
