@@ -191,19 +191,22 @@ public final class Binder {
             inheritedAt.put(id, t);
             heldSince.put(id, t);
         }
-        // module, for a bound EPC whose track is lost: the only track of its class in view, which no other EPC fits, is its box
+        // module, for a bound EPC whose track is lost: when the only other track of its class is in view and no other
+        // EPC fits it, that is its box (the lost track was the same box, followed no further: a stalled camera, a jump)
         for (Bound b : List.copyOf(byEpc.values())) {
             Track cur = live.get(b.track);
             FieldTag e = tags.get(b.epc);
-            if (cur == null || cur.seen() || e == null || e.box() == null) continue;
+            if (cur == null || cur.state() != TrackState.LOST || e == null || e.box() == null) continue;
             Track only = null;
             int n = 0;
             for (Track tr : live.values()) {
-                if (!tr.fits(e.box())) continue;
-                if (tr.state() == TrackState.TENTATIVE) { n = 99; break; }
-                if (tr.seen()) { only = tr; n++; }
+                if (!tr.fits(e.box()) || tr.id() == cur.id()) continue;
+                if (tr.state() == TrackState.TENTATIVE || !tr.seen()) { n = 99; break; }
+                only = tr;
+                n++;
             }
-            if (n != 1 || byTrack.containsKey(only.id()) || contested.contains(only.id()) || !rivals(e, only, tags).isEmpty()
+            // the other track must have appeared after this one was lost: one seen together with it is another box
+            if (n != 1 || only.firstSeenAt() < cur.lastSeenAt() || byTrack.containsKey(only.id()) || contested.contains(only.id()) || !rivals(e, only, tags).isEmpty()
                     || !whereRead(e, only) || !coveredByRead(only)) continue;
             unbind(t, b, String.format(Locale.ROOT, "moved to track %d: the only track of its class in view", only.id()));
             bind(t, b.epc, only.id(), BindingRule.MODULE, String.format(Locale.ROOT, "the only track in view that fits (was track %d)", cur.id()));
@@ -257,10 +260,8 @@ public final class Binder {
         if (unbound.isEmpty()) return tentative.isEmpty() ? "no unbound track fits its box" : "a track is being born (" + ids(tentative) + ")";
         StringJoiner why = new StringJoiner("; ", ids(unbound).isEmpty() ? "" : "unbound tracks that fit: " + ids(unbound) + "; ", "");
         // module: one track fits this EPC's box, and this EPC is the only one in the field that fits the track
-        // (tracks not seen now do not count: a box of this class in view is this EPC's when no other EPC fits it)
-        List<Track> seenFit = new ArrayList<>();
-        for (Track tr : fitting) if (tr.seen()) seenFit.add(tr);
-        Track only = seenFit.size() == 1 && tentative.isEmpty() ? seenFit.get(0) : null;
+        // (lost tracks count too: a detection missed for a frame must not leave the other box as "the only one")
+        Track only = fitting.size() == 1 && tentative.isEmpty() ? fitting.get(0) : null;
         if (only != null && unbound.contains(only)) {
             List<String> rivals = rivals(e, only, tags);
             if (rivals.isEmpty() && only.seen() && !contested.contains(only.id()) && whereRead(e, only) && coveredByRead(only)) {
@@ -271,7 +272,7 @@ public final class Binder {
                     : !coveredByRead(only) ? " appeared after the last read" : " outside the zones that read it")
                     : "EPCs " + rivals + " fit track " + only.id() + " too"));
         } else {
-            why.add("module: " + (seenFit.size() + tentative.size()) + " tracks in view fit");
+            why.add("module: " + (fitting.size() + tentative.size()) + " tracks fit");
         }
         // zone: read only on antennas whose zones hold exactly one unbound fitting track
         if (!zones.isEmpty()) {
@@ -341,9 +342,15 @@ public final class Binder {
         return zones.isEmpty() || zones.inAny(e.antennas(), tr.x(), tr.y());
     }
 
-    /** A read has been made since the track appeared: had its box a tag in range, the field would hold it. */
+    /**
+     * A read has been made since the track appeared (and, with zones, since it entered the zones it
+     * is in): had its box a tag in range, the field would hold it.
+     */
     private boolean coveredByRead(Track tr) {
-        return tr.firstSeenAt() <= lastReadAt - cfg.readLagS();
+        if (tr.firstSeenAt() > lastReadAt - cfg.readLagS()) return false;
+        if (zones.isEmpty()) return true;
+        ZoneMemo m = zoneMemo.get(tr.id());
+        return m != null && m.since <= lastReadAt - cfg.readLagS();
     }
 
     /** Other EPCs in the field (bound or not) whose box fits the track, or whose box is not known yet. */

@@ -93,7 +93,7 @@ class TrackerBinderTest {
         for (String e : List.of("A", "B")) {
             assertThat(bf.tag(e).bound()).isFalse();
             assertThat(bf.tag(e).candidates()).hasSize(2);
-            assertThat(bf.tag(e).reason()).contains("module: 2 tracks in view fit").contains("arrival: 2 tracks born");
+            assertThat(bf.tag(e).reason()).contains("module: 2 tracks fit").contains("arrival: 2 tracks born");
         }
     }
 
