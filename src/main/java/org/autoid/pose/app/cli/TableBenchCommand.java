@@ -101,6 +101,8 @@ final class TableBenchCommand {
             if (e instanceof FrameEvent f) {
                 SimulatedTableCamera.Rendered t = bySeq.remove(f.frame().seq());
                 if (t != null) score.frame(f, t);
+            } else if (e instanceof org.autoid.pose.station.TagBindingEvent b) {
+                score.binding(b);
             } else if (e instanceof TagArrivedEvent a) {
                 score.arrived(a.tag().epcHex());
             } else if (e instanceof org.autoid.pose.station.CameraEvent c && c.state() == org.autoid.pose.station.CameraEvent.State.ENDED) {
@@ -175,7 +177,15 @@ final class TableBenchCommand {
         final Map<String, Integer> sinceArrival = new HashMap<>();
         final Map<String, Boolean> bound = new HashMap<>();
         final List<Integer> latency = new ArrayList<>();
+        final Map<String, Integer> whyAmbiguous = new HashMap<>();
         final List<double[]> times = new ArrayList<>(); // latency, detect, track
+
+        final Map<String, Integer> whyUnbound = new HashMap<>(), boundBy = new HashMap<>();
+
+        synchronized void binding(org.autoid.pose.station.TagBindingEvent b) {
+            if (b.kind().equals("bound")) boundBy.merge(b.boundBy(), 1, Integer::sum);
+            else whyUnbound.merge(b.reason().replaceAll("[0-9.]+", "#"), 1, Integer::sum);
+        }
 
         synchronized void arrived(String epc) {
             sinceArrival.put(epc, 0);
@@ -192,7 +202,12 @@ final class TableBenchCommand {
             for (TagResult r : f.results()) {
                 byEpc.put(r.epcHex(), r);
                 results++;
-                if (r.status() == TagResult.Status.AMBIGUOUS) ambiguous++;
+                if (r.status() == TagResult.Status.AMBIGUOUS) {
+                    ambiguous++;
+                    // the reason without its numbers, to see which rule leaves boxes unbound
+                    String why = r.message().replaceAll("[0-9.]+", "#");
+                    whyAmbiguous.merge(why.length() > 150 ? why.substring(0, 150) : why, 1, Integer::sum);
+                }
                 sinceArrival.computeIfPresent(r.epcHex(), (k, v) -> v + 1);
                 if (r.status() != TagResult.Status.OK) continue;
                 okPoses++;
@@ -261,6 +276,11 @@ final class TableBenchCommand {
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "latency capture->event", l[0], l[1]);
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "  detect", d[0], d[1]);
                 out.printf(Locale.ROOT, "%-22s %10.3f %10.3f%n", "  tracker+binder", k[0], k[1]);
+                out.printf(Locale.ROOT, "bindings    %s%n", boundBy);
+                whyUnbound.entrySet().stream().sorted(Map.Entry.<String, Integer>comparingByValue().reversed()).limit(5)
+                        .forEach(e -> out.printf(Locale.ROOT, "unbound     %6d x %s%n", e.getValue(), e.getKey()));
+                whyAmbiguous.entrySet().stream().sorted(Map.Entry.<String, Integer>comparingByValue().reversed()).limit(5)
+                        .forEach(e -> out.printf(Locale.ROOT, "ambiguous   %6d x %s%n", e.getValue(), e.getKey()));
             }
             out.flush();
         }

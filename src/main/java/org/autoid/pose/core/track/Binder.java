@@ -35,8 +35,8 @@ public final class Binder {
     private final Map<String, Bound> byEpc = new LinkedHashMap<>();
     private final Map<Long, Bound> byTrack = new HashMap<>();
     private final Map<Long, Long> heirs = new HashMap<>();
-    private final Map<Long, Double> inheritedAt = new HashMap<>();
     private final Map<Long, Double> heldSince = new HashMap<>();
+    private final Map<Long, Double> lostFrom = new HashMap<>();
     private double lastReadAt = Double.NEGATIVE_INFINITY;
     private final Map<Long, ZoneMemo> zoneMemo = new HashMap<>();
     private final Map<String, String> departReasons = new HashMap<>();
@@ -136,28 +136,30 @@ public final class Binder {
                 it.remove();
             }
         }
-        // a re-acquired or reborn bound track while a tag of its class arrived: it may be the new box
+        // a re-acquired or reborn bound track, held, when a tag of its class arrived since it was lost: it may be that box
         for (Bound b : List.copyOf(byTrack.values())) {
             Track tr = live.get(b.track);
-            if (tr == null) continue;
-            double since = Double.isNaN(tr.reacquiredAt()) ? inheritedAt.getOrDefault(tr.id(), Double.NaN) : tr.reacquiredAt();
-            if (Double.isNaN(since)) continue;
+            Double since = lostFrom.get(b.track);
+            if (tr == null || since == null || !heldSince.containsKey(b.track)) continue;
             for (FieldTag e : tags.values()) {
                 if (e.epc().equals(b.epc) || byEpc.containsKey(e.epc()) || !(e.box() == null || tr.fits(e.box()))) continue;
-                if (Math.abs(e.arrivedAt() - since) <= cfg.arrivalWindowS()) {
-                    unbind(t, b, String.format(Locale.ROOT, "%s arrived within %.1f s of track %d being re-acquired: it may be that box",
-                            e.epc(), cfg.arrivalWindowS(), tr.id()));
+                if (e.arrivedAt() >= since - cfg.readLagS()) {
+                    unbind(t, b, String.format(Locale.ROOT, "%s arrived after track %d was re-acquired: it may be that box",
+                            e.epc(), tr.id()));
                     break;
                 }
             }
         }
-        inheritedAt.keySet().retainAll(live.keySet());
         for (Bound b : byTrack.values()) {
             Track tr = live.get(b.track);
-            if (tr != null && tr.reacquiredAt() == t) heldSince.put(tr.id(), t);
+            if (tr != null && tr.reacquiredAt() == t) {
+                heldSince.put(tr.id(), t);
+                lostFrom.put(tr.id(), tr.lostFrom());
+            }
         }
         // a read after the re-acquisition that brought no tag of the class: the hold ends
         heldSince.keySet().retainAll(byTrack.keySet());
+        lostFrom.keySet().retainAll(heldSince.keySet());
         heldSince.values().removeIf(since -> since <= lastReadAt - cfg.readLagS());
         // inheritance: a newborn inside the gate of exactly one lost bound track
         for (long id : f.births()) {
@@ -188,8 +190,8 @@ public final class Binder {
             unbind(t, old, String.format(Locale.ROOT, "passed to track %d, reborn inside track %d's gate", id, l.id()));
             bind(t, old.epc, id, old.rule, String.format(Locale.ROOT, "inherited from track %d (lost %.2f s ago)", l.id(), t - l.lastSeenAt()));
             heirs.put(l.id(), id);
-            inheritedAt.put(id, t);
             heldSince.put(id, t);
+            lostFrom.put(id, l.lastSeenAt());
         }
         // module, for a bound EPC whose track is lost: when the only other track of its class is in view and no other
         // EPC fits it, that is its box (the lost track was the same box, followed no further: a stalled camera, a jump)

@@ -15,9 +15,10 @@ import java.util.Set;
  * <ol>
  * <li>tracks followed until a moment ago take the nearest sighting of the same side and a fitting
  *     box class inside their gate ({@link TrackerConfig#gateM}), nearest pairs first;</li>
+ * <li>tentative tracks take theirs;</li>
  * <li>lost tracks (unseen longer than {@code followS}) take a remaining sighting only when the
  *     match is unique both ways inside their grown gate (a box moved under a hand), else none;</li>
- * <li>tentative tracks take what is left; the rest start tentative tracks.</li>
+ * <li>the rest start tentative tracks.</li>
  * </ol>
  * A tentative track is born after k sightings; a lost one dies after the timeout. A sighting inside
  * the gates of two followed tracks, or a followed track with two sightings in its gate, is a
@@ -91,7 +92,12 @@ public final class Tracker {
                         "one marker at %.3f, %.3f m lies in the gates of tracks %d and %d", si.x(), si.y(), in.get(0).id, in.get(i).id)));
         }
 
-        // 2. lost tracks: unique matches both ways only
+        // 2. tentative tracks keep what they follow (a lost track must not take over a marker already followed)
+        List<T> tentative = new ArrayList<>();
+        for (T tr : tracks) if (tr.state == TrackState.TENTATIVE && t - tr.lastSeenAt <= cfg.followS()) tentative.add(tr);
+        greedy(tentative, sightings, used, t);
+
+        // 3. lost tracks: unique matches both ways only, among sightings no track follows (a marker that appears)
         List<T> lost = new ArrayList<>();
         for (T tr : tracks) if (tr.state == TrackState.LOST && t - tr.lastSeenAt > cfg.followS()) lost.add(tr);
         int[] claim = new int[m];
@@ -114,6 +120,7 @@ public final class Tracker {
             int s = pick[i];
             if (s >= 0 && claim[s] == 1) {
                 T tr = lost.get(i);
+                tr.lostFrom = tr.lastSeenAt;
                 tr.take(sightings.get(s), s, t);
                 tr.reacquiredAt = t;
                 tr.state = TrackState.CONFIRMED;
@@ -121,10 +128,7 @@ public final class Tracker {
             }
         }
 
-        // 3. tentative tracks, then 4. new ones
-        List<T> tentative = new ArrayList<>();
-        for (T tr : tracks) if (tr.state == TrackState.TENTATIVE && t - tr.lastSeenAt <= cfg.followS()) tentative.add(tr);
-        greedy(tentative, sightings, used, t);
+        // 4. the rest start tentative tracks
         for (int s = 0; s < m; s++) {
             if (used[s]) continue;
             T tr = new T(nextId++, sightings.get(s), s, t);
@@ -204,7 +208,7 @@ public final class Tracker {
     private final class T {
         final long id;
         TrackState state = TrackState.TENTATIVE;
-        double x, y, vx, vy, yaw, module, firstSeenAt, bornAt = Double.NaN, lastSeenAt, reacquiredAt = Double.NaN;
+        double x, y, vx, vy, yaw, module, firstSeenAt, bornAt = Double.NaN, lastSeenAt, reacquiredAt = Double.NaN, lostFrom = Double.NaN;
         int side, hits, sighting;
         Set<BoxDimensions> fits;
 
@@ -252,7 +256,7 @@ public final class Tracker {
         }
 
         Track snapshot() {
-            return new Track(id, state, x, y, vx, vy, side, yaw, module, fits, firstSeenAt, bornAt, lastSeenAt, reacquiredAt, sighting);
+            return new Track(id, state, x, y, vx, vy, side, yaw, module, fits, firstSeenAt, bornAt, lastSeenAt, reacquiredAt, lostFrom, sighting);
         }
     }
 }

@@ -13,7 +13,7 @@ package org.autoid.pose.core.track;
  */
 public record TrackerConfig(int birthSightings, double timeoutS, double gateM, double lostSpeedMps, double maxGateM,
                             double maxSpeedMps, double followS) {
-    public static final TrackerConfig DEFAULT = new TrackerConfig(3, 2.0, 0.025, 0.06, 0.08, 0.8, 0.12);
+    public static final TrackerConfig DEFAULT = new TrackerConfig(3, 2.0, 0.025, 0.06, 0.08, 0.8, 0.25);
 
     public TrackerConfig {
         if (birthSightings < 1) throw new IllegalArgumentException("birth sightings must be >= 1, was " + birthSightings);

@@ -20,7 +20,8 @@ import static org.assertj.core.api.Assertions.assertThat;
  * Random scripts of arrivals, moves (several boxes at once, so paths cross), occlusions by a hand,
  * flips and departures, with identical boxes, with and without antenna zones: the binder never
  * gives a box's marker another box's EPC. The world keeps what is physical: boxes at least 0.09 m
- * apart (they cannot overlap), at most 0.15 m/s, at most 0.05 m/s while a hand hides them.
+ * apart (they cannot overlap), at most 0.15 m/s, at most 0.05 m/s while a hand hides them, and no
+ * box put down where another was lifted less than a second before (a hand has to bring it).
  */
 class NoSwapProperties {
     sealed interface Action permits Arrive, Move, Occlude, Flip, Depart, Wait {}
@@ -73,6 +74,8 @@ class NoSwapProperties {
         double[] x = new double[n], y = new double[n], vx = new double[n], vy = new double[n], moveUntil = new double[n],
                 occludedUntil = new double[n], flipAt = new double[n];
         java.util.Arrays.fill(side, 1);
+        double[] departedAt = new double[n];
+        java.util.Arrays.fill(departedAt, Double.NEGATIVE_INFINITY);
         java.util.Arrays.fill(flipAt, -1);
         TableWorld world = new TableWorld(zones, 0.0005, seed);
         Referee ref = new Referee(TrackerConfig.DEFAULT, BinderConfig.DEFAULT, zones);
@@ -82,6 +85,10 @@ class NoSwapProperties {
         for (Action a : all) {
             if (a instanceof Arrive ar) {
                     if (present[ar.box()] || !free(ar.x(), ar.y(), ar.box(), present, x, y)) continue;
+                    boolean vacated = false;
+                    for (int j = 0; j < n; j++)
+                        if (!present[j] && t - departedAt[j] < 1.0 && Math.hypot(ar.x() - x[j], ar.y() - y[j]) < 0.09) vacated = true;
+                    if (vacated) continue;
                     present[ar.box()] = true;
                     x[ar.box()] = ar.x();
                     y[ar.box()] = ar.y();
@@ -96,6 +103,7 @@ class NoSwapProperties {
                     occludedUntil[fl.box()] = Math.max(occludedUntil[fl.box()], t + 0.5);
                     flipAt[fl.box()] = t + 0.4;
                 } else if (a instanceof Depart dp) {
+                    if (present[dp.box()]) departedAt[dp.box()] = t;
                     present[dp.box()] = false;
                 } else if (a instanceof Wait w) {
                     double end = t + w.durS();
