@@ -68,7 +68,7 @@ public final class FrameAnalyzer {
 
         Instant readAt(TagRead tag);
 
-        /** The last successful read (null: none yet). */
+        /** The last successful read; null when not known (then every track counts as covered by a read, as before issue 13). */
         Instant lastReadAt();
 
         /** Why a tag no longer in the field left ({@code reader offline}), or null for an ordinary departure. */
@@ -76,16 +76,13 @@ public final class FrameAnalyzer {
             return null;
         }
 
-        /** From the field alone: arrival and last read = the sighting's time, its one antenna. */
+        /** From the field alone (the window's renderer): arrival and read = the sighting's time, its one antenna, reads not known. */
         static ReadState of(List<TagRead> field) {
-            Instant last = null;
-            for (TagRead t : field) if (last == null || t.time().isAfter(last)) last = t.time();
-            Instant l = last;
             return new ReadState() {
                 public Instant arrivedAt(TagRead tag) { return tag.time(); }
                 public Set<Integer> antennas(TagRead tag) { return tag.antenna() > 0 ? Set.of(tag.antenna()) : Set.of(); }
                 public Instant readAt(TagRead tag) { return tag.time(); }
-                public Instant lastReadAt() { return l; }
+                public Instant lastReadAt() { return null; }
             };
         }
     }
@@ -206,7 +203,8 @@ public final class FrameAnalyzer {
             }
             double t = Math.max(lastT, seconds(frame.time()));
             lastT = t;
-            step = identity.step(t, det, tags, lookups.knownBoxes(), seconds(reads.lastReadAt()));
+            Instant lr = reads.lastReadAt();
+            step = identity.step(t, det, tags, lookups.knownBoxes(), lr == null ? Double.POSITIVE_INFINITY : seconds(lr));
             for (int k = 0; k < boxes.size(); k++) {
                 int i = resolvedIdx.get(k);
                 String hex = field.get(i).epcHex();

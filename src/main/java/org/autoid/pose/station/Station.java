@@ -81,6 +81,7 @@ public final class Station implements AutoCloseable {
     };
     /** Issue 13: antennas per tag, last read, departure reasons (what the tracker and binder need). */
     private final FieldReads reads = new FieldReads();
+    private volatile boolean readerWasConnected;
     private final CountDownLatch sourceEnded = new CountDownLatch(1);
     private final AtomicLong captured = new AtomicLong(), processed = new AtomicLong(), frameErrors = new AtomicLong(),
             delivered = new AtomicLong();
@@ -121,6 +122,7 @@ public final class Station implements AutoCloseable {
         eventThread = thread("station-events", this::deliverLoop);
         cfg.reader().addConnectionListener(s -> {
             readerStatus = s;
+            if (s.state() == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED) readerWasConnected = true;
             if (s.state() == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED) readFailing = false;
             publish(new ReaderEvent(Instant.now(), s, ""));
         });
@@ -153,6 +155,7 @@ public final class Station implements AutoCloseable {
                 }
             }
         });
+        poller.offlineAfter(cfg.pollPeriod().multipliedBy(cfg.misses())); // issue 13: an outage empties the field
         detectThread = thread("station-detect", this::detectLoop);
         captureThread = thread("station-capture", this::captureLoop);
         poller.start();
@@ -391,8 +394,12 @@ public final class Station implements AutoCloseable {
                 publish(new TagBindingEvent(f.time(), b.kind() == org.autoid.pose.core.track.BindingEvent.Kind.BOUND ? "bound" : "unbound",
                         b.epc(), b.trackId(), b.rule() == null ? null : b.rule().word, b.reason()));
         ConnectionStatus rs = cfg.reader().status(); // as it is now (the listener's copy may lag)
-        String reader = rs == null || rs.state() == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED ? null
-                : rs.state().name().toLowerCase(java.util.Locale.ROOT);
+        var state = rs == null ? null : rs.state();
+        if (state == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED) readerWasConnected = true;
+        // not connected: after it has been (before the first connection and after close it is not an outage)
+        String reader = state == null || state == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED
+                || state == org.autoid.pose.adapter.reader.ConnectionState.CLOSED || !readerWasConnected ? null
+                : state.name().toLowerCase(java.util.Locale.ROOT);
         return FrameEvent.of(FrameInfo.of(f, a.detection(), tm, t.droppedBefore(), sourceName, reader), a.results());
     }
 

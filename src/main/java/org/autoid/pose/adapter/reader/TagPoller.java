@@ -61,6 +61,7 @@ public final class TagPoller implements AutoCloseable {
     private final Map<String, TagRead> present = new LinkedHashMap<>();
     private final Map<String, Integer> misses = new LinkedHashMap<>();
     private long lastSuccessNanos = System.nanoTime();
+    private long offlineAfterNanos = Long.MAX_VALUE;
     private ScheduledExecutorService executor;
     private volatile Thread pollerThread;
     private boolean stopped;
@@ -76,6 +77,16 @@ public final class TagPoller implements AutoCloseable {
         this.period = period;
         this.missesBeforeDeparture = missesBeforeDeparture;
         this.listener = listener;
+    }
+
+    /**
+     * After this long without a successful read every present tag leaves through
+     * {@link Listener#onReaderOffline} (the station sets the departure rule's time, misses × period;
+     * by default never: failed reads count for nothing). Call before {@link #start()}.
+     */
+    public synchronized TagPoller offlineAfter(Duration d) {
+        offlineAfterNanos = d.toNanos();
+        return this;
     }
 
     public synchronized void start() {
@@ -152,7 +163,7 @@ public final class TagPoller implements AutoCloseable {
 
     /** After the departure rule's time without a successful read, every tag leaves (reason: reader offline). */
     private synchronized void offlineCheck() {
-        if (present.isEmpty() || System.nanoTime() - lastSuccessNanos < missesBeforeDeparture * period.toNanos()) return;
+        if (present.isEmpty() || System.nanoTime() - lastSuccessNanos < offlineAfterNanos) return;
         for (String epc : List.copyOf(present.keySet())) {
             TagRead last = present.remove(epc);
             misses.remove(epc);
