@@ -71,7 +71,17 @@ public final class Station implements AutoCloseable {
         public LookupState state(Epc epc, String epcHex) {
             return lookup.state(epc, epcHex);
         }
+
+        @Override
+        public java.util.Collection<org.autoid.pose.core.geometry.BoxDimensions> knownBoxes() {
+            java.util.Set<org.autoid.pose.core.geometry.BoxDimensions> out = new java.util.LinkedHashSet<>();
+            for (ObjectInfoEvent e : objects.values()) e.info().ifPresent(i -> out.add(i.dimensions()));
+            return out;
+        }
     };
+    /** Issue 13: antennas per tag, last read, departure reasons (what the tracker and binder need). */
+    private final FieldReads reads = new FieldReads();
+    private volatile boolean readerWasConnected;
     private final CountDownLatch sourceEnded = new CountDownLatch(1);
     private final AtomicLong captured = new AtomicLong(), processed = new AtomicLong(), frameErrors = new AtomicLong(),
             delivered = new AtomicLong();
@@ -112,6 +122,7 @@ public final class Station implements AutoCloseable {
         eventThread = thread("station-events", this::deliverLoop);
         cfg.reader().addConnectionListener(s -> {
             readerStatus = s;
+            if (s.state() == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED) readerWasConnected = true;
             if (s.state() == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED) readFailing = false;
             publish(new ReaderEvent(Instant.now(), s, ""));
         });
@@ -123,10 +134,17 @@ public final class Station implements AutoCloseable {
 
             @Override
             public void onDeparture(TagRead lastSeen) {
-                synchronized (field) {
-                    field.remove(lastSeen.epcHex());
-                }
-                publish(new TagDepartedEvent(Instant.now(), lastSeen));
+                departed(lastSeen, TagDepartedEvent.DEPARTED);
+            }
+
+            @Override
+            public void onReaderOffline(TagRead lastSeen) {
+                departed(lastSeen, TagDepartedEvent.READER_OFFLINE);
+            }
+
+            @Override
+            public void onRead(java.util.Set<TagRead> seen) {
+                reads.read(seen, Instant.now());
             }
 
             @Override
@@ -137,6 +155,7 @@ public final class Station implements AutoCloseable {
                 }
             }
         });
+        poller.offlineAfter(cfg.pollPeriod().multipliedBy(cfg.misses())); // issue 13: an outage empties the field
         detectThread = thread("station-detect", this::detectLoop);
         captureThread = thread("station-capture", this::captureLoop);
         poller.start();
@@ -243,7 +262,16 @@ public final class Station implements AutoCloseable {
 
     // ---- threads ----
 
+    private void departed(TagRead lastSeen, String reason) {
+        reads.departed(lastSeen.epcHex(), reason);
+        synchronized (field) {
+            field.remove(lastSeen.epcHex());
+        }
+        publish(new TagDepartedEvent(Instant.now(), lastSeen, reason));
+    }
+
     private void arrived(TagRead tag) {
+        reads.arrived(tag);
         synchronized (field) {
             field.put(tag.epcHex(), tag);
         }
@@ -358,10 +386,22 @@ public final class Station implements AutoCloseable {
     FrameEvent process(FrameAnalyzer analyzer, LatestFrameSlot.Taken t) {
         Frame f = t.frame();
         long tTake = System.nanoTime();
-        FrameAnalyzer.Analysis a = analyzer.analyze(f, field(), lookups);
+        FrameAnalyzer.Analysis a = analyzer.analyze(f, field(), lookups, reads);
         FrameInfo.Timings tm = new FrameInfo.Timings(f.captureMs(), (tTake - f.captureNanos()) / 1e6, a.detectNanos() / 1e6,
-                a.poseNanos() / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6, a.regionsOnly());
-        return FrameEvent.of(FrameInfo.of(f, a.detection(), tm, t.droppedBefore(), sourceName), a.results());
+                a.poseNanos() / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6, a.regionsOnly(),
+                a.identity() == null ? 0 : a.identity().nanos() / 1e6);
+        if (a.identity() != null)
+            for (org.autoid.pose.core.track.BindingEvent b : a.identity().bindings().events())
+                publish(new TagBindingEvent(f.time(), b.kind() == org.autoid.pose.core.track.BindingEvent.Kind.BOUND ? "bound" : "unbound",
+                        b.epc(), b.trackId(), b.rule() == null ? null : b.rule().word, b.reason()));
+        ConnectionStatus rs = cfg.reader().status(); // as it is now (the listener's copy may lag)
+        var state = rs == null ? null : rs.state();
+        if (state == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED) readerWasConnected = true;
+        // not connected: after it has been (before the first connection and after close it is not an outage)
+        String reader = state == null || state == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED
+                || state == org.autoid.pose.adapter.reader.ConnectionState.CLOSED || !readerWasConnected ? null
+                : state.name().toLowerCase(java.util.Locale.ROOT);
+        return FrameEvent.of(FrameInfo.of(f, a.detection(), tm, t.droppedBefore(), sourceName, reader), a.results());
     }
 
     private void publish(StationEvent e) {

@@ -10,6 +10,8 @@ import org.autoid.pose.core.geometry.PoseSolver;
 import org.autoid.pose.core.vision.DetectorConfig;
 import org.autoid.pose.core.vision.region.RegionSearch;
 
+import org.autoid.pose.core.track.AntennaZones;
+
 import java.time.Duration;
 import java.util.Objects;
 
@@ -34,11 +36,12 @@ import java.util.Objects;
  *                        frames to count)
  * @param fullFrameEvery  live detection searches the whole frame every this many frames and, in between, only
  *                        around the last markers (RegionSearch; 1 = always the whole frame)
+ * @param antennaZones    which part of the table each reader antenna covers ({@code --antenna-zones}); none by default
  */
 public record StationConfig(FrameSource source, TagReader reader, CameraParams camera, boolean paperModel,
                             DetectorConfig detector, OnsResolver ons, PmlClient pml, Duration pollPeriod, int misses,
                             Duration lookupTimeout, Duration lookupRetry, double moduleTolerance,
-                            Duration startupWait, int fullFrameEvery) {
+                            Duration startupWait, int fullFrameEvery, AntennaZones antennaZones) {
     public StationConfig {
         Objects.requireNonNull(source, "source");
         Objects.requireNonNull(reader, "reader");
@@ -51,6 +54,7 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         Objects.requireNonNull(lookupRetry, "lookupRetry");
         Objects.requireNonNull(startupWait, "startupWait");
         if (fullFrameEvery < 1) throw new IllegalArgumentException("fullFrameEvery must be at least 1, not " + fullFrameEvery);
+        antennaZones = antennaZones == null ? AntennaZones.NONE : antennaZones;
     }
 
     /** Defaults: exact model, auto polarity, the embedded ONS table, 250 ms polls, 3 misses, 5 s lookup timeout, 2 s retry, 12 % module tolerance. */
@@ -71,6 +75,7 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         private Duration lookupTimeout = Duration.ofSeconds(5);
         private Duration lookupRetry = Duration.ofSeconds(2);
         private double moduleTolerance = PoseSolver.DEFAULT_MODULE_TOLERANCE;
+        private AntennaZones antennaZones = AntennaZones.NONE;
         private Duration startupWait = Duration.ZERO;
         private int fullFrameEvery = RegionSearch.DEFAULT_FULL_FRAME_EVERY;
 
@@ -91,11 +96,12 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         public Builder moduleTolerance(double v) { moduleTolerance = v; return this; }
         public Builder startupWait(Duration v) { startupWait = v; return this; }
         public Builder fullFrameEvery(int v) { fullFrameEvery = v; return this; }
+        public Builder antennaZones(AntennaZones v) { antennaZones = v; return this; }
 
         public StationConfig build() {
             return new StationConfig(source, reader, camera, paperModel, detector,
                     ons != null ? ons : StaticOnsTable.embedded(), pml != null ? pml : new PmlClient(),
-                    pollPeriod, misses, lookupTimeout, lookupRetry, moduleTolerance, startupWait, fullFrameEvery);
+                    pollPeriod, misses, lookupTimeout, lookupRetry, moduleTolerance, startupWait, fullFrameEvery, antennaZones);
         }
     }
 }

@@ -35,6 +35,21 @@ public final class TagPoller implements AutoCloseable {
 
         /** A read failed; the poller carries on. */
         default void onReadFailed(ReaderException e) {}
+
+        /**
+         * A read succeeded with these sightings (one per EPC and antenna: a tag two antennas see is
+         * there twice), before its arrivals and departures are reported. What antenna zones need.
+         */
+        default void onRead(Set<TagRead> seen) {}
+
+        /**
+         * No read has succeeded for as long as the departure rule waits ({@code misses × period}):
+         * the tag is taken out of the field, because an outage must not keep boxes present forever
+         * (issue 13). Default: an ordinary departure.
+         */
+        default void onReaderOffline(TagRead lastSeen) {
+            onDeparture(lastSeen);
+        }
     }
 
     private final TagReader reader;
@@ -45,6 +60,8 @@ public final class TagPoller implements AutoCloseable {
 
     private final Map<String, TagRead> present = new LinkedHashMap<>();
     private final Map<String, Integer> misses = new LinkedHashMap<>();
+    private long lastSuccessNanos = System.nanoTime();
+    private long offlineAfterNanos = Long.MAX_VALUE;
     private ScheduledExecutorService executor;
     private volatile Thread pollerThread;
     private boolean stopped;
@@ -60,6 +77,16 @@ public final class TagPoller implements AutoCloseable {
         this.period = period;
         this.missesBeforeDeparture = missesBeforeDeparture;
         this.listener = listener;
+    }
+
+    /**
+     * After this long without a successful read every present tag leaves through
+     * {@link Listener#onReaderOffline} (the station sets the departure rule's time, misses × period;
+     * by default never: failed reads count for nothing). Call before {@link #start()}.
+     */
+    public synchronized TagPoller offlineAfter(Duration d) {
+        offlineAfterNanos = d.toNanos();
+        return this;
     }
 
     public synchronized void start() {
@@ -120,12 +147,28 @@ public final class TagPoller implements AutoCloseable {
         } catch (ReaderException e) {
             log.debug("read failed: {}", e.getMessage());
             safely(() -> listener.onReadFailed(e));
+            offlineCheck();
             return;
         } catch (RuntimeException e) {
             log.error("read failed unexpectedly", e);
             return;
         }
+        synchronized (this) {
+            lastSuccessNanos = System.nanoTime();
+        }
+        Set<TagRead> read = seen;
+        safely(() -> listener.onRead(read));
         update(seen);
+    }
+
+    /** After the departure rule's time without a successful read, every tag leaves (reason: reader offline). */
+    private synchronized void offlineCheck() {
+        if (present.isEmpty() || System.nanoTime() - lastSuccessNanos < offlineAfterNanos) return;
+        for (String epc : List.copyOf(present.keySet())) {
+            TagRead last = present.remove(epc);
+            misses.remove(epc);
+            safely(() -> listener.onReaderOffline(last));
+        }
     }
 
     private synchronized boolean isStopped() {
