@@ -211,7 +211,8 @@ class GuiTeachingTest extends GuiTestSupport {
         assertThat(fx(() -> s.readerLabel().getText())).isEqualTo("reader: connected");
         assertThat(fx(() -> s.readerLabel().getTooltip().getText())).startsWith("reader: CONNECTED");
         // the pose is written once: below the image, not over it
-        assertThat(fx(() -> window.controller().live().poseLabel().getText())).matches("side 1 up\\s+x (49|50)\\.\\d .*");
+        // (a frame may be a state between poses: a track reborn after a missed detection waits for a read)
+        waitUntil("the pose below the image", 15, () -> window.controller().live().poseLabel().getText().matches("side 1 up\\s+x (49|50)\\.\\d .*"));
         shootSmall(stage.getScene(), "teaching-live.png");
     }
 
