@@ -10,6 +10,7 @@ public final class BuiltStation implements AutoCloseable {
     private final Station station;
     private final SimulatedStation simulated;
     private final Owned owned;
+    private SimulatedTable table; // issue 13: the simulated table, when the camera is CameraChoice.SimulatedTableRig
 
     BuiltStation(Station station, SimulatedStation simulated, Owned owned) {
         this.station = station;
@@ -28,6 +29,16 @@ public final class BuiltStation implements AutoCloseable {
     /** The simulated rig, when the camera is {@link CameraChoice.SimulatedRig} (to move its box, or read its ground truth). */
     public Optional<SimulatedStation> simulated() {
         return Optional.ofNullable(simulated);
+    }
+
+    /** The simulated table, when the camera is {@link CameraChoice.SimulatedTableRig} (to read its truth per box and its zones). */
+    public Optional<SimulatedTable> table() {
+        return Optional.ofNullable(table);
+    }
+
+    BuiltStation withTable(SimulatedTable t) {
+        this.table = t;
+        return this;
     }
 
     /**

@@ -87,6 +87,7 @@ public final class StationBuilder {
         TagReader tr = null;
         try {
             SimulatedStation sim = null;
+            SimulatedTable simTable = null;
             TagReader tableReader = null;
             org.autoid.pose.core.track.AntennaZones tableZones = org.autoid.pose.core.track.AntennaZones.NONE;
             CameraParams solveWith = cameraParams;
@@ -97,6 +98,7 @@ public final class StationBuilder {
                 if (solveWith == null) solveWith = sim.cameraParams();
             } else if (camera instanceof CameraChoice.SimulatedTableRig rig) { // issue 13: several boxes, 1-4 antennas
                 SimulatedTable table = owned.add(rig.table());
+                simTable = table;
                 src = table.camera();
                 if (solveWith == null) solveWith = table.cameraParams();
                 if (reader instanceof ReaderChoice.Simulator) tableReader = table.newInProcessReader();
@@ -112,7 +114,7 @@ public final class StationBuilder {
             OnsResolver resolver = ons.open();
             StationConfig.Builder b = StationConfig.builder(src, tr, solveWith).ons(resolver).antennaZones(tableZones);
             settings.accept(b);
-            return new BuiltStation(new Station(b.build()), sim, owned);
+            return new BuiltStation(new Station(b.build()), sim, owned).withTable(simTable);
         } catch (IOException | FrameSourceException | RuntimeException e) {
             if (tr != null) tr.close();
             if (src != null) src.close();

@@ -160,6 +160,42 @@ public final class GuiContext implements AutoCloseable {
         }
     }
 
+    // ---- issue 13: a simulated table of several boxes ----
+
+    private final ObjectProperty<org.autoid.pose.core.track.AntennaZones> tableZones =
+            new SimpleObjectProperty<>(this, "tableZones", org.autoid.pose.core.track.AntennaZones.NONE);
+
+    /** The antenna zones of the station on the simulated table (NONE for every other source); the table view draws them. */
+    public javafx.beans.property.ReadOnlyObjectProperty<org.autoid.pose.core.track.AntennaZones> tableZonesProperty() { return tableZones; }
+
+    /**
+     * The live station on a simulated table of several boxes ({@code station --sim --boxes N}): the
+     * table script's boxes, the simulated BRI reader with one antenna per zone, poses solved with the
+     * camera settings. The boxes follow the script (they are not dragged).
+     */
+    public void useStationTable(org.autoid.pose.core.sim.TableScript.Options script, org.autoid.pose.core.track.AntennaZones zones) {
+        CameraParams cam = camera.get();
+        CameraChoice rig = new CameraChoice.SimulatedTableRig(cam.width(), cam.height(), options.fps(), null, script, zones);
+        BuiltStation built;
+        try {
+            built = new StationBuilder(rig).reader(ReaderChoice.simulator()).ons(ons).cameraParams(cam).frames(liveLoop::gate).build();
+        } catch (IOException | FrameSourceException | RuntimeException e) {
+            model.error("station: " + e.getMessage());
+            return;
+        }
+        try {
+            var table = built.table().orElseThrow();
+            switchTo(new StationFeed(model, built, null, true, "simulated table").withBoxTruth(seq -> {
+                var ft = table.camera().truthOf(seq);
+                return ft == null ? java.util.List.of() : ft.boxes();
+            }), true);
+            tableZones.set(table.zones());
+        } catch (RuntimeException e) {
+            built.close();
+            model.error("station: " + e.getMessage());
+        }
+    }
+
     /**
      * The station on an IP camera (the reader chosen in the devices panel): {@code http(s)://} MJPEG or
      * {@code rtsp(s)://} through GStreamer (TCP); credentials from the URL or the environment. Connecting
@@ -252,6 +288,7 @@ public final class GuiContext implements AutoCloseable {
     private void switchTo(Feed f, boolean sim) {
         stopFeed();
         simStation = null;
+        tableZones.set(org.autoid.pose.core.track.AntennaZones.NONE); // issue 13: set again by useStationTable
         faults.attach(null);
         restartLive = null;
         feed = f;

@@ -14,6 +14,11 @@ import org.autoid.pose.core.autoid.ObjectInfo;
 import org.autoid.pose.core.pose.FramePose;
 import org.autoid.pose.core.pose.FrameStatus;
 import org.autoid.pose.core.vision.MarkerObservation;
+import org.autoid.pose.app.gui.model.TrackRow;
+import org.autoid.pose.station.TagResult;
+
+import java.util.ArrayList;
+import java.util.List;
 
 /**
  * The live view: the camera image fitted into the pane, the detection drawn over it, the pose (or
@@ -92,6 +97,36 @@ public final class LiveViewController {
             if (m != chosen) MarkerOverlay.drawMarker(g, fit, m, false);
         }
         if (chosen != null) MarkerOverlay.drawMarker(g, fit, chosen, true);
+        drawTagLabels(g, fit, fr);
         // The pose is written once, below the image (poseLabel), not again over it.
+    }
+
+    /** (issue 13) The labels drawn over the markers at the last paint (short EPC · track, or "no EPC"). */
+    private List<String> overlayLabels = List.of();
+
+    public List<String> overlayLabels() { return overlayLabels; }
+
+    /**
+     * Issue 13: each marker a tag's pose comes from is labelled with the tag's short EPC and track;
+     * a marker no tag claims (an ambiguous or unbound track) says "no EPC", so a pose is never shown
+     * under a guessed EPC.
+     */
+    private void drawTagLabels(GraphicsContext g, ImageFit fit, FrameResult fr) {
+        List<String> drawn = new ArrayList<>();
+        List<MarkerObservation> claimed = new ArrayList<>();
+        for (TagResult t : fr.tags()) {
+            MarkerObservation m = t.pose() == null ? null : t.pose().marker();
+            if (m == null) continue;
+            TrackRow row = TrackRow.of(t);
+            MarkerOverlay.drawTagLabel(g, fit, m, row.overlayText(), row.bound());
+            drawn.add(row.overlayText());
+            claimed.add(m);
+        }
+        if (!fr.tags().isEmpty() && fr.detection() != null) for (MarkerObservation m : fr.detection().markers()) {
+            boolean mine = false;
+            for (MarkerObservation c : claimed) mine |= Math.hypot(c.u() - m.u(), c.v() - m.v()) < Math.max(2, m.modulePx());
+            if (!mine) { MarkerOverlay.drawTagLabel(g, fit, m, "no EPC", false); drawn.add("no EPC"); }
+        }
+        overlayLabels = List.copyOf(drawn);
     }
 }

@@ -41,6 +41,8 @@ public final class StationFeed implements Feed {
     private final boolean simulated;
     private final BuiltStation built;
     private final String label;
+    /** (issue 13) the simulated table's truth per box of a frame seq, or null. */
+    private volatile java.util.function.LongFunction<List<org.autoid.pose.adapter.camera.SimulatedTableCamera.BoxTruth>> boxTruth;
     /** epc hex → shown text, in arrival order; only touched on the station's event thread. */
     private final Map<String, String> fieldEpcs = new LinkedHashMap<>();
     private boolean started;
@@ -64,6 +66,12 @@ public final class StationFeed implements Feed {
         this.label = label;
         this.station = built.station();
         station.addListener(this::onEvent);
+    }
+
+    /** (issue 13) Adds the simulated table's truth per box to every frame result. */
+    public StationFeed withBoxTruth(java.util.function.LongFunction<List<org.autoid.pose.adapter.camera.SimulatedTableCamera.BoxTruth>> boxes) {
+        this.boxTruth = boxes;
+        return this;
     }
 
     public Station station() { return station; }
@@ -148,7 +156,8 @@ public final class StationFeed implements Feed {
         t.add(stage("pose", tm.poseMs()));
         String src = label != null ? label : f.name() != null ? fileName(f.name()) : f.source() + "#" + f.seq();
         return new FrameResult(f.image(), station.config().camera(), det, pose, t, src,
-                truth == null ? null : truth.apply(f.seq()), f.seq(), state);
+                truth == null ? null : truth.apply(f.seq()), f.seq(), state, results,
+                boxTruth == null ? List.of() : boxTruth.apply(f.seq()));
     }
 
     /** A folder's frames are named by their paths; the window shows the file's name. */

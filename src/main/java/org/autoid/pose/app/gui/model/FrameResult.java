@@ -1,10 +1,12 @@
 package org.autoid.pose.app.gui.model;
 
+import org.autoid.pose.adapter.camera.SimulatedTableCamera;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.pose.FramePose;
 import org.autoid.pose.core.sim.GroundTruth;
 import org.autoid.pose.core.vision.DetectionResult;
 import org.autoid.pose.core.vision.image.RgbU8;
+import org.autoid.pose.station.TagResult;
 
 import java.util.List;
 import java.util.Objects;
@@ -25,14 +27,26 @@ import java.util.Objects;
  * @param state     when there is no pose and that is a normal state of the table, not a failure
  *                  ("no tag in the reader's field", "looking up …", no marker, ambiguous): its words,
  *                  shown neutral; null for a pose or an error (shown red)
+ * @param tags      (issue 13) every tag in the field this frame (EPC, track, binding rule or why
+ *                  none); empty when the feed has no station
+ * @param boxes     (issue 13) the simulated table's truth per box this frame; empty for other sources
  */
 public record FrameResult(RgbU8 frame, CameraParams camera, DetectionResult detection, FramePose pose,
-                          List<StageTime> timings, String source, GroundTruth truth, long seq, String state) {
+                          List<StageTime> timings, String source, GroundTruth truth, long seq, String state,
+                          List<TagResult> tags, List<SimulatedTableCamera.BoxTruth> boxes) {
     public FrameResult {
         Objects.requireNonNull(frame, "frame");
         Objects.requireNonNull(camera, "camera");
         Objects.requireNonNull(pose, "pose");
         timings = List.copyOf(timings);
+        tags = tags == null ? List.of() : List.copyOf(tags);
+        boxes = boxes == null ? List.of() : List.copyOf(boxes);
+    }
+
+    /** A frame without the station's per-tag results (the renderer-only feed, older callers). */
+    public FrameResult(RgbU8 frame, CameraParams camera, DetectionResult detection, FramePose pose,
+                       List<StageTime> timings, String source, GroundTruth truth, long seq, String state) {
+        this(frame, camera, detection, pose, timings, source, truth, seq, state, List.of(), List.of());
     }
 
     /** A frame without a number. */

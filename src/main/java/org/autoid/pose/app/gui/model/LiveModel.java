@@ -49,6 +49,8 @@ public final class LiveModel implements FrameSink {
     private final ObjectProperty<FramePose> framePose = new SimpleObjectProperty<>(this, "framePose");
     private final ObjectProperty<ObjectInfo> objectInfo = new SimpleObjectProperty<>(this, "objectInfo");
     private final ObservableList<String> readerField = FXCollections.observableArrayList();
+    /** (issue 13) the latest frame's tags with their track and binding (Tracks panel). */
+    private final ObservableList<TrackRow> tracks = FXCollections.observableArrayList();
     private final ObjectProperty<List<FrameResult.StageTime>> stageTimes = new SimpleObjectProperty<>(this, "stageTimes", List.of());
     private final DoubleProperty framesPerSecond = new SimpleDoubleProperty(this, "framesPerSecond");
     private final StringProperty cameraState = new SimpleStringProperty(this, "cameraState", "camera: none");
@@ -105,6 +107,7 @@ public final class LiveModel implements FrameSink {
         framePose.set(fr.pose());
         stageTimes.set(fr.timings());
         frameImage.set(image); // the same image object while the size stays: its pixels changed in place
+        setTracks(fr);
         frameResult.set(fr);
         framesShown.set(framesShown.get() + 1);
         long now = System.nanoTime();
@@ -117,6 +120,13 @@ public final class LiveModel implements FrameSink {
         }
     }
 
+    /** Rows for the frame's tags; a frame of the renderer-only feed (no station) keeps no rows. */
+    private void setTracks(FrameResult fr) {
+        List<TrackRow> rows = new java.util.ArrayList<>(fr.tags().size());
+        for (var t : fr.tags()) rows.add(TrackRow.of(t));
+        if (!rows.equals(tracks)) tracks.setAll(rows);
+    }
+
     // ---- observable state: read and observe on the FX thread ----
 
     public ReadOnlyObjectProperty<FrameResult> frameResultProperty() { return frameResult; }
@@ -125,6 +135,7 @@ public final class LiveModel implements FrameSink {
     public ReadOnlyObjectProperty<FramePose> framePoseProperty() { return framePose; }
     public ReadOnlyObjectProperty<ObjectInfo> objectInfoProperty() { return objectInfo; }
     public ObservableList<String> readerField() { return FXCollections.unmodifiableObservableList(readerField); }
+    public ObservableList<TrackRow> tracks() { return FXCollections.unmodifiableObservableList(tracks); }
     public ReadOnlyObjectProperty<List<FrameResult.StageTime>> stageTimesProperty() { return stageTimes; }
     public ReadOnlyDoubleProperty framesPerSecondProperty() { return framesPerSecond; }
     public ReadOnlyStringProperty cameraStateProperty() { return cameraState; }

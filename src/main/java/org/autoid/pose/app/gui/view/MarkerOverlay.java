@@ -58,6 +58,17 @@ public final class MarkerOverlay {
         g.fillText(Integer.toString(m.side()), fit.x(t[0]) - 5, fit.y(t[1]) + 5);
     }
 
+    /** (issue 13) A tag label (short EPC and track) on a dark plate beside the marker's centre, below its long edge. */
+    public static void drawTagLabel(GraphicsContext g, ImageFit fit, MarkerObservation m, String text, boolean bound) {
+        double[] t = m.toImage(0, 2.8);
+        g.setFont(Font.font("System", FontWeight.BOLD, 12));
+        double w = 7 * text.length() + 8, x = fit.x(t[0]) - w / 2, y = fit.y(t[1]);
+        g.setFill(Color.rgb(0, 0, 0, 0.65));
+        g.fillRect(x, y - 13, w, 17);
+        g.setFill(bound ? Color.WHITE : Color.rgb(255, 190, 80));
+        g.fillText(text, x + 4, y);
+    }
+
     static void arrow(GraphicsContext g, double x0, double y0, double x1, double y1, Color c, double lw) {
         g.setStroke(c);
         g.setFill(c);
