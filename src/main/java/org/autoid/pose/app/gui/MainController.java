@@ -40,6 +40,7 @@ public final class MainController {
     @FXML private AutoIdController autoIdController;
     @FXML private FaultsController faultsController;
     @FXML private SiteController siteController; // (issue 14) the Site tab
+    @FXML private TracksController tracksController; // (issue 13) the Tracks panel
 
     private GuiContext ctx;
     private Stage stage;
@@ -58,6 +59,7 @@ public final class MainController {
         autoIdController.init(ctx);
         faultsController.init(ctx);
         siteController.init(ctx);
+        tracksController.init(ctx);
         boolean dark = Themes.of(stage.getScene()) == Themes.DARK;
         (dark ? darkTheme : lightTheme).setSelected(true);
         tableController.setDark(dark);
@@ -99,6 +101,7 @@ public final class MainController {
     public FaultsController faults() { return faultsController; }
     public Tab siteTab() { return siteTab; }
     public SiteController site() { return siteController; }
+    public TracksController tracks() { return tracksController; }
 
     public void setTheme(Themes t) {
         t.apply(stage.getScene());

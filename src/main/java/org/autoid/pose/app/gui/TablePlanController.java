@@ -22,6 +22,11 @@ import org.autoid.pose.core.geometry.Vec3;
 import org.autoid.pose.core.pose.FramePose;
 import org.autoid.pose.core.pose.FrameStatus;
 
+import org.autoid.pose.app.gui.model.FrameResult;
+import org.autoid.pose.app.gui.model.TrackRow;
+import org.autoid.pose.core.track.Zone;
+import org.autoid.pose.station.TagResult;
+
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
@@ -65,6 +70,8 @@ public final class TablePlanController {
         planHint.textProperty().bind(javafx.beans.binding.Bindings.when(ctx.simulatedProperty())
                 .then("drag the box to move it, scroll to turn it").otherwise("the box moves with the camera's pose"));
         ctx.model().framePoseProperty().addListener(o -> redraw());
+        ctx.model().frameResultProperty().addListener(o -> { if (tableMode()) redraw(); }); // issue 13: several boxes
+        ctx.tableZonesProperty().addListener(o -> redraw());
         ctx.placementProperty().addListener(o -> redraw());
         ctx.cameraProperty().addListener(o -> redraw());
         ctx.simulatedProperty().addListener(o -> redraw());
@@ -150,6 +157,9 @@ public final class TablePlanController {
         double r = af.radius();
         double x0 = Math.min(0, af.x() - r), x1 = Math.max(0, af.x() + r), y0 = Math.min(0, af.y() - r), y1 = Math.max(0, af.y() + r);
         for (double[] p : view) { x0 = Math.min(x0, p[0]); x1 = Math.max(x1, p[0]); y0 = Math.min(y0, p[1]); y1 = Math.max(y1, p[1]); }
+        for (Zone z : ctx.tableZonesProperty().get().zones().values()) for (double[] p : zoneOutline(z)) {
+            x0 = Math.min(x0, p[0]); x1 = Math.max(x1, p[0]); y0 = Math.min(y0, p[1]); y1 = Math.max(y1, p[1]);
+        }
         double m = 0.02;
         x0 -= m; x1 += m; y0 -= m; y1 += m;
         s = Math.min(w / (x1 - x0), h / (y1 - y0));
@@ -178,6 +188,7 @@ public final class TablePlanController {
         g.setFill(Color.rgb(70, 130, 220));
         Point2D v0 = toCanvas(view.get(0)[0], view.get(0)[1]);
         g.fillText("camera view", v0.getX() + 3, v0.getY() + 12);
+        if (tableMode()) { drawTable(g, fg); return; }
         // antenna field
         g.setStroke(Color.rgb(230, 150, 30));
         g.setFill(Color.rgb(230, 150, 30, 0.10));
@@ -215,6 +226,88 @@ public final class TablePlanController {
             g.setFont(Font.font(12));
             g.fillText(Integer.toString(pose.sideUp().number), a.getX() - 3, a.getY() + 4);
         }
+    }
+
+    // ---- issue 13: the simulated table of several boxes, the antenna zones ----
+
+    private int boxesDrawn, posesDrawn;
+
+    /** Boxes whose truth the last redraw drew (table mode), for tests. */
+    public int boxesDrawn() { return boxesDrawn; }
+
+    /** Tags whose found pose the last redraw drew (table mode), for tests. */
+    public int posesDrawn() { return posesDrawn; }
+
+    /** Whether the source is the simulated table (its frames carry the truth per box) or has antenna zones. */
+    private boolean tableMode() {
+        FrameResult fr = ctx.model().getFrameResult();
+        return !ctx.tableZonesProperty().get().isEmpty() || (fr != null && !fr.boxes().isEmpty());
+    }
+
+    /**
+     * Every antenna zone (outlined, numbered), every box's truth footprint (dashed, from the simulated
+     * table) and every tag's found pose (filled, labelled with its short EPC and track). A box's size
+     * comes from its tag's PML once looked up, else the paper's box.
+     */
+    private void drawTable(GraphicsContext g, Color fg) {
+        FrameResult fr = ctx.model().getFrameResult();
+        Color zoneColour = Color.rgb(230, 150, 30);
+        g.setFont(Font.font(10));
+        for (var e : ctx.tableZonesProperty().get().zones().entrySet()) {
+            List<double[]> pts = zoneOutline(e.getValue());
+            g.setFill(Color.rgb(230, 150, 30, 0.08));
+            polyFill(g, pts);
+            g.setStroke(zoneColour);
+            g.setLineWidth(1.2);
+            poly(g, pts, true);
+            double[] c = e.getValue().centre();
+            Point2D p = toCanvas(c[0], c[1]);
+            g.setFill(Color.rgb(200, 120, 20));
+            g.fillText("antenna " + e.getKey(), p.getX() - 22, p.getY());
+        }
+        int boxes = 0, poses = 0;
+        if (fr == null) { boxesDrawn = 0; posesDrawn = 0; return; }
+        java.util.Map<String, BoxDimensions> dims = new java.util.HashMap<>();
+        for (TagResult t : fr.tags()) t.info().ifPresent(i -> dims.put(t.epcHex(), i.dimensions()));
+        BoxDimensions fallback = ctx.objectInfo().dimensions();
+        g.setStroke(fg);
+        g.setLineDashes(4, 3);
+        g.setLineWidth(1.5);
+        for (var b : fr.boxes()) {
+            if (!b.present() || b.truth() == null) continue;
+            poly(g, footprint(dims.getOrDefault(b.epcHex(), fallback), b.truth().pose()), true);
+            boxes++;
+        }
+        g.setLineDashes();
+        for (TagResult t : fr.tags()) {
+            if (t.status() != TagResult.Status.OK || t.pose() == null || t.pose().estimate() == null) continue;
+            Pose pose = t.pose().estimate().pose();
+            List<double[]> fpnt = footprint(dims.getOrDefault(t.epcHex(), fallback), pose);
+            g.setFill(Color.rgb(255, 0, 255, 0.35));
+            polyFill(g, fpnt);
+            g.setStroke(Color.rgb(200, 0, 200));
+            g.setLineWidth(2);
+            poly(g, fpnt, true);
+            Point2D a = toCanvas(pose.centre().x(), pose.centre().y());
+            g.setFill(fg);
+            g.setFont(Font.font(11));
+            g.fillText(TrackRow.of(t).overlayText(), a.getX() - 24, a.getY() + 4);
+            poses++;
+        }
+        boxesDrawn = boxes;
+        posesDrawn = poses;
+    }
+
+    /** A zone as table points: a polygon's own, a circle's as 48 points. */
+    private static List<double[]> zoneOutline(Zone z) {
+        if (z instanceof Zone.Polygon p) return p.points();
+        Zone.Circle c = (Zone.Circle) z;
+        List<double[]> pts = new ArrayList<>();
+        for (int i = 0; i < 48; i++) {
+            double a = 2 * Math.PI * i / 48;
+            pts.add(new double[] {c.x() + c.radius() * Math.cos(a), c.y() + c.radius() * Math.sin(a)});
+        }
+        return pts;
     }
 
     private void poly(GraphicsContext g, List<double[]> pts, boolean closed) {
