@@ -165,6 +165,11 @@ public final class GuiContext implements AutoCloseable {
     private final ObjectProperty<org.autoid.pose.core.track.AntennaZones> tableZones =
             new SimpleObjectProperty<>(this, "tableZones", org.autoid.pose.core.track.AntennaZones.NONE);
 
+    private final BooleanProperty tableSource = new SimpleBooleanProperty(this, "tableSource");
+
+    /** Whether the source is the simulated table of several boxes (its boxes follow the script, they are not dragged). */
+    public javafx.beans.property.ReadOnlyBooleanProperty tableSourceProperty() { return tableSource; }
+
     /** The antenna zones of the station on the simulated table (NONE for every other source); the table view draws them. */
     public javafx.beans.property.ReadOnlyObjectProperty<org.autoid.pose.core.track.AntennaZones> tableZonesProperty() { return tableZones; }
 
@@ -190,6 +195,7 @@ public final class GuiContext implements AutoCloseable {
                 return ft == null ? java.util.List.of() : ft.boxes();
             }), true);
             tableZones.set(table.zones());
+            tableSource.set(true);
         } catch (RuntimeException e) {
             built.close();
             model.error("station: " + e.getMessage());
@@ -289,6 +295,7 @@ public final class GuiContext implements AutoCloseable {
         stopFeed();
         simStation = null;
         tableZones.set(org.autoid.pose.core.track.AntennaZones.NONE); // issue 13: set again by useStationTable
+        tableSource.set(false);
         faults.attach(null);
         restartLive = null;
         feed = f;

@@ -4,6 +4,7 @@ import javafx.fxml.FXML;
 import javafx.geometry.Point2D;
 import javafx.scene.canvas.Canvas;
 import javafx.scene.canvas.GraphicsContext;
+import javafx.scene.control.Button;
 import javafx.scene.control.ChoiceBox;
 import javafx.scene.control.Label;
 import javafx.scene.input.MouseEvent;
@@ -42,6 +43,9 @@ public final class TablePlanController {
     @FXML private Canvas plan;
     @FXML private ChoiceBox<Side> sideChoice;
     @FXML private Label planHint;
+    @FXML private javafx.scene.control.Spinner<Integer> boxesSpinner, antennasSpinner; // issue 13: the simulated table
+    @FXML private javafx.scene.control.CheckBox sameClassCheck;
+    @FXML private Button useTableButton;
     private GuiContext ctx;
     private boolean dark;
     // plan transform: screen = (ox + s·x, oy − s·y)
@@ -66,9 +70,11 @@ public final class TablePlanController {
             if (sideChoice.getValue() != null && sideChoice.getValue() != p.sideUp())
                 ctx.moveBox(new BoxPlacement(sideChoice.getValue(), p.x(), p.y(), p.yawDeg()));
         });
-        sideChoice.disableProperty().bind(ctx.simulatedProperty().not());
-        planHint.textProperty().bind(javafx.beans.binding.Bindings.when(ctx.simulatedProperty())
-                .then("drag the box to move it, scroll to turn it").otherwise("the box moves with the camera's pose"));
+        sideChoice.disableProperty().bind(ctx.simulatedProperty().not().or(ctx.tableSourceProperty()));
+        planHint.textProperty().bind(javafx.beans.binding.Bindings.when(ctx.tableSourceProperty())
+                .then("the boxes follow the table script (dashed: truth, filled: found)")
+                .otherwise(javafx.beans.binding.Bindings.when(ctx.simulatedProperty())
+                .then("drag the box to move it, scroll to turn it").otherwise("the box moves with the camera's pose")));
         ctx.model().framePoseProperty().addListener(o -> redraw());
         ctx.model().frameResultProperty().addListener(o -> { if (tableMode()) redraw(); }); // issue 13: several boxes
         ctx.tableZonesProperty().addListener(o -> redraw());
@@ -93,7 +99,7 @@ public final class TablePlanController {
     public Point2D toTable(double cx, double cy) { return new Point2D((cx - ox) / s, (oy - cy) / s); }
 
     private void pressed(MouseEvent e) {
-        if (!ctx.simulatedProperty().get()) return;
+        if (!ctx.simulatedProperty().get() || ctx.tableSourceProperty().get()) return; // the table script moves its boxes
         dragStart = toTable(e.getX(), e.getY());
         dragFrom = ctx.placementProperty().get();
     }
@@ -106,7 +112,7 @@ public final class TablePlanController {
     }
 
     private void scrolled(ScrollEvent e) {
-        if (!ctx.simulatedProperty().get() || e.getDeltaY() == 0) return;
+        if (!ctx.simulatedProperty().get() || ctx.tableSourceProperty().get() || e.getDeltaY() == 0) return;
         BoxPlacement p = ctx.placementProperty().get();
         ctx.moveBox(new BoxPlacement(p.sideUp(), p.x(), p.y(), Pose.normalizeDeg(p.yawDeg() + Math.signum(e.getDeltaY()) * 5)));
     }
@@ -232,6 +238,32 @@ public final class TablePlanController {
 
     private int boxesDrawn, posesDrawn;
 
+    /**
+     * The station on the simulated table ({@code station --sim --boxes N [--same-class] [--antennas N]}):
+     * the boxes arrive one by one, then move on the demo script's paths; the antennas' zones are
+     * side-by-side strips ({@link org.autoid.pose.station.SimulatedTable#defaultZones}).
+     */
+    @FXML private void onUseTable() {
+        try {
+            var script = org.autoid.pose.core.sim.TableScript.Options.of(boxesSpinner.getValue(), sameClassCheck.isSelected());
+            ctx.model().error(null);
+            ctx.useStationTable(script, org.autoid.pose.station.SimulatedTable.defaultZones(antennasSpinner.getValue()));
+        } catch (IllegalArgumentException e) {
+            ctx.model().error("simulated table: " + e.getMessage());
+        }
+    }
+
+    public javafx.scene.control.Spinner<Integer> boxesSpinner() { return boxesSpinner; }
+    public javafx.scene.control.Spinner<Integer> antennasSpinner() { return antennasSpinner; }
+    public javafx.scene.control.CheckBox sameClassCheck() { return sameClassCheck; }
+    public Button useTableButton() { return useTableButton; }
+    public ChoiceBox<Side> sideChoice() { return sideChoice; }
+
+    /** Zones the last redraw drew, for tests. */
+    public int zonesDrawn() { return zonesDrawn; }
+
+    private int zonesDrawn;
+
     /** Boxes whose truth the last redraw drew (table mode), for tests. */
     public int boxesDrawn() { return boxesDrawn; }
 
@@ -265,6 +297,7 @@ public final class TablePlanController {
             g.setFill(Color.rgb(200, 120, 20));
             g.fillText("antenna " + e.getKey(), p.getX() - 22, p.getY());
         }
+        zonesDrawn = ctx.tableZonesProperty().get().zones().size();
         int boxes = 0, poses = 0;
         if (fr == null) { boxesDrawn = 0; posesDrawn = 0; return; }
         java.util.Map<String, BoxDimensions> dims = new java.util.HashMap<>();

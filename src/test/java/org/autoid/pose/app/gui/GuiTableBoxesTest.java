@@ -7,6 +7,7 @@ import org.autoid.pose.core.sim.TableScript;
 import org.autoid.pose.core.track.AntennaZones;
 import org.autoid.pose.station.TagResult;
 import org.junit.jupiter.api.Test;
+import org.testfx.api.FxRobot;
 import org.testfx.framework.junit5.Start;
 
 import java.util.List;
@@ -66,6 +67,24 @@ class GuiTableBoxesTest extends GuiTestSupport {
             return window.controller().table().boxesDrawn() == 2 && window.controller().table().posesDrawn() == 2;
         });
         shootSmall(stage.getScene(), "table-two-boxes.png");
+    }
+
+    @Test
+    void theTableViewsButtonStartsTheTableWithItsAntennaZones(FxRobot robot) {
+        fxRun(() -> {
+            window.controller().table().boxesSpinner().getValueFactory().setValue(2);
+            window.controller().table().antennasSpinner().getValueFactory().setValue(2);
+            window.controller().table().sameClassCheck().setSelected(false);
+        });
+        robot.clickOn(window.controller().table().useTableButton());
+        waitUntil("the table source with two zones", 60, () -> window.context().tableSourceProperty().get()
+                && window.context().tableZonesProperty().get().zones().size() == 2);
+        waitUntil("both tags listed with a binding", 90, () -> {
+            List<TrackRow> rows = window.controller().tracks().table().getItems();
+            return rows.stream().anyMatch(r -> r.epc().equals(A) && r.bound()) && rows.stream().anyMatch(r -> r.epc().equals(B) && r.bound());
+        });
+        waitUntil("the table view draws both zones", 30, () -> { window.controller().table().redraw(); return window.controller().table().zonesDrawn() == 2; });
+        assertThat(fx(() -> window.controller().table().sideChoice().isDisabled())).isTrue();
     }
 
     @Test
