@@ -4,7 +4,6 @@ import javafx.fxml.FXML;
 import javafx.geometry.Point2D;
 import javafx.scene.canvas.Canvas;
 import javafx.scene.canvas.GraphicsContext;
-import javafx.scene.control.Button;
 import javafx.scene.control.ChoiceBox;
 import javafx.scene.control.Label;
 import javafx.scene.input.MouseEvent;
@@ -43,9 +42,6 @@ public final class TablePlanController {
     @FXML private Canvas plan;
     @FXML private ChoiceBox<Side> sideChoice;
     @FXML private Label planHint;
-    @FXML private javafx.scene.control.Spinner<Integer> boxesSpinner, antennasSpinner; // issue 13: the simulated table
-    @FXML private javafx.scene.control.CheckBox sameClassCheck;
-    @FXML private Button useTableButton;
     private GuiContext ctx;
     private boolean dark;
     // plan transform: screen = (ox + s·x, oy − s·y)
@@ -238,25 +234,6 @@ public final class TablePlanController {
 
     private int boxesDrawn, posesDrawn;
 
-    /**
-     * The station on the simulated table ({@code station --sim --boxes N [--same-class] [--antennas N]}):
-     * the boxes arrive one by one, then move on the demo script's paths; the antennas' zones are
-     * side-by-side strips ({@link org.autoid.pose.station.SimulatedTable#defaultZones}).
-     */
-    @FXML private void onUseTable() {
-        try {
-            var script = org.autoid.pose.core.sim.TableScript.Options.of(boxesSpinner.getValue(), sameClassCheck.isSelected());
-            ctx.model().error(null);
-            ctx.useStationTable(script, org.autoid.pose.station.SimulatedTable.defaultZones(antennasSpinner.getValue()));
-        } catch (IllegalArgumentException e) {
-            ctx.model().error("simulated table: " + e.getMessage());
-        }
-    }
-
-    public javafx.scene.control.Spinner<Integer> boxesSpinner() { return boxesSpinner; }
-    public javafx.scene.control.Spinner<Integer> antennasSpinner() { return antennasSpinner; }
-    public javafx.scene.control.CheckBox sameClassCheck() { return sameClassCheck; }
-    public Button useTableButton() { return useTableButton; }
     public ChoiceBox<Side> sideChoice() { return sideChoice; }
 
     /** Zones the last redraw drew, for tests. */

@@ -2,13 +2,18 @@ package org.autoid.pose.app.gui;
 
 import javafx.beans.property.ReadOnlyStringWrapper;
 import javafx.fxml.FXML;
+import javafx.scene.control.Button;
+import javafx.scene.control.CheckBox;
 import javafx.scene.control.Label;
+import javafx.scene.control.Spinner;
 import javafx.scene.control.TableColumn;
 import javafx.scene.control.TableView;
 import org.autoid.pose.app.gui.model.TrackRow;
+import org.autoid.pose.core.sim.TableScript;
+import org.autoid.pose.station.SimulatedTable;
 
 /**
- * The Tracks panel (issue 13): every tag in the field at the latest frame, the table track its pose
+ * The Tracks panel (issue 13): a row to start the simulated table of several boxes, and every tag in the field at the latest frame, the table track its pose
  * comes from, and the binding's rule ({@code bound by module|arrival|zone}) or why there is none
  * (e.g. {@code ambiguous: …}). The rows are the model's ({@link org.autoid.pose.app.gui.model.LiveModel#tracks}),
  * set on the FX thread from the latest frame only.
@@ -16,8 +21,13 @@ import org.autoid.pose.app.gui.model.TrackRow;
 public final class TracksController {
     @FXML private TableView<TrackRow> tracksTable;
     @FXML private TableColumn<TrackRow, String> epcColumn, trackColumn, bindingColumn;
+    @FXML private Spinner<Integer> boxesSpinner, antennasSpinner;
+    @FXML private CheckBox sameClassCheck;
+    @FXML private Button useTableButton;
+    private GuiContext ctx;
 
     void init(GuiContext ctx) {
+        this.ctx = ctx;
         epcColumn.setCellValueFactory(c -> new ReadOnlyStringWrapper(c.getValue().epc()));
         trackColumn.setCellValueFactory(c -> new ReadOnlyStringWrapper(c.getValue().trackId() >= 0 ? Long.toString(c.getValue().trackId()) : "–"));
         bindingColumn.setCellValueFactory(c -> new ReadOnlyStringWrapper(c.getValue().binding()));
@@ -27,4 +37,23 @@ public final class TracksController {
     }
 
     public TableView<TrackRow> table() { return tracksTable; }
+    public Spinner<Integer> boxesSpinner() { return boxesSpinner; }
+    public Spinner<Integer> antennasSpinner() { return antennasSpinner; }
+    public CheckBox sameClassCheck() { return sameClassCheck; }
+    public Button useTableButton() { return useTableButton; }
+
+    /**
+     * The station on the simulated table ({@code station --sim --boxes N [--same-class] [--antennas N]}):
+     * the boxes arrive one by one, then move on the demo script's paths; the antennas' zones are
+     * side-by-side strips ({@link SimulatedTable#defaultZones}).
+     */
+    @FXML private void onUseTable() {
+        try {
+            var script = TableScript.Options.of(boxesSpinner.getValue(), sameClassCheck.isSelected());
+            ctx.model().error(null);
+            ctx.useStationTable(script, SimulatedTable.defaultZones(antennasSpinner.getValue()));
+        } catch (IllegalArgumentException e) {
+            ctx.model().error("simulated table: " + e.getMessage());
+        }
+    }
 }

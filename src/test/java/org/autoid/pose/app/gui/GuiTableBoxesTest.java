@@ -7,7 +7,6 @@ import org.autoid.pose.core.sim.TableScript;
 import org.autoid.pose.core.track.AntennaZones;
 import org.autoid.pose.station.TagResult;
 import org.junit.jupiter.api.Test;
-import org.testfx.api.FxRobot;
 import org.testfx.framework.junit5.Start;
 
 import java.util.List;
@@ -70,13 +69,14 @@ class GuiTableBoxesTest extends GuiTestSupport {
     }
 
     @Test
-    void theTableViewsButtonStartsTheTableWithItsAntennaZones(FxRobot robot) {
+    void theTracksPanelsButtonStartsTheTableWithItsAntennaZones() {
         fxRun(() -> {
-            window.controller().table().boxesSpinner().getValueFactory().setValue(2);
-            window.controller().table().antennasSpinner().getValueFactory().setValue(2);
-            window.controller().table().sameClassCheck().setSelected(false);
+            window.controller().tracks().boxesSpinner().getValueFactory().setValue(2);
+            window.controller().tracks().antennasSpinner().getValueFactory().setValue(2);
+            window.controller().tracks().sameClassCheck().setSelected(false);
         });
-        robot.clickOn(window.controller().table().useTableButton());
+        // The panel sits below the fold of the side panel's scroll pane: the button is fired, not clicked.
+        fxRun(() -> window.controller().tracks().useTableButton().fire());
         waitUntil("the table source with two zones", 60, () -> window.context().tableSourceProperty().get()
                 && window.context().tableZonesProperty().get().zones().size() == 2);
         waitUntil("both tags listed with a binding", 90, () -> {
