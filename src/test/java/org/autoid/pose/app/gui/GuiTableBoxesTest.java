@@ -23,8 +23,18 @@ class GuiTableBoxesTest extends GuiTestSupport {
 
     @Start void start(Stage s) { open(s); }
 
+    /** The Tracks panel is collapsed at start (the side panel keeps its layout); opened as an operator would. */
+    private void expandTracks() {
+        fxRun(() -> {
+            javafx.scene.Node n = window.controller().tracks().table();
+            while (n != null && !(n instanceof javafx.scene.control.TitledPane)) n = n.getParent();
+            ((javafx.scene.control.TitledPane) n).setExpanded(true);
+        });
+    }
+
     /** Two boxes arriving {@code gapS} apart and then moving slowly on the demo's figure eight, no hand passes. */
     private void useTable(boolean sameClass, double gapS) {
+        expandTracks();
         fxRun(() -> window.context().useStationTable(new TableScript.Options(2, sameClass, gapS, false, 600, 0, 1), AntennaZones.NONE));
         waitUntil("the simulated table's frames", 60, () -> {
             FrameResult f = window.context().model().getFrameResult();
@@ -70,6 +80,7 @@ class GuiTableBoxesTest extends GuiTestSupport {
 
     @Test
     void theTracksPanelsButtonStartsTheTableWithItsAntennaZones() {
+        expandTracks();
         fxRun(() -> {
             window.controller().tracks().boxesSpinner().getValueFactory().setValue(2);
             window.controller().tracks().antennasSpinner().getValueFactory().setValue(2);
