@@ -52,9 +52,11 @@ final class TableBenchCommand {
     private final Duration duration;
     private final TableScript.Options opts;
     private final AntennaZones zones;
+    private final Duration pollPeriod; // --period: the reader poll period (the binder waits up to one poll for a read)
     private final boolean json;
 
-    TableBenchCommand(FrameSize size, double fps, Duration duration, TableScript.Options opts, AntennaZones zones, boolean json) {
+    TableBenchCommand(FrameSize size, double fps, Duration duration, TableScript.Options opts, AntennaZones zones, Duration pollPeriod, boolean json) {
+        this.pollPeriod = pollPeriod;
         this.size = size;
         this.fps = fps;
         this.duration = duration;
@@ -94,7 +96,7 @@ final class TableBenchCommand {
         Map<Long, SimulatedTableCamera.Rendered> bySeq = new ConcurrentHashMap<>();
         Played src = new Played(jpeg, truth, fps, table, bySeq);
         Station st = new Station(StationConfig.builder(src, table.newInProcessReader(), scene.camera()).ons(StaticOnsTable.embedded())
-                .antennaZones(zones).build());
+                .antennaZones(zones).pollPeriod(pollPeriod).build());
         Score score = new Score();
         CountDownLatch ended = new CountDownLatch(1);
         st.addListener(e -> {
@@ -115,7 +117,7 @@ final class TableBenchCommand {
         st.stop();
         table.close();
         double secs = (System.nanoTime() - t0) / 1e9;
-        score.report(out, json, size, fps, secs, renderS, frames, opts, zones, st.stats());
+        score.report(out, json, size, fps, secs, renderS, frames, opts, zones, pollPeriod, st.stats());
         return ExitCodes.OK;
     }
 
@@ -244,7 +246,7 @@ final class TableBenchCommand {
         }
 
         synchronized void report(PrintWriter out, boolean json, FrameSize size, double fps, double secs, double renderS, int rendered,
-                                 TableScript.Options opts, AntennaZones zones, Station.Stats stats) throws Exception {
+                                 TableScript.Options opts, AntennaZones zones, Duration pollPeriod, Station.Stats stats) throws Exception {
             double[] lat = col(0), det = col(1), trk = col(2);
             double[] l = ErrorTable.stats(lat), d = ErrorTable.stats(det), k = ErrorTable.stats(trk);
             double[] bl = latency.stream().mapToDouble(Integer::doubleValue).toArray();
@@ -264,9 +266,9 @@ final class TableBenchCommand {
                 o.put("detect_median_ms", d[0]); o.put("detect_p95_ms", d[1]); o.put("render_s", renderS); o.put("frames_rendered", rendered);
                 out.println(new ObjectMapper().writeValueAsString(o));
             } else {
-                out.printf(Locale.ROOT, "table bench: %d boxes%s, %s, %dx%d at %.0f fps, %.1f s played (%d frames rendered beforehand in %.1f s), %d processors%n",
+                out.printf(Locale.ROOT, "table bench: %d boxes%s, %s polled every %d ms, %dx%d at %.0f fps, %.1f s played (%d frames rendered beforehand in %.1f s), %d processors%n",
                         opts.boxes(), opts.sameClass() ? " of the same class" : "", zones.isEmpty() ? "1 antenna" : zones.zones().size() + " antenna zones",
-                        size.width(), size.height(), fps, secs, rendered, renderS, Runtime.getRuntime().availableProcessors());
+                        pollPeriod.toMillis(), size.width(), size.height(), fps, secs, rendered, renderS, Runtime.getRuntime().availableProcessors());
                 out.printf(Locale.ROOT, "frames      %d processed (%.1f/s), %d dropped%n", frames, frames / secs, stats.dropped());
                 out.printf(Locale.ROOT, "box-frames  %d with the marker in view, %d of them bound, %d correct (right EPC, <= 2 mm, <= 1 deg): %.2f %% once bound%n",
                         inView, inViewBound, correct, 100 * correctShare);

@@ -136,6 +136,15 @@ public final class Binder {
                 it.remove();
             }
         }
+        // a track re-acquired in this frame is held from this frame on, so the guard below and the rules see it in doubt
+        // (checked only from the next frame, a rule could give the tag that arrived meanwhile to another box first)
+        for (Bound b : byTrack.values()) {
+            Track tr = live.get(b.track);
+            if (tr != null && tr.reacquiredAt() == t) {
+                heldSince.put(tr.id(), t);
+                lostFrom.put(tr.id(), tr.lostFrom());
+            }
+        }
         // a re-acquired or reborn bound track, held, when a tag of its class arrived since it was lost: it may be that box
         for (Bound b : List.copyOf(byTrack.values())) {
             Track tr = live.get(b.track);
@@ -148,13 +157,6 @@ public final class Binder {
                             e.epc(), tr.id()));
                     break;
                 }
-            }
-        }
-        for (Bound b : byTrack.values()) {
-            Track tr = live.get(b.track);
-            if (tr != null && tr.reacquiredAt() == t) {
-                heldSince.put(tr.id(), t);
-                lostFrom.put(tr.id(), tr.lostFrom());
             }
         }
         // a read after the re-acquisition that brought no tag of the class: the hold ends
@@ -376,7 +378,7 @@ public final class Binder {
 
     private boolean seenBound(String epc, Map<Long, Track> live) {
         Bound b = byEpc.get(epc);
-        if (b == null) return false;
+        if (b == null || heldSince.containsKey(b.track)) return false; // a held binding is in doubt: its box may be elsewhere
         Track tr = live.get(b.track);
         return tr != null && tr.seen();
     }

@@ -64,4 +64,21 @@ class UnreadBoxTest {
         // the situation must arise: some runs re-acquire box 0's track with box 1's marker
         assertThat(reacquired).isPositive();
     }
+
+    /**
+     * NoSwapProperties' shrunk case (1000 tries): box 3, bound by module, jumps away (the world lets a
+     * departed box re-arrive at once) and box 4 is put down hidden where box 3 was. When box 4's
+     * marker shows, box 3's lost track re-acquires it; box 4's tag (read meanwhile) must not go to
+     * box 3's new track by zone in that same frame on the strength of a binding now in doubt.
+     */
+    @Test
+    void aTagThatArrivedDuringALossIsNotGivenAwayInTheFrameOfTheReacquisition() {
+        List<NoSwapProperties.Action> run = new ArrayList<>(List.of(new NoSwapProperties.Arrive(3, 0, 0), new NoSwapProperties.Wait(0.24),
+                new NoSwapProperties.Depart(3), new NoSwapProperties.Occlude(4, 0.63), new NoSwapProperties.Arrive(3, -0.12, -0.01),
+                new NoSwapProperties.Arrive(4, 0.02, -0.03)));
+        Referee ref = NoSwapProperties.run(run, NoSwapProperties.TWO_ZONES, 0.07, -7392);
+        assertThat(ref.swapLog).isEmpty();
+        // the situation arose: box 3's binding was undone when its track re-acquired box 4's marker
+        assertThat(ref.events).anyMatch(e -> e.kind() == BindingEvent.Kind.UNBOUND && e.reason().contains("arrived after track"));
+    }
 }
