@@ -335,7 +335,7 @@ public final class MarkerDetector {
     private boolean glare(GrayU8 g) {
         int n = 0;
         for (int i = 245; i < 256; i++) n += hist[i];
-        return n >= 1;
+        return n >= 3;
     }
 
     /**

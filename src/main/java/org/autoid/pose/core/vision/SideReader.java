@@ -35,8 +35,6 @@ public final class SideReader {
 
     /** How much the dark-to-light ratio at a cell may exceed the print's before the cell counts as under glare. */
     static final double GLARE_RATIO = 0.15;
-    /** A sample at or above this reads light at clipping: evidence of nothing. */
-    static final double NEAR_CLIP = 250;
     private double printRatio = Double.NaN, printLight = Double.NaN;
 
     /**
@@ -53,7 +51,6 @@ public final class SideReader {
         this.clipHigh = lightLevel < 250; this.clipLow = darkLevel > 5;
         this.printRatio = lightLevel > 0 ? Math.max(0, darkLevel) / lightLevel : Double.NaN;
         this.printLight = lightLevel;
-        boolean guarded = !Double.isNaN(lightLevel);
         failure = null;
         int[] fgCell = new int[5];
         double worst = 1;
@@ -81,18 +78,11 @@ public final class SideReader {
                     if (s > 0.25) clearlyFg++;
                     else if (s < -0.25) clearlyBg++;
                 }
-            // Under glare a reading that touches clipped pixels decides no side: a half-module lamp spot
-            // that clips a dark cell and the band beside it looks, locally, just like an overexposed
-            // light cell. Refused, never guessed (issue 12: never a wrong side).
-            if (guarded && (clippedSamples > 0 || hi >= NEAR_CLIP)) {
+            // Clipped pixels in a cell are no reading of the print when glare is the cause: a clipped
+            // cell that also falls off within itself (a lamp's spot on a dark cell), or whose
+            // surround is lifted toward the light on a side.
+            if (clippedSamples > 0 && (hi - lo > 0.25 * contrast || underGlare(g, h, x, light, true))) {
                 failure = "cell " + i + " saturated by glare";
-                return null;
-            }
-            // A light cell brighter than the print's light beside it, and falling off within itself,
-            // is a lamp's spot over a dark cell (unclipped), not print.
-            double lightRef = light ? fg : bg;
-            if (guarded && (sum > 0) == light && hi > lightRef + 0.05 * contrast && hi - lo > 0.25 * contrast) {
-                failure = "cell " + i + " brighter than the frame band's light (glare)";
                 return null;
             }
             if (clearlyFg > 0 && clearlyBg > 0) {
