@@ -44,13 +44,13 @@ class GuiCalibrationTest extends GuiTestSupport {
     private void capture(FxRobot robot, CalibrationController c, boolean click) {
         int before = fx(() -> c.session().views().size());
         waitUntil("the capture button enabled", 30, () -> !c.captureButton().isDisabled());
-        if (click) robot.clickOn(c.captureButton());
+        if (click) click(robot, c.captureButton());
         else fxRun(() -> c.captureButton().fire());
         waitUntil("view " + (before + 1), 30, () -> c.session().views().size() == before + 1 && !c.session().busy());
     }
 
     private void calibrate(FxRobot robot, CalibrationController c, boolean click) {
-        if (click) robot.clickOn(c.calibrateButton());
+        if (click) click(robot, c.calibrateButton());
         else fxRun(() -> c.calibrateButton().fire());
         waitUntil("the fit's outcome", 90, () -> !c.session().busy() && (c.session().result() != null || c.session().refusal() != null));
     }
@@ -107,7 +107,7 @@ class GuiCalibrationTest extends GuiTestSupport {
         fxRun(() -> c.setSaveChooser(owner -> out));
         assertThat(fx(() -> c.saveButton().isDisabled())).isFalse();
         assertThat(fx(() -> c.useAfterSaveCheck().isSelected())).isTrue();
-        robot.clickOn(c.saveButton());
+        click(robot, c.saveButton());
         waitUntil("the saved message", 5, () -> String.valueOf(c.messageLabel().getText()).startsWith("saved " + out));
         assertThat(CameraFile.read(out)).isEqualTo(fit);
         assertThat(Files.list(dir).map(p -> p.getFileName().toString())).containsExactly("camera.json"); // no temporary left

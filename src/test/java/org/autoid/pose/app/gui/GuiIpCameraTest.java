@@ -29,7 +29,7 @@ class GuiIpCameraTest extends GuiTestSupport {
 
     private void use(FxRobot robot, Runnable select) {
         fxRun(select);
-        robot.clickOn(window.controller().devices().useButton());
+        click(robot, window.controller().devices().useButton());
     }
 
     private static boolean poseNear(org.autoid.pose.app.gui.model.FrameResult f, double x) {

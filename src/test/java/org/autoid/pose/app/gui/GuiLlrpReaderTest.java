@@ -39,7 +39,7 @@ class GuiLlrpReaderTest extends GuiTestSupport {
             d.folderRadio().setSelected(true);
             d.folderField().setText(Path.of("samples").toAbsolutePath().toString());
         });
-        robot.clickOn(d.useButton());
+        click(robot, d.useButton());
         waitUntil("both tags from the LLRP reader in the reader view", 30, () -> window.context().model().readerField()
                 .containsAll(List.of("urn:epc:id:gid:95100000.12345.1", UNKNOWN + " (unknown scheme)")));
         waitUntil("the reader state says connected", 10, () -> String.valueOf(window.context().model().readerStateProperty().get())

@@ -21,7 +21,7 @@ class GuiSourcesAndSettingsTest extends GuiTestSupport {
     private void chooseFolder(FxRobot robot, String path) {
         DevicesController d = window.controller().devices();
         fxRun(() -> { d.folderRadio().setSelected(true); d.folderField().setText(path); });
-        robot.clickOn(d.useButton());
+        click(robot, d.useButton());
     }
 
     @Test

@@ -35,7 +35,7 @@ class GuiStationTest extends GuiTestSupport {
 
     private void use(FxRobot robot, Runnable select) {
         fxRun(select);
-        robot.clickOn(window.controller().devices().useButton());
+        click(robot, window.controller().devices().useButton());
     }
 
     /** Waits for a station frame with a pose of side {@code side} up and returns that frame (not a later one). */

@@ -169,7 +169,7 @@ class GuiTeachingTest extends GuiTestSupport {
     @Test
     void pauseHoldsTheFrameAndStepAdvancesItByExactlyOne(FxRobot robot) throws Exception {
         waitForStationPose();
-        robot.clickOn(window.controller().live().pauseButton());
+        click(robot, window.controller().live().pauseButton());
         Station st = fx(() -> window.context().station());
         // settled: nothing more is captured, and the frame on show is the last one processed
         waitUntil("the capture to stop", 15, () -> {
@@ -184,12 +184,12 @@ class GuiTeachingTest extends GuiTestSupport {
         assertThat(fx(() -> window.controller().live().frameLabel().getText())).isEqualTo("frame " + held);
         shootSmall(stage.getScene(), "teaching-paused.png");
         for (int i = 1; i <= 3; i++) {
-            robot.clickOn(window.controller().live().stepButton());
+            click(robot, window.controller().live().stepButton());
             long want = held + i;
             waitUntil("frame " + want + " after step " + i, 15, () -> window.controller().live().shownFrame() == want);
             assertThat(st.stats().captured()).isEqualTo(captured + i);
         }
-        robot.clickOn(window.controller().live().pauseButton());
+        click(robot, window.controller().live().pauseButton());
         waitUntil("frames flow again", 15, () -> window.controller().live().shownFrame() > held + 5);
     }
 

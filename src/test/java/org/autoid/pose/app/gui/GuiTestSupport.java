@@ -1,6 +1,10 @@
 package org.autoid.pose.app.gui;
 
+import javafx.geometry.Bounds;
+import javafx.scene.Node;
 import javafx.scene.Scene;
+import javafx.scene.control.ScrollPane;
+import org.testfx.api.FxRobot;
 import javafx.stage.Stage;
 import org.autoid.pose.adapter.image.ImageFiles;
 import org.autoid.pose.app.gui.view.FxImages;
@@ -88,5 +92,43 @@ abstract class GuiTestSupport {
 
     FrameResult waitForPose(double seconds) {
         return waitForFrame("a frame with a pose", seconds, f -> f.pose().status() == FrameStatus.OK);
+    }
+
+    /**
+     * Clicks {@code node} as a user would, first scrolling the side panel's {@link ScrollPane} so the
+     * node is in view: the panel's content grows with what the window shows (PML, reader state),
+     * and a button below the fold is not clickable even though a user would simply scroll to it.
+     */
+    static void click(FxRobot robot, Node node) {
+        fxRun(() -> scrollIntoView(node));
+        waitUntil("the button to be in view", 10, () -> inView(node));
+        robot.clickOn(node);
+    }
+
+    private static void scrollIntoView(Node node) {
+        for (Node p = node.getParent(); p != null; p = p.getParent()) {
+            if (p instanceof ScrollPane sp && sp.getContent() != null) {
+                Node content = sp.getContent();
+                Bounds b = content.sceneToLocal(node.localToScene(node.getBoundsInLocal()));
+                double extra = content.getBoundsInLocal().getHeight() - sp.getViewportBounds().getHeight();
+                if (extra > 0) {
+                    double top = b.getMinY() - (sp.getViewportBounds().getHeight() - b.getHeight()) / 2;
+                    sp.setVvalue(sp.getVmin() + (sp.getVmax() - sp.getVmin()) * Math.max(0, Math.min(1, top / extra)));
+                }
+                sp.layout();
+            }
+        }
+    }
+
+    private static boolean inView(Node node) {
+        Scene scene = node.getScene();
+        Bounds b = node.localToScene(node.getBoundsInLocal());
+        for (Node p = node.getParent(); p != null; p = p.getParent()) {
+            if (p instanceof ScrollPane sp) {
+                Bounds v = sp.localToScene(sp.getLayoutBounds());
+                if (b.getMinY() < v.getMinY() || b.getMaxY() > v.getMaxY()) return false;
+            }
+        }
+        return scene != null && b.getMinY() >= 0 && b.getMaxY() <= scene.getHeight();
     }
 }
