@@ -13,7 +13,6 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import java.util.concurrent.CopyOnWriteArrayList;
 
 /**
  * {@link TagReader} for Intermec readers speaking the Basic Reader Interface (BRI) over any
@@ -38,20 +37,17 @@ public final class BriReader implements TagReader {
     private final BriLink.Opener opener;
     private final BriReaderConfig config;
     private final String name;
-    private final List<TagListener> tagListeners = new CopyOnWriteArrayList<>();
-    private final List<ConnectionListener> connectionListeners = new CopyOnWriteArrayList<>();
+    private final ConnectionKeeper connection;
 
     private BriChannel channel;
-    private volatile ConnectionStatus status = new ConnectionStatus(ConnectionState.DISCONNECTED, "", Instant.now());
     private List<String> version = List.of();
-    private int failedAttempts;
-    private long nextAttemptNanos;
-    private String lastError = "";
 
     public BriReader(BriLink.Opener opener, BriReaderConfig config, String name) {
         this.opener = opener;
         this.config = config;
         this.name = name;
+        this.connection = new ConnectionKeeper(log, "BRI reader", name, config.backoffInitial(), config.backoffMax(),
+                config.maxAttempts());
     }
 
     /** A reader on a serial port ({@code /dev/ttyUSB0}, {@code COM3}) at 115200 baud 8N1. */
@@ -81,10 +77,8 @@ public final class BriReader implements TagReader {
 
     /** Connects now (also resets a {@link ConnectionState#FAILED} reader). */
     public synchronized void connect() throws ReaderException {
-        if (status.state() == ConnectionState.CLOSED) throw new ReaderException(name + " is closed", false);
+        connection.connectRequested();
         if (channel != null) return;
-        failedAttempts = 0;
-        nextAttemptNanos = 0;
         attemptConnect();
     }
 
@@ -158,49 +152,40 @@ public final class BriReader implements TagReader {
 
     @Override
     public ConnectionStatus status() {
-        return status;
+        return connection.status();
     }
 
     @Override
     public void addTagListener(TagListener l) {
-        tagListeners.add(l);
+        connection.addTagListener(l);
     }
 
     @Override
     public void removeTagListener(TagListener l) {
-        tagListeners.remove(l);
+        connection.removeTagListener(l);
     }
 
     @Override
     public void addConnectionListener(ConnectionListener l) {
-        connectionListeners.add(l);
+        connection.addConnectionListener(l);
     }
 
     @Override
     public void removeConnectionListener(ConnectionListener l) {
-        connectionListeners.remove(l);
+        connection.removeConnectionListener(l);
     }
 
     @Override
     public synchronized void close() {
-        if (status.state() == ConnectionState.CLOSED) return;
+        if (connection.isClosed()) return;
         if (channel != null) channel.link().close();
         channel = null;
-        setStatus(ConnectionState.CLOSED, "closed");
+        connection.closed();
     }
 
     private void ensureConnected() throws ReaderException {
         if (channel != null) return;
-        switch (status.state()) {
-            case CLOSED -> throw new ReaderException(name + " is closed", false);
-            case FAILED -> throw new ReaderException(name + " failed: " + lastError, true);
-            default -> { }
-        }
-        long wait = nextAttemptNanos - System.nanoTime();
-        if (wait > 0) {
-            throw new ReaderException("not connected to " + name + ", next attempt in " + (wait / 1_000_000)
-                    + " ms (last error: " + lastError + ")", true);
-        }
+        connection.checkAttemptAllowed();
         attemptConnect();
     }
 
@@ -211,25 +196,10 @@ public final class BriReader implements TagReader {
             BriChannel ch = new BriChannel(link, config.replyTimeout(), this::dispatchEvent);
             configure(ch);
             channel = ch;
-            failedAttempts = 0;
-            lastError = "";
-            log.info("connected to BRI reader {}: {}", name, version.isEmpty() ? "?" : version.get(0));
-            setStatus(ConnectionState.CONNECTED, version.isEmpty() ? "" : version.get(0));
+            connection.connected(version.isEmpty() ? "" : version.get(0));
         } catch (IOException | RuntimeException e) {
             if (link != null) link.close();
-            failedAttempts++;
-            lastError = e.getMessage();
-            long backoff = backoffMillis(failedAttempts);
-            nextAttemptNanos = System.nanoTime() + backoff * 1_000_000L;
-            if (config.maxAttempts() > 0 && failedAttempts >= config.maxAttempts()) {
-                log.error("giving up on BRI reader {} after {} attempts: {}", name, failedAttempts, lastError);
-                setStatus(ConnectionState.FAILED, lastError);
-            } else {
-                log.warn("connecting to BRI reader {} failed (attempt {}, next in {} ms): {}", name, failedAttempts,
-                        backoff, lastError);
-                setStatus(ConnectionState.RECONNECTING, "attempt " + failedAttempts + " failed: " + lastError);
-            }
-            throw e instanceof ReaderException re ? re : new ReaderException(lastError, true, e);
+            throw connection.attemptFailed(e);
         }
     }
 
@@ -257,17 +227,7 @@ public final class BriReader implements TagReader {
     private void dropLink(String reason) {
         if (channel != null) channel.link().close();
         channel = null;
-        failedAttempts = 0;
-        lastError = reason;
-        nextAttemptNanos = System.nanoTime() + backoffMillis(1) * 1_000_000L;
-        log.warn("lost BRI reader {}: {}; reconnecting", name, reason);
-        setStatus(ConnectionState.RECONNECTING, reason);
-    }
-
-    private long backoffMillis(int failures) {
-        long ms = config.backoffInitial().toMillis();
-        for (int i = 1; i < failures && ms < config.backoffMax().toMillis(); i++) ms *= 2;
-        return Math.min(ms, config.backoffMax().toMillis());
+        connection.linkLost(reason);
     }
 
     private void dispatchEvent(BriLine.Event ev) {
@@ -276,25 +236,6 @@ public final class BriReader implements TagReader {
             return;
         }
         BriLine.Tag t = ev.tag().get();
-        TagRead read = new TagRead(t.epcHex(), t.antenna(), Instant.now());
-        for (TagListener l : tagListeners) {
-            try {
-                l.onTag(read);
-            } catch (RuntimeException e) {
-                log.error("tag listener failed on {}", read, e);
-            }
-        }
-    }
-
-    private void setStatus(ConnectionState state, String reason) {
-        ConnectionStatus s = new ConnectionStatus(state, reason, Instant.now());
-        status = s;
-        for (ConnectionListener l : connectionListeners) {
-            try {
-                l.onConnectionStatus(s);
-            } catch (RuntimeException e) {
-                log.error("connection listener failed on {}", s, e);
-            }
-        }
+        connection.tagSeen(new TagRead(t.epcHex(), t.antenna(), Instant.now()));
     }
 }

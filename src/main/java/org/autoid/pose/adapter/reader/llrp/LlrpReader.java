@@ -2,6 +2,7 @@ package org.autoid.pose.adapter.reader.llrp;
 
 import org.autoid.pose.adapter.net.HostPort;
 import org.autoid.pose.adapter.reader.BriLink;
+import org.autoid.pose.adapter.reader.ConnectionKeeper;
 import org.autoid.pose.adapter.reader.ConnectionListener;
 import org.autoid.pose.adapter.reader.ConnectionState;
 import org.autoid.pose.adapter.reader.ConnectionStatus;
@@ -38,11 +39,9 @@ import java.time.Instant;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
-import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
-import java.util.concurrent.CopyOnWriteArrayList;
 
 /**
  * {@link TagReader} for readers speaking EPCglobal LLRP 1.0.1 over TCP (port 5084): Impinj
@@ -74,17 +73,12 @@ public final class LlrpReader implements TagReader {
     private final BriLink.Opener opener;
     private final LlrpReaderConfig config;
     private final String name;
-    private final List<TagListener> tagListeners = new CopyOnWriteArrayList<>();
-    private final List<ConnectionListener> connectionListeners = new CopyOnWriteArrayList<>();
+    private final ConnectionKeeper connection;
 
     private LlrpChannel channel;
     /** The last report as it came (the teaching view shows it as XML, {@link #lastReply()}). */
     private volatile RO_ACCESS_REPORT lastReport;
-    private volatile ConnectionStatus status = new ConnectionStatus(ConnectionState.DISCONNECTED, "", Instant.now());
     private String identity = "";
-    private int failedAttempts;
-    private long nextAttemptNanos;
-    private String lastError = "";
 
     private final Map<String, TagRead> sinceLastRead = new LinkedHashMap<>();
     private final Map<String, TagRead> currentRound = new LinkedHashMap<>();
@@ -97,6 +91,8 @@ public final class LlrpReader implements TagReader {
         this.opener = opener;
         this.config = config;
         this.name = name;
+        this.connection = new ConnectionKeeper(log, "LLRP reader", name, config.backoffInitial(), config.backoffMax(),
+                config.maxAttempts());
     }
 
     /** {@code host}, {@code host:port}, {@code [v6addr]:port}; port 5084 by default. */
@@ -108,10 +104,8 @@ public final class LlrpReader implements TagReader {
 
     /** Connects now (also resets a {@link ConnectionState#FAILED} reader). */
     public synchronized void connect() throws ReaderException {
-        if (status.state() == ConnectionState.CLOSED) throw new ReaderException(name + " is closed", false);
+        connection.connectRequested();
         if (channel != null) return;
-        failedAttempts = 0;
-        nextAttemptNanos = 0;
         attemptConnect();
     }
 
@@ -174,33 +168,33 @@ public final class LlrpReader implements TagReader {
 
     @Override
     public ConnectionStatus status() {
-        return status;
+        return connection.status();
     }
 
     @Override
     public void addTagListener(TagListener l) {
-        tagListeners.add(l);
+        connection.addTagListener(l);
     }
 
     @Override
     public void removeTagListener(TagListener l) {
-        tagListeners.remove(l);
+        connection.removeTagListener(l);
     }
 
     @Override
     public void addConnectionListener(ConnectionListener l) {
-        connectionListeners.add(l);
+        connection.addConnectionListener(l);
     }
 
     @Override
     public void removeConnectionListener(ConnectionListener l) {
-        connectionListeners.remove(l);
+        connection.removeConnectionListener(l);
     }
 
     /** Deletes the ROSpec (the reader stops inventorying), {@code CLOSE_CONNECTION}, closes the socket. */
     @Override
     public synchronized void close() {
-        if (status.state() == ConnectionState.CLOSED) return;
+        if (connection.isClosed()) return;
         if (channel != null) {
             try {
                 channel.transact(LlrpMessages.deleteRoSpec(LlrpMessages.ROSPEC_ID), DELETE_ROSPEC_RESPONSE.class, CLOSE_TIMEOUT);
@@ -212,21 +206,12 @@ public final class LlrpReader implements TagReader {
             channel.link().close();
             channel = null;
         }
-        setStatus(ConnectionState.CLOSED, "closed");
+        connection.closed();
     }
 
     private void ensureConnected() throws ReaderException {
         if (channel != null) return;
-        switch (status.state()) {
-            case CLOSED -> throw new ReaderException(name + " is closed", false);
-            case FAILED -> throw new ReaderException(name + " failed: " + lastError, true);
-            default -> { }
-        }
-        long wait = nextAttemptNanos - System.nanoTime();
-        if (wait > 0) {
-            throw new ReaderException("not connected to " + name + ", next attempt in " + (wait / 1_000_000)
-                    + " ms (last error: " + lastError + ")", true);
-        }
+        connection.checkAttemptAllowed();
         attemptConnect();
     }
 
@@ -237,30 +222,15 @@ public final class LlrpReader implements TagReader {
             LlrpChannel ch = new LlrpChannel(link, config.responseTimeout(), config.maxFrame(), this::onAsync);
             configure(ch);
             channel = ch;
-            failedAttempts = 0;
-            lastError = "";
             sinceLastRead.clear();
             currentRound.clear();
             lastRound = Set.of();
             lastRoundEndNanos = System.nanoTime();
             roundEnded = false;
-            log.info("connected to LLRP reader {}: {}", name, identity);
-            setStatus(ConnectionState.CONNECTED, identity);
+            connection.connected(identity);
         } catch (IOException | RuntimeException e) {
             if (link != null) link.close();
-            failedAttempts++;
-            lastError = e.getMessage();
-            long backoff = backoffMillis(failedAttempts);
-            nextAttemptNanos = System.nanoTime() + backoff * 1_000_000L;
-            if (config.maxAttempts() > 0 && failedAttempts >= config.maxAttempts()) {
-                log.error("giving up on LLRP reader {} after {} attempts: {}", name, failedAttempts, lastError);
-                setStatus(ConnectionState.FAILED, lastError);
-            } else {
-                log.warn("connecting to LLRP reader {} failed (attempt {}, next in {} ms): {}", name, failedAttempts,
-                        backoff, lastError);
-                setStatus(ConnectionState.RECONNECTING, "attempt " + failedAttempts + " failed: " + lastError);
-            }
-            throw e instanceof ReaderException re ? re : new ReaderException(lastError, true, e);
+            throw connection.attemptFailed(e);
         }
     }
 
@@ -348,13 +318,7 @@ public final class LlrpReader implements TagReader {
     private void sighted(TagRead t) {
         if (config.mode() == LlrpReaderConfig.Mode.CONTINUOUS) sinceLastRead.put(t.epcHex(), t);
         else currentRound.put(t.epcHex(), t);
-        for (TagListener l : tagListeners) {
-            try {
-                l.onTag(t);
-            } catch (RuntimeException e) {
-                log.error("tag listener failed on {}", t, e);
-            }
-        }
+        connection.tagSeen(t);
     }
 
     private void onEvent(ReaderEventNotificationData d) {
@@ -381,28 +345,6 @@ public final class LlrpReader implements TagReader {
     private void dropLink(String reason) {
         if (channel != null) channel.link().close();
         channel = null;
-        failedAttempts = 0;
-        lastError = reason;
-        nextAttemptNanos = System.nanoTime() + backoffMillis(1) * 1_000_000L;
-        log.warn("lost LLRP reader {}: {}; reconnecting", name, reason);
-        setStatus(ConnectionState.RECONNECTING, reason);
-    }
-
-    private long backoffMillis(int failures) {
-        long ms = config.backoffInitial().toMillis();
-        for (int i = 1; i < failures && ms < config.backoffMax().toMillis(); i++) ms *= 2;
-        return Math.min(ms, config.backoffMax().toMillis());
-    }
-
-    private void setStatus(ConnectionState state, String reason) {
-        ConnectionStatus s = new ConnectionStatus(state, reason, Instant.now());
-        status = s;
-        for (ConnectionListener l : connectionListeners) {
-            try {
-                l.onConnectionStatus(s);
-            } catch (RuntimeException e) {
-                log.error("connection listener failed on {}", s, e);
-            }
-        }
+        connection.linkLost(reason);
     }
 }
