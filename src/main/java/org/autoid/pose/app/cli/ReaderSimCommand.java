@@ -124,7 +124,7 @@ public final class ReaderSimCommand implements java.util.concurrent.Callable<Int
         Thread hook = new Thread(stop::countDown, "reader-sim-shutdown");
         Runtime.getRuntime().addShutdownHook(hook);
         try {
-            LlrpSimulator.Server server = sim.listenTcp(InetAddress.getByName(bind), front.llrp);
+            SimTcpServer server = sim.listenTcp(InetAddress.getByName(bind), front.llrp);
             out.println("reader-sim: LLRP on " + bind + ":" + server.port() + ", " + field.size() + " tags");
             out.flush();
             await(stop);

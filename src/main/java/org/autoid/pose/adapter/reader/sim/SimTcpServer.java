@@ -10,23 +10,26 @@ import java.net.InetSocketAddress;
 import java.net.ServerSocket;
 import java.net.Socket;
 
-/** The simulator's TCP front end, like a network reader's BRI port (2189 on real readers). */
+/**
+ * A simulated reader's TCP front end, like a network reader's BRI port (2189 on real readers) or
+ * LLRP port (5084): every accepted socket is one more host connection.
+ */
 public final class SimTcpServer implements AutoCloseable {
     private static final Logger log = LoggerFactory.getLogger(SimTcpServer.class);
 
-    private final BriSimulator sim;
+    private final ReaderSimulator<?> sim;
     private final ServerSocket server;
     private final Thread acceptor;
 
-    SimTcpServer(BriSimulator sim, InetAddress bind, int port) throws IOException {
+    SimTcpServer(ReaderSimulator<?> sim, InetAddress bind, int port) throws IOException {
         this.sim = sim;
         this.server = new ServerSocket();
         server.setReuseAddress(true);
         server.bind(new InetSocketAddress(bind, port));
-        this.acceptor = new Thread(this::acceptLoop, "bri-sim tcp " + port());
+        this.acceptor = new Thread(this::acceptLoop, sim.threadPrefix() + " tcp " + port());
         acceptor.setDaemon(true);
         acceptor.start();
-        log.info("simulator listening on {}:{}", bind.getHostAddress(), port());
+        log.info("{} listening on {}:{}", sim.label(), bind.getHostAddress(), port());
     }
 
     /** The port actually bound (useful after asking for port 0). */
@@ -40,7 +43,7 @@ public final class SimTcpServer implements AutoCloseable {
                 Socket s = server.accept();
                 sim.serve(new TcpLink(s));
             } catch (IOException e) {
-                if (!server.isClosed()) log.warn("simulator accept failed: {}", e.getMessage());
+                if (!server.isClosed()) log.warn("{} accept failed: {}", sim.label(), e.getMessage());
             }
         }
     }

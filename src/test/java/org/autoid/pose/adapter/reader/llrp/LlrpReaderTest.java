@@ -6,6 +6,7 @@ import org.autoid.pose.adapter.reader.TagPoller;
 import org.autoid.pose.adapter.reader.TagRead;
 import org.autoid.pose.adapter.reader.sim.SimFault;
 import org.autoid.pose.adapter.reader.sim.SimTag;
+import org.autoid.pose.adapter.reader.sim.SimTcpServer;
 import org.autoid.pose.adapter.reader.sim.llrp.LlrpSimConnection;
 import org.autoid.pose.adapter.reader.sim.llrp.LlrpSimulator;
 import org.junit.jupiter.api.AfterEach;
@@ -35,7 +36,7 @@ class LlrpReaderTest {
     static final Duration DEADLINE = Duration.ofSeconds(30);
 
     LlrpSimulator sim;
-    LlrpSimulator.Server server;
+    SimTcpServer server;
     int port;
     LlrpReader reader;
     final List<String> states = new CopyOnWriteArrayList<>();

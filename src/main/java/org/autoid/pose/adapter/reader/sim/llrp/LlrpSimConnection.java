@@ -4,6 +4,7 @@ import org.autoid.pose.adapter.reader.BriLink;
 import org.autoid.pose.adapter.reader.llrp.LlrpFramer;
 import org.autoid.pose.adapter.reader.llrp.LlrpProtocolException;
 import org.autoid.pose.adapter.reader.sim.FaultPlan;
+import org.autoid.pose.adapter.reader.sim.HostConnection;
 import org.autoid.pose.adapter.reader.sim.SimFault;
 import org.llrp.ltk.generated.LLRPMessageFactory;
 import org.llrp.ltk.generated.enumerations.ConnectionAttemptStatusType;
@@ -17,49 +18,28 @@ import org.llrp.ltk.types.LLRPMessage;
 import org.llrp.ltk.types.UTF8String_UTF_8;
 import org.llrp.ltk.types.UnsignedInteger;
 import org.llrp.ltk.types.UnsignedLong_DATETIME;
-import org.slf4j.Logger;
-import org.slf4j.LoggerFactory;
 
 import java.io.IOException;
-import java.util.List;
-import java.util.Optional;
 import java.util.Random;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
+import java.util.concurrent.ConcurrentLinkedQueue;
 
 /**
  * One host connected to the LLRP simulator over any {@link BriLink} (TCP socket, in-process
- * pipe): a thread that sends the connection event, frames and decodes requests (LTK), runs
+ * pipe): sends the connection event, frames and decodes requests (LTK), runs
  * them through its {@link LlrpSimSession}, ticks the session's inventory and keepalives, and
  * spoils outgoing messages as the shared {@link FaultPlan} says.
  */
-public final class LlrpSimConnection implements AutoCloseable {
-    private static final Logger log = LoggerFactory.getLogger(LlrpSimConnection.class);
-
+public final class LlrpSimConnection extends HostConnection {
     private final LlrpSimulator sim;
-    private final BriLink link;
     private final LlrpSimSession session;
     private final LlrpFramer framer = new LlrpFramer();
     private final Random random = new Random();
-    private final CountDownLatch closed = new CountDownLatch(1);
-    private final Thread thread;
-    private volatile boolean running = true;
-    private final java.util.concurrent.ConcurrentLinkedQueue<byte[]> injected = new java.util.concurrent.ConcurrentLinkedQueue<>();
+    private final ConcurrentLinkedQueue<byte[]> injected = new ConcurrentLinkedQueue<>();
 
     LlrpSimConnection(LlrpSimulator sim, BriLink link) {
+        super(sim, link);
         this.sim = sim;
-        this.link = link;
         this.session = new LlrpSimSession(sim.field(), sim.antennaCount(), sim.roundMs(), sim.identity());
-        this.thread = new Thread(this::run, "llrp-sim " + link.describe());
-        thread.setDaemon(true);
-    }
-
-    void start() {
-        thread.start();
-    }
-
-    public String describe() {
-        return link.describe();
     }
 
     /** Sends these bytes as they are, between two messages (for fuzzing the host's framing). */
@@ -77,67 +57,35 @@ public final class LlrpSimConnection implements AutoCloseable {
         return session.keepaliveAcks();
     }
 
-    public boolean awaitClosed(long timeout, TimeUnit unit) throws InterruptedException {
-        return closed.await(timeout, unit);
-    }
-
-    public boolean isOpen() {
-        return closed.getCount() > 0;
-    }
-
     @Override
-    public void close() {
-        running = false;
-        link.close();
-        if (Thread.currentThread() != thread) {
-            thread.interrupt();
-            try {
-                thread.join(2000);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
+    protected void serve() throws IOException, InterruptedException {
+        if (!sim.claim(this)) {
+            log.info("LLRP simulator: refusing {}, another host is connected", link.describe());
+            send(session.connectionEvent(ConnectionAttemptStatusType.Failed_A_Client_Initiated_Connection_Already_Exists,
+                    sim.wallMicros()));
+            return;
         }
-    }
-
-    private void run() {
+        send(session.connectionEvent(ConnectionAttemptStatusType.Success, sim.wallMicros()));
         byte[] buffer = new byte[8192];
-        log.info("LLRP simulator: host connected on {}", link.describe());
         try {
-            if (!sim.claim(this)) {
-                log.info("LLRP simulator: refusing {}, another host is connected", link.describe());
-                send(session.connectionEvent(ConnectionAttemptStatusType.Failed_A_Client_Initiated_Connection_Already_Exists,
-                        sim.wallMicros()));
-                return;
-            }
-            send(session.connectionEvent(ConnectionAttemptStatusType.Success, sim.wallMicros()));
-            while (running) {
+            while (running()) {
                 int n = link.read(buffer);
                 if (n < 0) break;
                 if (n > 0) framer.feed(buffer, 0, n);
-                for (byte[] frame; running && (frame = framer.next()) != null; ) {
+                for (byte[] frame; running() && (frame = framer.next()) != null; ) {
                     LLRPMessage request = decode(frame);
                     if (request == null) continue;
                     for (LLRPMessage r : session.handle(request, sim.nowMs())) send(r);
                     if (session.closeRequested()) {
-                        running = false;
+                        hangUp();
                         break;
                     }
                 }
-                for (byte[] raw; running && (raw = injected.poll()) != null; ) link.write(raw);
-                if (running) for (LLRPMessage m : session.tick(sim.nowMs(), sim.wallMicros())) send(m);
+                for (byte[] raw; running() && (raw = injected.poll()) != null; ) link.write(raw);
+                if (running()) for (LLRPMessage m : session.tick(sim.nowMs(), sim.wallMicros())) send(m);
             }
         } catch (LlrpProtocolException e) {
             log.warn("LLRP simulator: closing {}: host sent {}", link.describe(), e.getMessage());
-        } catch (IOException e) {
-            if (running) log.info("LLRP simulator: connection {} ended: {}", link.describe(), e.getMessage());
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        } finally {
-            running = false;
-            link.close();
-            sim.connectionEnded(this);
-            closed.countDown();
-            log.info("LLRP simulator: host on {} disconnected", link.describe());
         }
     }
 
@@ -155,21 +103,8 @@ public final class LlrpSimConnection implements AutoCloseable {
     }
 
     private void send(LLRPMessage m) throws IOException, InterruptedException {
-        FaultPlan faults = sim.faults();
-        if (faults.silent()) {
-            log.debug("LLRP simulator: silent, not sending {}", m.getName());
-            return;
-        }
-        Optional<SimFault> fault = faults.next();
-        long delay = faults.replyDelayMs() + (fault.orElse(null) == SimFault.DELAY ? faults.delayMs() : 0);
-        if (delay > 0) Thread.sleep(delay);
-        SimFault f = fault.orElse(null);
-        if (f != null) log.info("LLRP simulator: {} on {}", f, m.getName());
-        if (f == SimFault.DISCONNECT) {
-            running = false;
-            link.close();
-            return;
-        }
+        SimFault f = nextFault(m.getName()).orElse(null);
+        if (f == SimFault.SILENCE || f == SimFault.DISCONNECT) return;
         if (f == SimFault.ERROR_REPLY) m = errorInstead(m);
         if (f == SimFault.EVENT_INSIDE_REPLY) link.write(encode(readerException("simulated reader exception event")));
         link.write(LlrpFaultRenderer.render(encode(m), f, random));
