@@ -1,13 +1,10 @@
 package org.autoid.pose.adapter.files;
 
-import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
 import org.autoid.pose.core.track.AntennaZones;
 import org.autoid.pose.core.track.Zone;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -25,28 +22,14 @@ import java.util.Set;
  * Every error names the file, the antenna and the key; nothing is half-read.
  */
 public final class AntennaZonesFile {
-    private static final ObjectMapper JSON = new ObjectMapper();
-
     private AntennaZonesFile() {}
 
     public static AntennaZones read(Path file) throws IOException {
-        String text;
-        try {
-            text = Files.readString(file);
-        } catch (IOException e) {
-            throw new IOException(file + ": cannot read antenna zones file (" + e.getMessage() + ")", e);
-        }
-        return parse(text, file.toString());
+        return parse(JsonFiles.read(file, "antenna zones file"), file.toString());
     }
 
     public static AntennaZones parse(String json, String source) throws IOException {
-        JsonNode root;
-        try {
-            root = JSON.readTree(json);
-        } catch (JsonProcessingException e) {
-            throw new IOException(source + ": not valid JSON (" + e.getOriginalMessage() + ")", e);
-        }
-        if (root == null || !root.isObject()) throw new IOException(source + ": antenna zones file must be a JSON object (antenna id → zone)");
+        JsonNode root = JsonFiles.object(json, source, "antenna zones file must be a JSON object (antenna id → zone)");
         if (root.isEmpty()) throw new IOException(source + ": no antenna zones in the file");
         Map<Integer, Zone> zones = new LinkedHashMap<>();
         List<String> bad = new ArrayList<>();

@@ -2,12 +2,10 @@ package org.autoid.pose.adapter.files;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.autoid.pose.core.geometry.CameraParams;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Iterator;
@@ -20,30 +18,17 @@ import java.util.Set;
  * the wrong type and out-of-range values are errors naming the file and the key.
  */
 public final class CameraFile {
-    private static final ObjectMapper JSON = new ObjectMapper();
     private static final List<String> REQUIRED = List.of("width", "height", "height_m", "fov_x_deg", "fov_y_deg", "tilt_x_deg", "tilt_y_deg", "lens_k");
     private static final Set<String> OPTIONAL = Set.of("cx", "cy");
 
     private CameraFile() {}
 
     public static CameraParams read(Path file) throws IOException {
-        String text;
-        try {
-            text = Files.readString(file);
-        } catch (IOException e) {
-            throw new IOException(file + ": cannot read camera file (" + e.getMessage() + ")", e);
-        }
-        return parse(text, file.toString());
+        return parse(JsonFiles.read(file, "camera file"), file.toString());
     }
 
     public static CameraParams parse(String json, String source) throws IOException {
-        JsonNode root;
-        try {
-            root = JSON.readTree(json);
-        } catch (JsonProcessingException e) {
-            throw new IOException(source + ": not valid JSON (" + e.getOriginalMessage() + ")", e);
-        }
-        if (root == null || !root.isObject()) throw new IOException(source + ": camera file must be a JSON object");
+        JsonNode root = JsonFiles.object(json, source, "camera file must be a JSON object");
         List<String> bad = new ArrayList<>();
         for (Iterator<String> it = root.fieldNames(); it.hasNext(); ) {
             String k = it.next();
@@ -68,13 +53,13 @@ public final class CameraFile {
     private static double num(JsonNode n, String k) { return n.get(k).asDouble(); }
 
     public static String toJson(CameraParams p) {
-        ObjectNode o = JSON.createObjectNode();
+        ObjectNode o = JsonFiles.JSON.createObjectNode();
         o.put("width", p.width()); o.put("height", p.height()); o.put("height_m", p.heightM());
         o.put("fov_x_deg", p.fovXDeg()); o.put("fov_y_deg", p.fovYDeg());
         o.put("tilt_x_deg", p.tiltXDeg()); o.put("tilt_y_deg", p.tiltYDeg()); o.put("lens_k", p.lensK());
         o.put("cx", p.cx()); o.put("cy", p.cy());
         try {
-            return JSON.writerWithDefaultPrettyPrinter().writeValueAsString(o) + "\n";
+            return JsonFiles.JSON.writerWithDefaultPrettyPrinter().writeValueAsString(o) + "\n";
         } catch (JsonProcessingException e) {
             throw new IllegalStateException(e);
         }
