@@ -11,6 +11,7 @@
 # 2. jpackage 17 installs under /opt/pose only, so the package is unpacked and packed again with
 #    what Debian expects elsewhere: /usr/bin/pose, the systemd units in /lib/systemd/system, the
 #    README, docs/install.md and example configs in /usr/share/doc/pose. Those files belong to the package (dpkg -S).
+#    The control file gains Recommends: the GStreamer plugins (jpackage 17 has no option for it).
 set -euo pipefail
 version=${1:?usage: build-deb.sh VERSION TARGET_DIR}
 target=$(cd "${2:?usage: build-deb.sh VERSION TARGET_DIR}" && pwd)
@@ -19,6 +20,11 @@ for tool in jpackage jdeps fakeroot dpkg-deb; do
   command -v "$tool" >/dev/null 2>&1 || { echo "build-deb: $tool not found (Debian: apt-get install openjdk-17-jdk-headless fakeroot)" >&2; exit 1; }
 done
 [ -f "$target/pose.jar" ] || { echo "build-deb: $target/pose.jar missing (the shade step makes it)" >&2; exit 1; }
+
+# What --camera-url rtsp://... and --camera-pipeline load at run time (docs/station.md; the list is
+# GstRuntime.DEBIAN_PACKAGES, and DebPackageIT checks the two agree). Recommends, not Depends: a
+# station on a webcam, a folder, MJPEG over HTTP or the simulator never loads GStreamer.
+recommends="gstreamer1.0-plugins-base, gstreamer1.0-plugins-good, gstreamer1.0-plugins-bad, gstreamer1.0-libav"
 
 # Debian versions: a '-' starts the Debian revision, and 0.1.0~SNAPSHOT sorts before 0.1.0.
 deb_version=${version//-/\~}
@@ -53,14 +59,16 @@ out="$target/$(basename "$jdeb")"
 root="$work/root"
 # One fakeroot session: files unpacked and packed again stay owned by root in the package.
 fakeroot -- bash -euo pipefail -c '
-  jdeb=$1 root=$2 here=$3 docs=$4 out=$5
+  jdeb=$1 root=$2 here=$3 docs=$4 out=$5 recommends=$6
   dpkg-deb -R "$jdeb" "$root"
+  grep -q "^Depends:" "$root/DEBIAN/control" || { echo "build-deb: jpackage wrote no Depends line" >&2; exit 1; }
+  sed -i "/^Depends:/a Recommends: $recommends" "$root/DEBIAN/control"
   cp -R "$here/root/." "$root/"
   mkdir -p "$root/usr/bin"
   ln -s /opt/pose/bin/pose "$root/usr/bin/pose"
   install -m 0644 "$docs/README.md" "$docs/docs/install.md" "$root/usr/share/doc/pose/"
   chmod -R u=rwX,go=rX "$root/lib" "$root/usr"
   dpkg-deb --build -Z"${DPKG_DEB_COMPRESSOR_TYPE:-gzip}" "$root" "$out" >/dev/null
-' build-deb "$jdeb" "$root" "$here" "$(cd "$here/../.." && pwd)" "$out"
+' build-deb "$jdeb" "$root" "$here" "$(cd "$here/../.." && pwd)" "$out" "$recommends"
 rm -rf "$work/jpackage" "$work/input"
 echo "build-deb: $out ($(du -h "$out" | cut -f1))"

@@ -1,5 +1,6 @@
 package org.autoid.pose.packaging;
 
+import org.autoid.pose.adapter.camera.GstRuntime;
 import org.autoid.pose.app.cli.PoseCommand;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -13,6 +14,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
@@ -103,6 +105,33 @@ class DebPackageIT {
             Result n = exec("sh", "-n", ctl.resolve(s).toString());
             assertThat(n.code()).as(s + ": " + n.err()).isZero();
         }
+    }
+
+    /**
+     * GStreamer is what {@code --camera-url rtsp://…} and {@code --camera-pipeline} load: recommended
+     * (apt installs it by default, {@code --no-install-recommends} leaves it out), never a dependency,
+     * and the same packages {@link GstRuntime#DEBIAN_PACKAGES} tells a user to install when it is missing.
+     */
+    @Test
+    void itRecommendsTheGStreamerPackagesTheCamerasNeed() throws Exception {
+        Path ctl = tmp.resolve("control-recommends");
+        assertThat(exec("dpkg-deb", "-e", deb.toString(), ctl.toString()).code()).isZero();
+        String control = Files.readString(ctl.resolve("control"));
+        List<String> recommends = Arrays.stream(field(control, "Recommends").split(",")).map(String::strip).toList();
+        assertThat(recommends).containsExactlyInAnyOrder(GstRuntime.DEBIAN_PACKAGES.split(" "));
+        assertThat(field(control, "Depends")).contains("adduser").doesNotContain("gstreamer");
+    }
+
+    /** One field of a control file (its continuation lines joined); fails when it is missing. */
+    static String field(String control, String name) {
+        StringBuilder value = null;
+        for (String line : control.split("\n")) {
+            if (value != null && (line.startsWith(" ") || line.startsWith("\t"))) value.append(' ').append(line.strip());
+            else if (value != null) break;
+            else if (line.startsWith(name + ":")) value = new StringBuilder(line.substring(name.length() + 1).strip());
+        }
+        assertThat(value).as("field " + name + " in the control file:\n" + control).isNotNull();
+        return value.toString();
     }
 
     @Test
