@@ -35,8 +35,6 @@ import java.util.function.UnaryOperator;
 public final class ClassroomFaults {
     /** A PML document without its Height (what "broken PML" serves). */
     static final String BROKEN_PML = "autoid/broken-box.pml";
-    /** The blur the camera fault adds: 8 px at 30°, about two modules on the paper's rig at 640×480. */
-    static final double BLUR_PX = 8, BLUR_DEG = 30;
 
     private final BooleanProperty tagOut = new SimpleBooleanProperty(this, "tagOut");
     private final BooleanProperty dropReplies = new SimpleBooleanProperty(this, "dropReplies");
@@ -90,23 +88,7 @@ public final class ClassroomFaults {
         if (tagOut.get()) s.simulator().clearTags();
         else if (s.tagInField() && s.simulator().field().all().isEmpty()) s.simulator().setTags(List.of(SimTag.of(s.epcHex(), 1)));
         boolean blur = motionBlur.get(), lamp = highlight.get();
-        s.camera().setEffects(blur || lamp ? spec -> effects(spec, blur, lamp) : UnaryOperator.identity());
-    }
-
-    private static org.autoid.pose.core.sim.SceneSpec effects(org.autoid.pose.core.sim.SceneSpec spec, boolean blur, boolean lamp) {
-        var b = spec.toBuilder();
-        if (blur) b.motion(BLUR_PX, BLUR_DEG);
-        if (lamp && spec.boxVisible()) {
-            // An overhead lamp's highlight on the glossy carton, beyond one end of the marker (issue 12's
-            // renderer); the same one on every frame of a placement (fixed seed).
-            try {
-                b.highlight(org.autoid.pose.core.sim.RealLight.besideMarker(spec, org.autoid.pose.core.sim.RealLight.Beside.END,
-                        new java.util.SplittableRandom(7)));
-            } catch (RuntimeException e) {
-                // the marker is not in view (or too small for a highlight beside it): nothing to light
-            }
-        }
-        return b.build();
+        s.camera().setEffects(blur || lamp ? new CameraFaults(blur, lamp) : UnaryOperator.identity());
     }
 
     /** The ONS as the chain sees it: the station's resolver, or one that answers nothing. */
