@@ -24,7 +24,8 @@ done
 # What --camera-url rtsp://... and --camera-pipeline load at run time (docs/station.md; the list is
 # GstRuntime.DEBIAN_PACKAGES, and DebPackageIT checks the two agree). Recommends, not Depends: a
 # station on a webcam, a folder, MJPEG over HTTP or the simulator never loads GStreamer.
-recommends="gstreamer1.0-plugins-base, gstreamer1.0-plugins-good, gstreamer1.0-plugins-bad, gstreamer1.0-libav"
+# libv4l-0: the webcam driver's native grabber loads libv4l2.so.0 (WebcamFrameSource.DEBIAN_PACKAGE).
+recommends="gstreamer1.0-plugins-base, gstreamer1.0-plugins-good, gstreamer1.0-plugins-bad, gstreamer1.0-libav, libv4l-0"
 
 # Debian versions: a '-' starts the Debian revision, and 0.1.0~SNAPSHOT sorts before 0.1.0.
 deb_version=${version//-/\~}

@@ -110,7 +110,8 @@ class DebPackageIT {
     /**
      * GStreamer is what {@code --camera-url rtsp://…} and {@code --camera-pipeline} load: recommended
      * (apt installs it by default, {@code --no-install-recommends} leaves it out), never a dependency,
-     * and the same packages {@link GstRuntime#DEBIAN_PACKAGES} tells a user to install when it is missing.
+     * and the same packages {@link GstRuntime#DEBIAN_PACKAGES} tells a user to install when it is missing;
+     * likewise the webcam driver's libv4l-0.
      */
     @Test
     void itRecommendsTheGStreamerPackagesTheCamerasNeed() throws Exception {
@@ -118,8 +119,10 @@ class DebPackageIT {
         assertThat(exec("dpkg-deb", "-e", deb.toString(), ctl.toString()).code()).isZero();
         String control = Files.readString(ctl.resolve("control"));
         List<String> recommends = Arrays.stream(field(control, "Recommends").split(",")).map(String::strip).toList();
-        assertThat(recommends).containsExactlyInAnyOrder(GstRuntime.DEBIAN_PACKAGES.split(" "));
-        assertThat(field(control, "Depends")).contains("adduser").doesNotContain("gstreamer");
+        List<String> wanted = new java.util.ArrayList<>(List.of(GstRuntime.DEBIAN_PACKAGES.split(" ")));
+        wanted.add(org.autoid.pose.adapter.camera.WebcamFrameSource.DEBIAN_PACKAGE);
+        assertThat(recommends).containsExactlyInAnyOrderElementsOf(wanted);
+        assertThat(field(control, "Depends")).contains("adduser").doesNotContain("gstreamer").doesNotContain("libv4l");
     }
 
     /** One field of a control file (its continuation lines joined); fails when it is missing. */

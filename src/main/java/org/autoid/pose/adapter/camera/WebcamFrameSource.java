@@ -21,6 +21,8 @@ import java.util.List;
  * exception — becomes a {@link FrameSourceException} with a message that says what to install.
  */
 public final class WebcamFrameSource implements FrameSource {
+    /** The Debian package whose {@code libv4l2.so.0} the default driver loads (the .deb recommends it). */
+    public static final String DEBIAN_PACKAGE = "libv4l-0";
     public static final Duration DISCOVERY_TIMEOUT = Duration.ofSeconds(5);
 
     static {
@@ -107,7 +109,7 @@ public final class WebcamFrameSource implements FrameSource {
     private static List<Webcam> webcams() throws FrameSourceException {
         if (v4lMissing()) {
             throw new FrameSourceException(FrameSourceException.Kind.UNAVAILABLE,
-                    "webcam-capture needs libv4l2.so.0 (Debian package libv4l-0), which is not installed" + hint());
+                    "webcam-capture needs libv4l2.so.0 (Debian package " + DEBIAN_PACKAGE + "), which is not installed" + hint());
         }
         try {
             return Webcam.getWebcams(DISCOVERY_TIMEOUT.toMillis());
