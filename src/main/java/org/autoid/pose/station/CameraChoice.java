@@ -90,7 +90,7 @@ public interface CameraChoice {
      * @param zones   the antennas' zones (none: one antenna reads the whole table)
      */
     record SimulatedTableRig(int width, int height, double fps, CameraParams camera, org.autoid.pose.core.sim.TableScript.Options script,
-                             org.autoid.pose.core.track.AntennaZones zones) implements CameraChoice {
+                             org.autoid.pose.core.track.AntennaZones zones) implements CameraChoice, TableRig {
         public SimulatedTableRig {
             Objects.requireNonNull(script, "script");
             Objects.requireNonNull(zones, "zones");
@@ -101,11 +101,44 @@ public interface CameraChoice {
             return owned.add(table()).camera();
         }
 
-        SimulatedTable table() {
+        @Override
+        public SimulatedTable table() {
             var scene = SimulatedStation.scene(width, height, 2);
             if (camera != null) scene = scene.toBuilder().camera(camera).build();
             var s = org.autoid.pose.core.sim.TableScript.demo(script, scene.camera().heightM());
             return new SimulatedTable(scene, s, zones, fps);
+        }
+    }
+
+    /** (issue 13) A simulated table the {@link StationBuilder} opens with its reader: the scripted one or the one placed by hand. */
+    interface TableRig {
+        SimulatedTable table();
+    }
+
+    /**
+     * (issue 13, the window) A {@link SimulatedTable} of boxes placed by hand: the window adds, removes,
+     * drags and turns them ({@link HandPlacedTable}), the simulated reader reads each on the antennas
+     * whose zones hold it, as on the scripted table.
+     *
+     * @param camera the camera the scene is rendered through; null: the paper's rig at width×height
+     */
+    record PlacedTableRig(int width, int height, double fps, CameraParams camera, HandPlacedTable boxes,
+                          org.autoid.pose.core.track.AntennaZones zones) implements CameraChoice, TableRig {
+        public PlacedTableRig {
+            Objects.requireNonNull(boxes, "boxes");
+            Objects.requireNonNull(zones, "zones");
+        }
+
+        @Override
+        public FrameSource open(Owned owned) {
+            return owned.add(table()).camera();
+        }
+
+        @Override
+        public SimulatedTable table() {
+            var scene = SimulatedStation.scene(width, height, 2);
+            if (camera != null) scene = scene.toBuilder().camera(camera).build();
+            return new SimulatedTable(scene, boxes, zones, fps);
         }
     }
 

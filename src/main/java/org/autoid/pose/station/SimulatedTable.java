@@ -7,6 +7,7 @@ import org.autoid.pose.adapter.reader.sim.BriSimulator;
 import org.autoid.pose.adapter.reader.sim.SimTag;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.sim.SceneSpec;
+import org.autoid.pose.core.sim.TableScene;
 import org.autoid.pose.core.sim.TableScript;
 import org.autoid.pose.core.track.AntennaZones;
 import org.autoid.pose.core.track.Zone;
@@ -30,7 +31,7 @@ public final class SimulatedTable implements AutoCloseable {
     private final AntennaZones zones;
     private List<SimTag> last = List.of();
 
-    public SimulatedTable(SceneSpec scene, TableScript script, AntennaZones zones, double fps) {
+    public SimulatedTable(SceneSpec scene, TableScene script, AntennaZones zones, double fps) {
         this.zones = zones;
         this.camera = new SimulatedTableCamera(scene, script, fps);
         camera.addStateListener(this::sync);

@@ -96,7 +96,7 @@ public final class StationBuilder {
                 sim = owned.add(rig.station(epc));
                 src = sim.camera();
                 if (solveWith == null) solveWith = sim.cameraParams();
-            } else if (camera instanceof CameraChoice.SimulatedTableRig rig) { // issue 13: several boxes, 1-4 antennas
+            } else if (camera instanceof CameraChoice.TableRig rig) { // issue 13: several boxes (scripted or placed by hand), 1-4 antennas
                 SimulatedTable table = owned.add(rig.table());
                 simTable = table;
                 src = table.camera();

@@ -5,6 +5,7 @@ import org.autoid.pose.core.geometry.Pose;
 import org.autoid.pose.core.sim.GroundTruth;
 import org.autoid.pose.core.sim.SceneRenderer;
 import org.autoid.pose.core.sim.SceneSpec;
+import org.autoid.pose.core.sim.TableScene;
 import org.autoid.pose.core.sim.TableScript;
 import org.autoid.pose.core.vision.image.RgbU8;
 
@@ -18,7 +19,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.function.Consumer;
 
 /**
- * The renderer as a camera on a table with several boxes ({@link TableScript}, issue 13): every
+ * The renderer as a camera on a table with several boxes ({@link TableScene}: the demo {@link TableScript} or boxes placed by hand, issue 13): every
  * grab renders the script at the seconds since the camera started, boxes and hands, and keeps the
  * ground truth per frame per box for the last {@value #TRUTH_HISTORY} frames ({@link #truthOf}).
  */
@@ -32,7 +33,7 @@ public final class SimulatedTableCamera implements FrameSource {
     public record FrameTruth(long seq, double scriptTimeS, List<BoxTruth> boxes) {}
 
     private final SceneSpec base;
-    private final TableScript script;
+    private final TableScene script;
     private final Pacer pacer;
     private final long startNanos = System.nanoTime();
     private final List<Consumer<List<TableScript.BoxState>>> listeners = new CopyOnWriteArrayList<>();
@@ -46,13 +47,13 @@ public final class SimulatedTableCamera implements FrameSource {
     private volatile boolean closed;
 
     /** @param base camera and effects (its own box is not drawn); {@code fps} 0 = as fast as it renders */
-    public SimulatedTableCamera(SceneSpec base, TableScript script, double fps) {
+    public SimulatedTableCamera(SceneSpec base, TableScene script, double fps) {
         this.base = Objects.requireNonNull(base, "base").toBuilder().boxVisible(false).build();
         this.script = Objects.requireNonNull(script, "script");
         this.pacer = new Pacer(fps);
     }
 
-    public TableScript script() {
+    public TableScene script() {
         return script;
     }
 
@@ -102,7 +103,7 @@ public final class SimulatedTableCamera implements FrameSource {
     public record Rendered(RgbU8 image, List<TableScript.BoxState> states, List<BoxTruth> boxes) {}
 
     /** Renders the script at {@code t} seconds over {@code base} (whose own box is ignored). Pure; for benches too. */
-    public static Rendered render(SceneSpec base, TableScript script, double t) {
+    public static Rendered render(SceneSpec base, TableScene script, double t) {
         List<TableScript.BoxState> states = script.at(t);
         List<SceneRenderer.Placed> placed = new ArrayList<>();
         List<BoxTruth> boxes = new ArrayList<>();

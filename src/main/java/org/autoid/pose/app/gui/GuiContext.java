@@ -180,26 +180,48 @@ public final class GuiContext implements AutoCloseable {
      */
     public void useStationTable(org.autoid.pose.core.sim.TableScript.Options script, org.autoid.pose.core.track.AntennaZones zones) {
         CameraParams cam = camera.get();
-        CameraChoice rig = new CameraChoice.SimulatedTableRig(cam.width(), cam.height(), options.fps(), null, script, zones);
+        startTable(new CameraChoice.SimulatedTableRig(cam.width(), cam.height(), options.fps(), null, script, zones), "simulated table");
+    }
+
+    private boolean startTable(CameraChoice rig, String label) {
+        CameraParams cam = camera.get();
         BuiltStation built;
         try {
             built = new StationBuilder(rig).reader(ReaderChoice.simulator()).ons(ons).cameraParams(cam).frames(liveLoop::gate).build();
         } catch (IOException | FrameSourceException | RuntimeException e) {
             model.error("station: " + e.getMessage());
-            return;
+            return false;
         }
         try {
             var table = built.table().orElseThrow();
-            switchTo(new StationFeed(model, built, null, true, "simulated table").withBoxTruth(seq -> {
+            switchTo(new StationFeed(model, built, null, true, label).withBoxTruth(seq -> {
                 var ft = table.camera().truthOf(seq);
                 return ft == null ? java.util.List.of() : ft.boxes();
             }), true);
             tableZones.set(table.zones());
             tableSource.set(true);
+            return true;
         } catch (RuntimeException e) {
             built.close();
             model.error("station: " + e.getMessage());
+            return false;
         }
+    }
+
+    private final ObjectProperty<org.autoid.pose.station.HandPlacedTable> placedTable = new SimpleObjectProperty<>(this, "placedTable");
+
+    /** The boxes placed by hand when the source is such a table (the table view adds, removes, drags, turns them), else null. */
+    public javafx.beans.property.ReadOnlyObjectProperty<org.autoid.pose.station.HandPlacedTable> placedTableProperty() { return placedTable; }
+
+    /**
+     * (issue 13, point 7) The live station on a simulated table whose boxes the table view places by
+     * hand: added, removed, dragged, turned, each of its own product; the simulated BRI reader with one
+     * antenna per zone reads the boxes on the table, the station tracks and binds them as any boxes.
+     */
+    public void usePlacedTable(org.autoid.pose.station.HandPlacedTable boxes, org.autoid.pose.core.track.AntennaZones zones) {
+        CameraParams cam = camera.get();
+        CameraChoice rig = new CameraChoice.PlacedTableRig(cam.width(), cam.height(), options.fps(), null, boxes, zones);
+        if (startTable(rig, "table placed by hand")) placedTable.set(boxes);
     }
 
     /**
@@ -296,6 +318,7 @@ public final class GuiContext implements AutoCloseable {
         simStation = null;
         tableZones.set(org.autoid.pose.core.track.AntennaZones.NONE); // issue 13: set again by useStationTable
         tableSource.set(false);
+        placedTable.set(null);
         faults.attach(null);
         restartLive = null;
         feed = f;

@@ -25,6 +25,7 @@ import org.autoid.pose.core.pose.FrameStatus;
 import org.autoid.pose.app.gui.model.FrameResult;
 import org.autoid.pose.app.gui.model.TrackRow;
 import org.autoid.pose.core.track.Zone;
+import org.autoid.pose.station.HandPlacedTable;
 import org.autoid.pose.station.TagResult;
 
 import java.util.ArrayList;
@@ -42,6 +43,15 @@ public final class TablePlanController {
     @FXML private Canvas plan;
     @FXML private ChoiceBox<Side> sideChoice;
     @FXML private Label planHint;
+    // issue 13: the boxes of a table placed by hand
+    @FXML private javafx.scene.layout.HBox boxesRow;
+    @FXML private javafx.scene.control.Button addBoxButton, removeBoxButton;
+    @FXML private ChoiceBox<HandPlacedTable.Product> productChoice;
+    @FXML private Label selectedLabel;
+    /** The selected box of the table placed by hand (its index there), -1 for none. */
+    private final javafx.beans.property.IntegerProperty selected = new javafx.beans.property.SimpleIntegerProperty(this, "selected", -1);
+    private int dragBox = -1;
+    private double[] dragBoxFrom;
     private GuiContext ctx;
     private boolean dark;
     // plan transform: screen = (ox + s·x, oy − s·y)
@@ -62,15 +72,26 @@ public final class TablePlanController {
             @Override public Side fromString(String t) { return null; }
         });
         sideChoice.setOnAction(e -> {
+            HandPlacedTable placed = ctx.placedTableProperty().get();
+            if (placed != null) { // the selected box of the table placed by hand is turned over
+                HandPlacedTable.Placed b = placedBox(placed, selected.get());
+                if (b != null && sideChoice.getValue() != null && sideChoice.getValue() != b.side()) placed.setSide(b.index(), sideChoice.getValue());
+                return;
+            }
             BoxPlacement p = ctx.placementProperty().get();
             if (sideChoice.getValue() != null && sideChoice.getValue() != p.sideUp())
                 ctx.moveBox(new BoxPlacement(sideChoice.getValue(), p.x(), p.y(), p.yawDeg()));
         });
-        sideChoice.disableProperty().bind(ctx.simulatedProperty().not().or(ctx.tableSourceProperty()));
-        planHint.textProperty().bind(javafx.beans.binding.Bindings.when(ctx.tableSourceProperty())
+        var placedSource = ctx.placedTableProperty().isNotNull();
+        sideChoice.disableProperty().bind(ctx.simulatedProperty().not().or(ctx.tableSourceProperty().and(placedSource.not()))
+                .or(placedSource.and(selected.lessThan(0))));
+        initPlacedBoxes(placedSource);
+        planHint.textProperty().bind(javafx.beans.binding.Bindings.when(placedSource)
+                .then("click a box to select it, drag to move it (it slides after the cursor), scroll to turn it")
+                .otherwise(javafx.beans.binding.Bindings.when(ctx.tableSourceProperty())
                 .then("the boxes follow the table script (dashed: truth, filled: found)")
                 .otherwise(javafx.beans.binding.Bindings.when(ctx.simulatedProperty())
-                .then("drag the box to move it, scroll to turn it").otherwise("the box moves with the camera's pose")));
+                .then("drag the box to move it, scroll to turn it").otherwise("the box moves with the camera's pose"))));
         ctx.model().framePoseProperty().addListener(o -> redraw());
         ctx.model().frameResultProperty().addListener(o -> { if (tableMode()) redraw(); }); // issue 13: several boxes
         ctx.tableZonesProperty().addListener(o -> redraw());
@@ -79,7 +100,7 @@ public final class TablePlanController {
         ctx.simulatedProperty().addListener(o -> redraw());
         plan.addEventHandler(MouseEvent.MOUSE_PRESSED, this::pressed);
         plan.addEventHandler(MouseEvent.MOUSE_DRAGGED, this::dragged);
-        plan.addEventHandler(MouseEvent.MOUSE_RELEASED, e -> dragStart = null);
+        plan.addEventHandler(MouseEvent.MOUSE_RELEASED, e -> { dragStart = null; dragBox = -1; });
         plan.addEventHandler(ScrollEvent.SCROLL, this::scrolled);
         redraw();
     }
@@ -95,12 +116,31 @@ public final class TablePlanController {
     public Point2D toTable(double cx, double cy) { return new Point2D((cx - ox) / s, (oy - cy) / s); }
 
     private void pressed(MouseEvent e) {
+        HandPlacedTable placed = ctx.placedTableProperty().get();
+        if (placed != null) { // a box of the table placed by hand: select it, drag it from where it is headed
+            dragStart = null;
+            HandPlacedTable.Placed b = boxAt(placed, toTable(e.getX(), e.getY()));
+            select(b == null ? -1 : b.index());
+            if (b == null) return;
+            dragBox = b.index();
+            dragBoxFrom = placed.target(b.index());
+            dragStart = toTable(e.getX(), e.getY());
+            return;
+        }
         if (!ctx.simulatedProperty().get() || ctx.tableSourceProperty().get()) return; // the table script moves its boxes
         dragStart = toTable(e.getX(), e.getY());
         dragFrom = ctx.placementProperty().get();
     }
 
     private void dragged(MouseEvent e) {
+        HandPlacedTable placed = ctx.placedTableProperty().get();
+        if (placed != null) {
+            if (dragStart == null || dragBox < 0 || dragBoxFrom == null || placed.target(dragBox) == null) return;
+            Point2D now = toTable(e.getX(), e.getY());
+            placed.moveTo(dragBox, dragBoxFrom[0] + now.getX() - dragStart.getX(), dragBoxFrom[1] + now.getY() - dragStart.getY());
+            redraw();
+            return;
+        }
         if (dragStart == null || !ctx.simulatedProperty().get()) return;
         Point2D now = toTable(e.getX(), e.getY());
         ctx.moveBox(new BoxPlacement(dragFrom.sideUp(), dragFrom.x() + now.getX() - dragStart.getX(),
@@ -108,6 +148,15 @@ public final class TablePlanController {
     }
 
     private void scrolled(ScrollEvent e) {
+        HandPlacedTable placed = ctx.placedTableProperty().get();
+        if (placed != null) { // the box under the cursor, else the selected one
+            if (e.getDeltaY() == 0) return;
+            HandPlacedTable.Placed b = boxAt(placed, toTable(e.getX(), e.getY()));
+            if (b == null) b = placedBox(placed, selected.get());
+            if (b != null) placed.turnTo(b.index(), b.yawDeg() + Math.signum(e.getDeltaY()) * 5);
+            redraw();
+            return;
+        }
         if (!ctx.simulatedProperty().get() || ctx.tableSourceProperty().get() || e.getDeltaY() == 0) return;
         BoxPlacement p = ctx.placementProperty().get();
         ctx.moveBox(new BoxPlacement(p.sideUp(), p.x(), p.y(), Pose.normalizeDeg(p.yawDeg() + Math.signum(e.getDeltaY()) * 5)));
@@ -250,7 +299,7 @@ public final class TablePlanController {
     /** Whether the source is the simulated table (its frames carry the truth per box) or has antenna zones. */
     private boolean tableMode() {
         FrameResult fr = ctx.model().getFrameResult();
-        return !ctx.tableZonesProperty().get().isEmpty() || (fr != null && !fr.boxes().isEmpty());
+        return ctx.placedTableProperty().get() != null || !ctx.tableZonesProperty().get().isEmpty() || (fr != null && !fr.boxes().isEmpty());
     }
 
     /**
@@ -276,7 +325,9 @@ public final class TablePlanController {
         }
         zonesDrawn = ctx.tableZonesProperty().get().zones().size();
         int boxes = 0, poses = 0;
-        if (fr == null) { boxesDrawn = 0; posesDrawn = 0; return; }
+        HandPlacedTable placed = ctx.placedTableProperty().get();
+        if (placed != null) boxes = drawPlaced(g, fg, placed);
+        if (fr == null) { boxesDrawn = boxes; posesDrawn = 0; return; }
         java.util.Map<String, BoxDimensions> dims = new java.util.HashMap<>();
         for (TagResult t : fr.tags()) t.info().ifPresent(i -> dims.put(t.epcHex(), i.dimensions()));
         BoxDimensions fallback = ctx.objectInfo().dimensions();
@@ -284,7 +335,7 @@ public final class TablePlanController {
         g.setLineDashes(4, 3);
         g.setLineWidth(1.5);
         for (var b : fr.boxes()) {
-            if (!b.present() || b.truth() == null) continue;
+            if (placed != null || !b.present() || b.truth() == null) continue;
             poly(g, footprint(dims.getOrDefault(b.epcHex(), fallback), b.truth().pose()), true);
             boxes++;
         }
@@ -306,6 +357,135 @@ public final class TablePlanController {
         }
         boxesDrawn = boxes;
         posesDrawn = poses;
+    }
+
+    // ---- issue 13, point 7: boxes placed by hand (add, remove, product, drag, turn) ----
+
+    private boolean syncingProduct;
+
+    private void initPlacedBoxes(javafx.beans.binding.BooleanBinding placedSource) {
+        boxesRow.visibleProperty().bind(placedSource);
+        boxesRow.managedProperty().bind(placedSource);
+        productChoice.getItems().setAll(HandPlacedTable.Product.values());
+        productChoice.setValue(HandPlacedTable.Product.SAMPLE);
+        productChoice.setConverter(new javafx.util.StringConverter<>() {
+            @Override public String toString(HandPlacedTable.Product p) { return p == null ? "" : p.classRef + " " + p.label; }
+            @Override public HandPlacedTable.Product fromString(String t) { return null; }
+        });
+        // choosing a product for the selected box puts a box of that product in its place (another EPC); with none selected it is the next box's
+        productChoice.setOnAction(e -> {
+            HandPlacedTable placed = ctx.placedTableProperty().get();
+            HandPlacedTable.Placed b = placed == null ? null : placedBox(placed, selected.get());
+            if (syncingProduct || b == null || productChoice.getValue() == null || productChoice.getValue() == b.product()) return;
+            select(placed.setProduct(b.index(), productChoice.getValue()));
+        });
+        removeBoxButton.disableProperty().bind(selected.lessThan(0));
+        selected.addListener(o -> showSelection());
+        ctx.placedTableProperty().addListener(o -> { select(-1); redraw(); });
+        showSelection();
+    }
+
+    public javafx.scene.control.Button addBoxButton() { return addBoxButton; }
+    public javafx.scene.control.Button removeBoxButton() { return removeBoxButton; }
+    public ChoiceBox<HandPlacedTable.Product> productChoice() { return productChoice; }
+    /** The selected box's index on the table placed by hand, -1 for none. */
+    public javafx.beans.property.ReadOnlyIntegerProperty selectedBoxProperty() { return selected; }
+
+    /** Selects box {@code index} of the table placed by hand (-1: none). */
+    public void select(int index) {
+        HandPlacedTable placed = ctx.placedTableProperty().get();
+        selected.set(placed != null && placedBox(placed, index) != null ? index : -1);
+        showSelection();
+        redraw();
+    }
+
+    private void showSelection() {
+        HandPlacedTable placed = ctx.placedTableProperty().get();
+        HandPlacedTable.Placed b = placed == null ? null : placedBox(placed, selected.get());
+        selectedLabel.setText(b == null ? "no box selected" : "box " + shortEpc(b.epcHex()));
+        if (b != null) {
+            syncingProduct = true;
+            try {
+                productChoice.setValue(b.product());
+                sideChoice.setValue(b.side());
+            } finally {
+                syncingProduct = false;
+            }
+        }
+    }
+
+    @FXML private void onAddBox() {
+        HandPlacedTable placed = ctx.placedTableProperty().get();
+        if (placed == null) return;
+        HandPlacedTable.Product p = productChoice.getValue() == null ? HandPlacedTable.Product.SAMPLE : productChoice.getValue();
+        select(placed.add(p));
+    }
+
+    @FXML private void onRemoveBox() {
+        HandPlacedTable placed = ctx.placedTableProperty().get();
+        if (placed == null || placedBox(placed, selected.get()) == null) return;
+        placed.remove(selected.get());
+        select(-1);
+    }
+
+    private static HandPlacedTable.Placed placedBox(HandPlacedTable t, int index) {
+        for (HandPlacedTable.Placed b : t.boxes()) if (b.index() == index) return b;
+        return null;
+    }
+
+    /** The box whose footprint holds the table point (the topmost: the last added), or null. */
+    private static HandPlacedTable.Placed boxAt(HandPlacedTable t, Point2D p) {
+        HandPlacedTable.Placed hit = null;
+        for (HandPlacedTable.Placed b : t.boxes())
+            if (inside(footprint(b.product().box, b.pose()), p.getX(), p.getY())) hit = b;
+        return hit;
+    }
+
+    private static boolean inside(List<double[]> poly, double x, double y) {
+        boolean in = false;
+        for (int i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+            double[] a = poly.get(i), b = poly.get(j);
+            if ((a[1] > y) != (b[1] > y) && x < (b[0] - a[0]) * (y - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
+        }
+        return in;
+    }
+
+    /** "12345.3" for the GID of class 12345, serial 3 (as the overlay writes it). */
+    static String shortEpc(String hex) {
+        try {
+            String uri = org.autoid.pose.core.autoid.Epc.fromHex(hex).toPureUri();
+            String[] f = uri.substring(uri.lastIndexOf(':') + 1).split("\\.");
+            return f.length >= 2 ? f[f.length - 2] + "." + f[f.length - 1] : uri;
+        } catch (RuntimeException e) {
+            return hex;
+        }
+    }
+
+    /** The boxes placed by hand where they are now (dashed; the selected one in blue, with where it slides to). */
+    private int drawPlaced(GraphicsContext g, Color fg, HandPlacedTable placed) {
+        int n = 0;
+        for (HandPlacedTable.Placed b : placed.boxes()) {
+            boolean sel = b.index() == selected.get();
+            g.setStroke(sel ? Color.rgb(40, 110, 230) : fg);
+            g.setLineWidth(sel ? 2.5 : 1.5);
+            g.setLineDashes(4, 3);
+            poly(g, footprint(b.product().box, b.pose()), true);
+            g.setLineDashes();
+            double[] to = placed.target(b.index());
+            if (sel && to != null && Math.hypot(to[0] - b.x(), to[1] - b.y()) > 0.002) {
+                Point2D a = toCanvas(b.x(), b.y()), c = toCanvas(to[0], to[1]);
+                g.setStroke(Color.rgb(40, 110, 230));
+                g.setLineWidth(1);
+                g.strokeLine(a.getX(), a.getY(), c.getX(), c.getY());
+                g.strokeOval(c.getX() - 3, c.getY() - 3, 6, 6);
+            }
+            Point2D c = toCanvas(b.x(), b.y());
+            g.setFill(sel ? Color.rgb(40, 110, 230) : fg);
+            g.setFont(Font.font(9));
+            g.fillText(shortEpc(b.epcHex()), c.getX() - 18, c.getY() - s * b.product().box.width() * 0.5 - 3);
+            n++;
+        }
+        return n;
     }
 
     /** A zone as table points: a polygon's own, a circle's as 48 points. */

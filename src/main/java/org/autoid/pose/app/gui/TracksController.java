@@ -23,7 +23,7 @@ public final class TracksController {
     @FXML private TableColumn<TrackRow, String> epcColumn, trackColumn, bindingColumn;
     @FXML private Spinner<Integer> boxesSpinner, antennasSpinner;
     @FXML private CheckBox sameClassCheck;
-    @FXML private Button useTableButton;
+    @FXML private Button useTableButton, placeByHandButton;
     private GuiContext ctx;
 
     void init(GuiContext ctx) {
@@ -41,6 +41,7 @@ public final class TracksController {
     public Spinner<Integer> antennasSpinner() { return antennasSpinner; }
     public CheckBox sameClassCheck() { return sameClassCheck; }
     public Button useTableButton() { return useTableButton; }
+    public Button placeByHandButton() { return placeByHandButton; }
 
     /**
      * The station on the simulated table ({@code station --sim --boxes N [--same-class] [--antennas N]}):
@@ -54,6 +55,21 @@ public final class TracksController {
             ctx.useStationTable(script, SimulatedTable.defaultZones(antennasSpinner.getValue()));
         } catch (IllegalArgumentException e) {
             ctx.model().error("simulated table: " + e.getMessage());
+        }
+    }
+
+    /**
+     * (issue 13, point 7) The station on a table whose boxes are placed by hand: the spinner's number of
+     * boxes to start with (same class or mixed), at rest; the table view then adds, removes, drags and
+     * turns single boxes and sets each one's product.
+     */
+    @FXML private void onPlaceByHand() {
+        try {
+            var boxes = org.autoid.pose.station.HandPlacedTable.of(boxesSpinner.getValue(), sameClassCheck.isSelected());
+            ctx.model().error(null);
+            ctx.usePlacedTable(boxes, SimulatedTable.defaultZones(antennasSpinner.getValue()));
+        } catch (IllegalArgumentException e) {
+            ctx.model().error("table placed by hand: " + e.getMessage());
         }
     }
 }

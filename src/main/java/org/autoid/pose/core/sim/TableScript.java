@@ -14,7 +14,7 @@ import java.util.SplittableRandom;
  * moments and never collide), a hand passes over their markers for a second at a time, then they
  * leave one by one; the cycle repeats. Pure and deterministic for its seed.
  */
-public final class TableScript {
+public final class TableScript implements TableScene {
     /** Where box {@code index} is at a time: side up, centre over (x, y), marker axis at yaw; or not on the table. */
     public record BoxState(int index, boolean present, Side side, double x, double y, double yawDeg, boolean occluded) {}
 
