@@ -35,15 +35,16 @@ public final class HandPlacedTable implements TableScene {
 
     /** The products of the embedded ONS table (docs/autoid.md): the PML a box's EPC class leads to. */
     public enum Product {
-        SAMPLE("box.pml (0.10 × 0.05 × 0.05 m)", 12345, SceneSuites.paperBox()),
-        SMALL("box-small.pml (0.08 × 0.04 × 0.05 m)", 12346, TableScript.SMALL_BOX);
+        SAMPLE("box.pml (0.10 × 0.05 × 0.05 m)", "12345 sample box", 12345, SceneSuites.paperBox()),
+        SMALL("box-small.pml (0.08 × 0.04 × 0.05 m)", "12346 small box", 12346, TableScript.SMALL_BOX);
 
-        public final String label;
+        public final String label, shortLabel;
         public final int classRef;
         public final BoxDimensions box;
 
-        Product(String label, int classRef, BoxDimensions box) {
+        Product(String label, String shortLabel, int classRef, BoxDimensions box) {
             this.label = label;
+            this.shortLabel = shortLabel;
             this.classRef = classRef;
             this.box = box;
         }

@@ -44,7 +44,7 @@ public final class TablePlanController {
     @FXML private ChoiceBox<Side> sideChoice;
     @FXML private Label planHint;
     // issue 13: the boxes of a table placed by hand
-    @FXML private javafx.scene.layout.HBox boxesRow;
+    @FXML private javafx.scene.layout.FlowPane boxesRow;
     @FXML private javafx.scene.control.Button addBoxButton, removeBoxButton;
     @FXML private ChoiceBox<HandPlacedTable.Product> productChoice;
     @FXML private Label selectedLabel;
@@ -369,7 +369,7 @@ public final class TablePlanController {
         productChoice.getItems().setAll(HandPlacedTable.Product.values());
         productChoice.setValue(HandPlacedTable.Product.SAMPLE);
         productChoice.setConverter(new javafx.util.StringConverter<>() {
-            @Override public String toString(HandPlacedTable.Product p) { return p == null ? "" : p.classRef + " " + p.label; }
+            @Override public String toString(HandPlacedTable.Product p) { return p == null ? "" : p.shortLabel; }
             @Override public HandPlacedTable.Product fromString(String t) { return null; }
         });
         // choosing a product for the selected box puts a box of that product in its place (another EPC); with none selected it is the next box's

@@ -17,7 +17,9 @@ import java.util.Set;
  *     box class inside their gate ({@link TrackerConfig#gateM}), nearest pairs first;</li>
  * <li>tentative tracks take theirs;</li>
  * <li>lost tracks (unseen longer than {@code followS}) take a remaining sighting only when the
- *     match is unique both ways inside their grown gate (a box moved under a hand), else none;</li>
+ *     match is unique both ways inside their grown gate (a box moved under a hand), else none; a
+ *     track unseen no longer than {@code briefMissS} whose marker is back inside its follow gate was
+ *     only missed: it is followed on, not re-acquired;</li>
  * <li>the rest start tentative tracks.</li>
  * </ol>
  * A tentative track is born after k sightings; a lost one dies after the timeout. A sighting inside
@@ -99,7 +101,9 @@ public final class Tracker {
 
         // 3. lost tracks: unique matches both ways only, among sightings no track follows (a marker that appears)
         List<T> lost = new ArrayList<>();
-        for (T tr : tracks) if (tr.state == TrackState.LOST && t - tr.lastSeenAt > cfg.followS()) lost.add(tr);
+        // (every live track unseen longer than followS: one not yet marked lost — followed in the last frame, missed in this
+        // gap — fell through every pass before, and its marker started a new track: a rebirth out of one missed detection)
+        for (T tr : tracks) if (tr.state.live() && t - tr.lastSeenAt > cfg.followS()) lost.add(tr);
         int[] claim = new int[m];
         int[] pick = new int[lost.size()];
         for (int i = 0; i < lost.size(); i++) {
@@ -120,9 +124,17 @@ public final class Tracker {
             int s = pick[i];
             if (s >= 0 && claim[s] == 1) {
                 T tr = lost.get(i);
-                tr.lostFrom = tr.lastSeenAt;
-                tr.take(sightings.get(s), s, t);
-                tr.reacquiredAt = t;
+                Sighting si = sightings.get(s);
+                double[] p = tr.predict(t);
+                // a brief miss, the marker back inside the follow gate: followed on (no re-acquisition, nothing held)
+                boolean brief = t - tr.lastSeenAt <= cfg.briefMissS()
+                        && Math.min(si.distance(p[0], p[1]), si.distance(tr.x, tr.y)) <= cfg.gateM();
+                double from = tr.lastSeenAt;
+                tr.take(si, s, t);
+                if (!brief) {
+                    tr.lostFrom = from;
+                    tr.reacquiredAt = t;
+                }
                 tr.state = TrackState.CONFIRMED;
                 used[s] = true;
             }

@@ -59,12 +59,16 @@ class GuiTableBoxesTest extends GuiTestSupport {
             List<String> l = window.controller().live().overlayLabels();
             return l.stream().anyMatch(s -> s.startsWith("12345.1 · T")) && l.stream().anyMatch(s -> s.startsWith("12346.2 · T"));
         });
-        // The Tracks panel: both EPCs, distinct tracks, each with its rule.
+        // The Tracks panel: both EPCs, distinct tracks, each with its rule — in one frame's rows (a row read a frame
+        // later may be a state between poses: a track being born).
+        List<List<TrackRow>> seen = new java.util.ArrayList<>();
         waitUntil("both tags bound in the Tracks panel", 60, () -> {
-            List<TrackRow> rows = window.controller().tracks().table().getItems();
-            return rows.stream().anyMatch(r -> r.epc().equals(A) && r.bound()) && rows.stream().anyMatch(r -> r.epc().equals(B) && r.bound());
+            List<TrackRow> rows = List.copyOf(window.controller().tracks().table().getItems());
+            boolean both = rows.stream().anyMatch(r -> r.epc().equals(A) && r.bound()) && rows.stream().anyMatch(r -> r.epc().equals(B) && r.bound());
+            if (both) seen.add(rows);
+            return both;
         });
-        List<TrackRow> rows = fx(() -> List.copyOf(window.controller().tracks().table().getItems()));
+        List<TrackRow> rows = seen.get(seen.size() - 1);
         TrackRow a = rows.stream().filter(r -> r.epc().equals(A)).findFirst().orElseThrow();
         TrackRow b = rows.stream().filter(r -> r.epc().equals(B)).findFirst().orElseThrow();
         assertThat(a.trackId()).isNotEqualTo(b.trackId());

@@ -64,6 +64,11 @@ class GuiTablePlacedByHandTest extends GuiTestSupport {
         return waitForFrame(what, 90, f -> posedAt(f, b.epcHex(), b.x(), b.y(), 0.003) != null);
     }
 
+    /** An angle difference in (-180, 180] degrees. */
+    private static double turn(double d) {
+        return d - 360 * Math.ceil((d - 180) / 360);
+    }
+
     private static boolean inField(FrameResult f, String epcHex) {
         return f.tags().stream().anyMatch(t -> t.epcHex().equals(epcHex));
     }
@@ -111,6 +116,21 @@ class GuiTablePlacedByHandTest extends GuiTestSupport {
         HandPlacedTable.Placed dragged = fx(() -> boxes.boxes().get(1));
         f = waitPosed("the dragged box's pose under its own EPC at the new place", dragged);
         assertThat(posedAt(f, dragged.epcHex(), dragged.x(), dragged.y(), 0.003).boundBy()).isNotNull();
+        // The wheel over it turns it; its pose follows, still under its EPC.
+        double poseYaw0 = posedAt(f, dragged.epcHex(), dragged.x(), dragged.y(), 0.003).pose().estimate().pose().yawDeg();
+        robot.moveTo(fx(() -> plan.canvas().localToScreen(plan.toCanvas(dragged.x(), dragged.y())))).scroll(2, javafx.geometry.VerticalDirection.UP);
+        double yaw = fx(() -> boxes.boxes().get(1).yawDeg());
+        assertThat(Math.abs(turn(yaw - dragged.yawDeg()))).isGreaterThanOrEqualTo(5);
+        waitForFrame("the turned box's pose", 60, fr -> {
+            TagResult t = posedAt(fr, dragged.epcHex(), dragged.x(), dragged.y(), 0.003);
+            return t != null && Math.abs(turn(t.pose().estimate().pose().yawDeg() - poseYaw0
+                    - (yaw - dragged.yawDeg()))) < 1.5;
+        });
+        try {
+            shootSmall(stage.getScene(), "table-by-hand.png");
+        } catch (java.io.IOException e) {
+            throw new AssertionError(e);
+        }
 
         // The first box becomes the other product: another EPC (class 12346), bound by module; the old one departs.
         fxRun(() -> plan.select(first.index()));

@@ -188,4 +188,54 @@ class TrackerBinderTest {
         assertThat(bf.tag("A").reportable()).isTrue();
         assertThat(reborn).isGreaterThan(0);
     }
+
+    /**
+     * One box in the window at a low frame rate (7 frames/s: a loaded machine, or the window's 8): one
+     * missed detection leaves the track unseen longer than the follow time. Its marker must go back to
+     * the same track, bound and reportable in that frame — not start a new track (it used to fall
+     * between the follow and lost passes) that is born two frames later and held until a read.
+     */
+    @Test
+    void oneMissedDetectionAtALowFrameRateKeepsTheTrackAndItsBindingReportable() {
+        for (double fps : new double[] {7, 8, 12}) {
+            Tracker tr = new Tracker();
+            Binder b = new Binder(BinderConfig.DEFAULT, tr, AntennaZones.NONE);
+            List<FieldTag> field = List.of(FieldTag.of("A", BOX, 0));
+            long first = -1;
+            for (int i = 0; i < 40; i++) {
+                double t = i * 1.15 / fps; // frames a little late, as on a loaded machine
+                double lastRead = Math.floor(t / 0.25) * 0.25;
+                boolean miss = i == 20 || i == 30 || i == 31 && fps == 12;
+                TrackFrame f = tr.update(t, miss ? List.of() : sightings(new double[] {0.05 + 0.002 * Math.sin(i), 0}));
+                TagBinding tb = b.update(f, field, lastRead).tag("A");
+                if (i == 5) first = tb.trackId();
+                if (i < 5) continue;
+                assertThat(f.tracks()).as("fps %.0f frame %d", fps, i).hasSize(1);
+                assertThat(tb.trackId()).as("fps %.0f frame %d", fps, i).isEqualTo(first);
+                assertThat(tb.reportable()).as("fps %.0f frame %d: %s", fps, i, tb.reason()).isTrue();
+            }
+        }
+    }
+
+    /** A real loss stays one: the track back after a one-second hand, 40 mm from where it was, is held until a read. */
+    @Test
+    void aTrackBackAfterALongerLossIsStillHeldUntilARead() {
+        Tracker tr = new Tracker();
+        Binder b = new Binder(BinderConfig.DEFAULT, tr, AntennaZones.NONE);
+        List<FieldTag> field = List.of(FieldTag.of("A", BOX, 0));
+        double t = 0;
+        for (int i = 0; i < 10; i++, t += DT) b.update(tr.update(t, sightings(new double[] {0, 0})), field, t);
+        for (int i = 0; i < 20; i++, t += DT) b.update(tr.update(t, List.of()), field, 0.2); // 0.67 s under a hand
+        TagBinding tb = b.update(tr.update(t, sightings(new double[] {0.04, 0})), field, 0.2).tag("A");
+        assertThat(tb.bound()).isTrue();
+        assertThat(tb.held()).isTrue();
+        // a brief miss (0.4 s) with the marker back inside the follow gate is not held
+        Tracker tr2 = new Tracker();
+        Binder b2 = new Binder(BinderConfig.DEFAULT, tr2, AntennaZones.NONE);
+        t = 0;
+        for (int i = 0; i < 10; i++, t += DT) b2.update(tr2.update(t, sightings(new double[] {0, 0})), field, t);
+        for (int i = 0; i < 12; i++, t += DT) b2.update(tr2.update(t, List.of()), field, 0.2);
+        tb = b2.update(tr2.update(t, sightings(new double[] {0.01, 0})), field, 0.2).tag("A");
+        assertThat(tb.reportable()).isTrue();
+    }
 }
