@@ -138,7 +138,7 @@ public final class FrameAnalyzer {
         this.detector = new RegionSearch(detector, fullFrameEvery);
         CameraModel cm = paperModel ? new PaperCamera(camera) : new ExactCamera(camera);
         this.matcher = new BoxMatcher(new PoseFinder(new PoseSolver(cm, moduleTolerance)));
-        this.identity = new TableTracker(matcher, TrackerConfig.DEFAULT, BinderConfig.DEFAULT, zones);
+        this.identity = new TableTracker(matcher, TrackerConfig.DEFAULT, BinderConfig.STATION, zones); // reads stamped by their request (Station)
     }
 
     /** The analyzer a station with this configuration uses. */

@@ -126,7 +126,8 @@ public final class Station implements AutoCloseable {
             if (s.state() == org.autoid.pose.adapter.reader.ConnectionState.CONNECTED) readFailing = false;
             publish(new ReaderEvent(Instant.now(), s, ""));
         });
-        poller = new TagPoller(cfg.reader(), cfg.pollPeriod(), cfg.misses(), new TagPoller.Listener() {
+        StampedReader stamped = new StampedReader(cfg.reader()); // issue 13: each read stamped with its request, the safe side of the read
+        poller = new TagPoller(stamped, cfg.pollPeriod(), cfg.misses(), new TagPoller.Listener() {
             @Override
             public void onArrival(TagRead tag) {
                 arrived(tag);
@@ -144,7 +145,7 @@ public final class Station implements AutoCloseable {
 
             @Override
             public void onRead(java.util.Set<TagRead> seen) {
-                reads.read(seen, Instant.now());
+                reads.read(seen, stamped.lastRequest() != null ? stamped.lastRequest() : Instant.now());
             }
 
             @Override

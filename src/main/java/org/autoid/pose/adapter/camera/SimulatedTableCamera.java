@@ -79,7 +79,8 @@ public final class SimulatedTableCamera implements FrameSource {
 
     @Override
     public String describe() {
-        return "simulated table " + base.camera().width() + "x" + base.camera().height() + " (" + script.actors().size() + " boxes)";
+        return "simulated table " + base.camera().width() + "x" + base.camera().height()
+                + (script instanceof TableScript ? " (" + script.actors().size() + " boxes)" : " (boxes placed by hand)");
     }
 
     @Override

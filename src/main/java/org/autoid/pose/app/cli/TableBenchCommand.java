@@ -107,6 +107,8 @@ final class TableBenchCommand {
                 score.binding(b);
             } else if (e instanceof TagArrivedEvent a) {
                 score.arrived(a.tag().epcHex());
+            } else if (e instanceof org.autoid.pose.station.TagDepartedEvent d) {
+                score.departed(d.lastSeen().epcHex());
             } else if (e instanceof org.autoid.pose.station.CameraEvent c && c.state() == org.autoid.pose.station.CameraEvent.State.ENDED) {
                 ended.countDown();
             }
@@ -177,20 +179,38 @@ final class TableBenchCommand {
     private static final class Score {
         long frames, inView, inViewBound, correct, okPoses, swaps, wrong, results, ambiguous;
         final Map<String, Integer> sinceArrival = new HashMap<>();
+        /** Frames since the arrival that waited for the tag's ONS/PML lookup (the class's first tag only: lookups are cached per class). */
+        final Map<String, Integer> lookupFrames = new HashMap<>();
+        final List<Integer> latencyWithLookup = new ArrayList<>();
         final Map<String, Boolean> bound = new HashMap<>();
         final List<Integer> latency = new ArrayList<>();
         final Map<String, Integer> whyAmbiguous = new HashMap<>();
         final List<double[]> times = new ArrayList<>(); // latency, detect, track
 
         final Map<String, Integer> whyUnbound = new HashMap<>(), boundBy = new HashMap<>();
+        /** Where the box-frames in view once bound that were not correct went (what, and whether just after a hand or near another box). */
+        final Map<String, Integer> misses = new HashMap<>();
+        /** Frames since each box was last under a hand (absent: never). */
+        final Map<String, Integer> sinceHand = new HashMap<>();
 
         synchronized void binding(org.autoid.pose.station.TagBindingEvent b) {
             if (b.kind().equals("bound")) boundBy.merge(b.boundBy(), 1, Integer::sum);
             else whyUnbound.merge(b.reason().replaceAll("[0-9.]+", "#"), 1, Integer::sum);
         }
 
+        /**
+         * A departed tag is no longer bound: the box's frames in view before its next arrival are not "once bound"
+         * (counted so, they were every re-arriving box's frames before the read that brings its tag back).
+         */
+        synchronized void departed(String epc) {
+            bound.remove(epc);
+            sinceArrival.remove(epc);
+            lookupFrames.remove(epc);
+        }
+
         synchronized void arrived(String epc) {
             sinceArrival.put(epc, 0);
+            lookupFrames.put(epc, 0);
             bound.remove(epc);
         }
 
@@ -210,13 +230,18 @@ final class TableBenchCommand {
                     String why = r.message().replaceAll("[0-9.]+", "#");
                     whyAmbiguous.merge(why.length() > 150 ? why.substring(0, 150) : why, 1, Integer::sum);
                 }
-                sinceArrival.computeIfPresent(r.epcHex(), (k, v) -> v + 1);
+                // frames waiting for the ONS/PML lookup are counted apart: no rule can bind a box of a class not known yet
+                if (r.status() == TagResult.Status.LOOKUP_PENDING) lookupFrames.computeIfPresent(r.epcHex(), (k, v) -> v + 1);
+                else sinceArrival.computeIfPresent(r.epcHex(), (k, v) -> v + 1);
                 if (r.status() != TagResult.Status.OK) continue;
                 okPoses++;
                 if (!bound.containsKey(r.epcHex())) {
                     bound.put(r.epcHex(), true);
                     Integer s = sinceArrival.get(r.epcHex());
-                    if (s != null) latency.add(s);
+                    if (s != null) {
+                        latency.add(s);
+                        latencyWithLookup.add(s + lookupFrames.getOrDefault(r.epcHex(), 0));
+                    }
                 }
                 Pose p = r.pose().estimate().pose();
                 SimulatedTableCamera.BoxTruth mine = truthByEpc.get(r.epcHex());
@@ -228,16 +253,36 @@ final class TableBenchCommand {
                 }
             }
             for (SimulatedTableCamera.BoxTruth b : t.boxes()) {
+                if (b.present() && b.occluded()) sinceHand.put(b.epcHex(), 0);
+                else sinceHand.computeIfPresent(b.epcHex(), (k, v) -> v + 1);
+            }
+            for (SimulatedTableCamera.BoxTruth b : t.boxes()) {
                 if (!b.present() || b.occluded() || !b.truth().markerInFrame()) continue;
                 inView++;
                 if (!bound.containsKey(b.epcHex())) continue;
                 inViewBound++;
                 TagResult r = byEpc.get(b.epcHex());
-                if (r == null || r.status() != TagResult.Status.OK) continue;
-                Pose p = r.pose().estimate().pose(), q = b.truth().pose();
-                double dp = p.centre().minus(q.centre()).norm();
-                double dy = Math.abs(Pose.normalizeDeg(p.yawDeg() - q.yawDeg() + 180) - 180);
-                if (p.sideUp() == q.sideUp() && dp <= 0.002 && dy <= 1.0) correct++;
+                String miss;
+                if (r == null) miss = "tag not in the field";
+                else if (r.status() == TagResult.Status.OK) {
+                    Pose p = r.pose().estimate().pose(), q = b.truth().pose();
+                    double dp = p.centre().minus(q.centre()).norm();
+                    double dy = Math.abs(Pose.normalizeDeg(p.yawDeg() - q.yawDeg() + 180) - 180);
+                    if (p.sideUp() == q.sideUp() && dp <= 0.002 && dy <= 1.0) {
+                        correct++;
+                        continue;
+                    }
+                    miss = p.sideUp() != q.sideUp() ? "ok, wrong side" : "ok, > 2 mm or > 1 deg";
+                } else if (r.status() == TagResult.Status.AMBIGUOUS && r.trackId() >= 0) miss = "held (bound, re-acquired or inherited after the last read)";
+                else if (r.status() == TagResult.Status.AMBIGUOUS) miss = "ambiguous, unbound";
+                else if (r.status() == TagResult.Status.NO_MARKER && r.trackId() >= 0) miss = "no-marker, bound track not seen (marker not detected)";
+                else miss = r.status().word;
+                Integer h = sinceHand.get(b.epcHex());
+                double near = Double.MAX_VALUE;
+                for (SimulatedTableCamera.BoxTruth o : t.boxes())
+                    if (o != b && o.present() && o.truth() != null) near = Math.min(near, o.truth().pose().centre().minus(b.truth().pose().centre()).norm());
+                misses.merge(miss + (h != null && h <= 15 ? " | within 15 frames after a hand" : "") + (near < 0.1 ? " | another box within 0.1 m" : ""),
+                        1, Integer::sum);
             }
         }
 
@@ -262,8 +307,11 @@ final class TableBenchCommand {
                 o.put("box_frames_in_view", inView); o.put("box_frames_in_view_bound", inViewBound); o.put("correct", correct);
                 o.put("correct_share_once_bound", correctShare); o.put("ok_poses", okPoses); o.put("swaps", swaps); o.put("wrong_poses", wrong);
                 o.put("ambiguous_share", ambShare); o.put("bind_frames_median", b[0]); o.put("bind_frames_max", maxBind);
+                o.put("bind_frames_max_with_lookup", latencyWithLookup.stream().mapToInt(Integer::intValue).max().orElse(-1));
                 o.put("track_ms_median", k[0]); o.put("track_ms_p95", k[1]); o.put("latency_median_ms", l[0]); o.put("latency_p95_ms", l[1]);
                 o.put("detect_median_ms", d[0]); o.put("detect_p95_ms", d[1]); o.put("render_s", renderS); o.put("frames_rendered", rendered);
+                ObjectNode m = o.putObject("not_correct_once_bound");
+                misses.forEach(m::put);
                 out.println(new ObjectMapper().writeValueAsString(o));
             } else {
                 out.printf(Locale.ROOT, "table bench: %d boxes%s, %s polled every %d ms, %dx%d at %.0f fps, %.1f s played (%d frames rendered beforehand in %.1f s), %d processors%n",
@@ -273,7 +321,9 @@ final class TableBenchCommand {
                 out.printf(Locale.ROOT, "box-frames  %d with the marker in view, %d of them bound, %d correct (right EPC, <= 2 mm, <= 1 deg): %.2f %% once bound%n",
                         inView, inViewBound, correct, 100 * correctShare);
                 out.printf(Locale.ROOT, "identity    %d ok poses, %d swaps, %d wrong, ambiguous %.1f %% of results%n", okPoses, swaps, wrong, 100 * ambShare);
-                out.printf(Locale.ROOT, "binding     frames from the arrival's read to the first pose: median %.0f, max %.0f (%d arrivals)%n", b[0], maxBind, latency.size());
+                out.printf(Locale.ROOT, "binding     frames from the arrival's read to the first pose: median %.0f, max %.0f (%d arrivals: %s)%n", b[0], maxBind, latency.size(),
+                        latency);
+                out.printf(Locale.ROOT, "            with the frames waiting for the class's ONS/PML lookup: %s%n", latencyWithLookup);
                 out.printf(Locale.ROOT, "%-22s %10s %10s%n", "", "median ms", "p95 ms");
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "latency capture->event", l[0], l[1]);
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "  detect", d[0], d[1]);
@@ -283,6 +333,8 @@ final class TableBenchCommand {
                         .forEach(e -> out.printf(Locale.ROOT, "unbound     %6d x %s%n", e.getValue(), e.getKey()));
                 whyAmbiguous.entrySet().stream().sorted(Map.Entry.<String, Integer>comparingByValue().reversed()).limit(5)
                         .forEach(e -> out.printf(Locale.ROOT, "ambiguous   %6d x %s%n", e.getValue(), e.getKey()));
+                misses.entrySet().stream().sorted(Map.Entry.<String, Integer>comparingByValue().reversed())
+                        .forEach(e -> out.printf(Locale.ROOT, "not correct %6d x %s%n", e.getValue(), e.getKey()));
             }
             out.flush();
         }

@@ -11,6 +11,13 @@ package org.autoid.pose.core.track;
 public record BinderConfig(double arrivalWindowS, double tooCloseM, double zoneSettleS, double readLagS) {
     public static final BinderConfig DEFAULT = new BinderConfig(2.0, 0.03, 0.3, 0.02);
 
+    /**
+     * The station's: its reads are stamped with when they were asked for, not answered (the read lies
+     * between), so the lag only has to cover the clocks — a camera's capture time mapped onto the wall
+     * clock — not the read itself: 5 ms instead of 20.
+     */
+    public static final BinderConfig STATION = new BinderConfig(2.0, 0.03, 0.3, 0.005);
+
     public BinderConfig {
         if (!(arrivalWindowS > 0)) throw new IllegalArgumentException("arrival window must be > 0 s, was " + arrivalWindowS);
         if (!(tooCloseM >= 0)) throw new IllegalArgumentException("too-close distance must be >= 0 m, was " + tooCloseM);

@@ -59,13 +59,19 @@ class NoSwapProperties {
 
     @Property(tries = 300)
     void randomScriptsNeverSwap(@ForAll("scripts") List<Action> script, @ForAll boolean zones, @ForAll @IntRange(max = 8) int missPercent,
-                                @ForAll long seed) {
-        Referee ref = run(script, zones ? TWO_ZONES : AntennaZones.NONE, missPercent / 100.0, seed);
+                                @ForAll long seed, @ForAll boolean stationLag) {
+        // stationLag: the station's binder (reads stamped by their request, 5 ms lag); this world's reads are instants
+        Referee ref = run(script, zones ? TWO_ZONES : AntennaZones.NONE, missPercent / 100.0, seed,
+                stationLag ? BinderConfig.STATION : BinderConfig.DEFAULT);
         assertThat(ref.swapLog).as("script %s", script).isEmpty();
     }
 
     /** Plays a script at 30 frames/s; the world refuses what is not physical (overlaps, leaving the table). */
     static Referee run(List<Action> script, AntennaZones zones, double miss, long seed) {
+        return run(script, zones, miss, seed, BinderConfig.DEFAULT);
+    }
+
+    static Referee run(List<Action> script, AntennaZones zones, double miss, long seed, BinderConfig bc) {
         int n = 5;
         String[] epc = new String[n];
         for (int i = 0; i < n; i++) epc[i] = Epc.parse("urn:epc:id:gid:95100000.12345." + (i + 1)).toHex();
@@ -74,21 +80,29 @@ class NoSwapProperties {
         double[] x = new double[n], y = new double[n], vx = new double[n], vy = new double[n], moveUntil = new double[n],
                 occludedUntil = new double[n], flipAt = new double[n];
         java.util.Arrays.fill(side, 1);
-        double[] departedAt = new double[n];
-        java.util.Arrays.fill(departedAt, Double.NEGATIVE_INFINITY);
+        List<double[]> departures = new ArrayList<>(); // {t, x, y} of every departure: a box may leave twice within a second
         java.util.Arrays.fill(flipAt, -1);
         TableWorld world = new TableWorld(zones, 0.0005, seed);
-        Referee ref = new Referee(TrackerConfig.DEFAULT, BinderConfig.DEFAULT, zones);
+        Referee ref = new Referee(TrackerConfig.DEFAULT, bc, zones);
         double t = 0, fps = 30;
         List<Action> all = new ArrayList<>(script);
         all.add(new Wait(3));
         for (Action a : all) {
             if (a instanceof Arrive ar) {
                     if (present[ar.box()] || !free(ar.x(), ar.y(), ar.box(), present, x, y)) continue;
+                    // No box shows where another was lifted less than a second before (a hand has to bring it): the place
+                    // of the departure counts even when that box is back elsewhere since (a departed box may re-arrive at once;
+                    // without this, box 0 lifted and put down 0.2 m away let box 2 show where box 0 had stood, in the same frame).
+                    // A box put down hidden there shows only when that second is over.
                     boolean vacated = false;
-                    for (int j = 0; j < n; j++)
-                        if (!present[j] && t - departedAt[j] < 1.0 && Math.hypot(ar.x() - x[j], ar.y() - y[j]) < 0.09) vacated = true;
+                    double revealAt = -1;
+                    for (double[] d : departures)
+                        if (t - d[0] < 1.0 && Math.hypot(ar.x() - d[1], ar.y() - d[2]) < 0.09) {
+                            if (t < occludedUntil[ar.box()]) revealAt = Math.max(revealAt, d[0] + 1.0);
+                            else vacated = true;
+                        }
                     if (vacated) continue;
+                    if (revealAt > 0) occludedUntil[ar.box()] = Math.max(occludedUntil[ar.box()], revealAt);
                     present[ar.box()] = true;
                     x[ar.box()] = ar.x();
                     y[ar.box()] = ar.y();
@@ -103,7 +117,9 @@ class NoSwapProperties {
                     occludedUntil[fl.box()] = Math.max(occludedUntil[fl.box()], t + 0.5);
                     flipAt[fl.box()] = t + 0.4;
                 } else if (a instanceof Depart dp) {
-                    if (present[dp.box()]) departedAt[dp.box()] = t;
+                    if (present[dp.box()]) {
+                        departures.add(new double[] {t, x[dp.box()], y[dp.box()]});
+                    }
                     present[dp.box()] = false;
                 } else if (a instanceof Wait w) {
                     double end = t + w.durS();
