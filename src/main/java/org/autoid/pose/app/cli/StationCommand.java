@@ -96,7 +96,7 @@ public final class StationCommand implements java.util.concurrent.Callable<Integ
         table.check(cameraOptions.simulated());
         if (bench && table.boxes() != null) {
             return new TableBenchCommand(cameraOptions.size(), cameraOptions.fpsGiven() ? cameraOptions.fps() : StationBenchCommand.DEFAULT_FPS,
-                    stop.duration(), table.script(), table.zones(), readerOptions.period(), json).run(spec.commandLine().getOut(), err);
+                    stop.duration(), table.script(), table.zones(), readerOptions.period(), json, fullFrameEvery).run(spec.commandLine().getOut(), err);
         }
         if (bench) {
             return new StationBenchCommand(cameraOptions.size(), cameraOptions.fpsGiven() ? cameraOptions.fps() : StationBenchCommand.DEFAULT_FPS,

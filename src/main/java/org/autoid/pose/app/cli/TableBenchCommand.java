@@ -54,8 +54,11 @@ final class TableBenchCommand {
     private final AntennaZones zones;
     private final Duration pollPeriod; // --period: the reader poll period (the binder waits up to one poll for a read)
     private final boolean json;
+    private final int fullFrameEvery; // --full-frame-every: a new box's marker is found by the next whole-frame search
 
-    TableBenchCommand(FrameSize size, double fps, Duration duration, TableScript.Options opts, AntennaZones zones, Duration pollPeriod, boolean json) {
+    TableBenchCommand(FrameSize size, double fps, Duration duration, TableScript.Options opts, AntennaZones zones, Duration pollPeriod, boolean json,
+                      int fullFrameEvery) {
+        this.fullFrameEvery = fullFrameEvery;
         this.pollPeriod = pollPeriod;
         this.size = size;
         this.fps = fps;
@@ -96,7 +99,7 @@ final class TableBenchCommand {
         Map<Long, SimulatedTableCamera.Rendered> bySeq = new ConcurrentHashMap<>();
         Played src = new Played(jpeg, truth, fps, table, bySeq);
         Station st = new Station(StationConfig.builder(src, table.newInProcessReader(), scene.camera()).ons(StaticOnsTable.embedded())
-                .antennaZones(zones).pollPeriod(pollPeriod).build());
+                .antennaZones(zones).pollPeriod(pollPeriod).fullFrameEvery(fullFrameEvery).build());
         Score score = new Score();
         CountDownLatch ended = new CountDownLatch(1);
         st.addListener(e -> {
@@ -119,7 +122,7 @@ final class TableBenchCommand {
         st.stop();
         table.close();
         double secs = (System.nanoTime() - t0) / 1e9;
-        score.report(out, json, size, fps, secs, renderS, frames, opts, zones, pollPeriod, st.stats());
+        score.report(out, json, size, fps, secs, renderS, frames, opts, zones, pollPeriod, fullFrameEvery, st.stats());
         return ExitCodes.OK;
     }
 
@@ -190,6 +193,10 @@ final class TableBenchCommand {
         final Map<String, Integer> whyUnbound = new HashMap<>(), boundBy = new HashMap<>();
         /** Where the box-frames in view once bound that were not correct went (what, and whether just after a hand or near another box). */
         final Map<String, Integer> misses = new HashMap<>();
+        /** Per box on the table not yet detected since it appeared: frames since its first frame in view; and the counts once detected. */
+        final Map<String, Integer> undetected = new HashMap<>();
+        final List<Integer> firstDetection = new ArrayList<>();
+        final java.util.Set<String> onTable = new java.util.HashSet<>();
         /** Frames since each box was last under a hand (absent: never). */
         final Map<String, Integer> sinceHand = new HashMap<>();
 
@@ -253,6 +260,21 @@ final class TableBenchCommand {
                 }
             }
             for (SimulatedTableCamera.BoxTruth b : t.boxes()) {
+                // a box that just came onto the table: frames until a detected marker lies on its marker (4 px)
+                if (!b.present()) { onTable.remove(b.epcHex()); undetected.remove(b.epcHex()); continue; }
+                if (onTable.add(b.epcHex()) && b.truth().markerInFrame() && !b.occluded()) undetected.put(b.epcHex(), 0);
+                Integer u = undetected.get(b.epcHex());
+                if (u != null && f.frame().detection() != null) {
+                    boolean seen = false;
+                    for (var m : f.frame().detection().markers())
+                        if (Math.hypot(m.u() - b.truth().centre().u(), m.v() - b.truth().centre().v()) < 4) seen = true;
+                    if (seen) {
+                        firstDetection.add(u);
+                        undetected.remove(b.epcHex());
+                    } else undetected.put(b.epcHex(), u + 1);
+                }
+            }
+            for (SimulatedTableCamera.BoxTruth b : t.boxes()) {
                 if (b.present() && b.occluded()) sinceHand.put(b.epcHex(), 0);
                 else sinceHand.computeIfPresent(b.epcHex(), (k, v) -> v + 1);
             }
@@ -291,7 +313,7 @@ final class TableBenchCommand {
         }
 
         synchronized void report(PrintWriter out, boolean json, FrameSize size, double fps, double secs, double renderS, int rendered,
-                                 TableScript.Options opts, AntennaZones zones, Duration pollPeriod, Station.Stats stats) throws Exception {
+                                 TableScript.Options opts, AntennaZones zones, Duration pollPeriod, int fullFrameEvery, Station.Stats stats) throws Exception {
             double[] lat = col(0), det = col(1), trk = col(2);
             double[] l = ErrorTable.stats(lat), d = ErrorTable.stats(det), k = ErrorTable.stats(trk);
             double[] bl = latency.stream().mapToDouble(Integer::doubleValue).toArray();
@@ -306,7 +328,8 @@ final class TableBenchCommand {
                 o.put("frames", frames); o.put("processed_fps", frames / secs); o.put("dropped", stats.dropped());
                 o.put("box_frames_in_view", inView); o.put("box_frames_in_view_bound", inViewBound); o.put("correct", correct);
                 o.put("correct_share_once_bound", correctShare); o.put("ok_poses", okPoses); o.put("swaps", swaps); o.put("wrong_poses", wrong);
-                o.put("ambiguous_share", ambShare); o.put("bind_frames_median", b[0]); o.put("bind_frames_max", maxBind);
+                o.put("ambiguous_share", ambShare); o.put("bind_frames_median", b[0]); o.put("bind_frames_max", maxBind); o.put("full_frame_every", fullFrameEvery);
+                o.put("first_detection_frames_max", firstDetection.stream().mapToInt(Integer::intValue).max().orElse(-1));
                 o.put("bind_frames_max_with_lookup", latencyWithLookup.stream().mapToInt(Integer::intValue).max().orElse(-1));
                 o.put("track_ms_median", k[0]); o.put("track_ms_p95", k[1]); o.put("latency_median_ms", l[0]); o.put("latency_p95_ms", l[1]);
                 o.put("detect_median_ms", d[0]); o.put("detect_p95_ms", d[1]); o.put("render_s", renderS); o.put("frames_rendered", rendered);
@@ -314,9 +337,9 @@ final class TableBenchCommand {
                 misses.forEach(m::put);
                 out.println(new ObjectMapper().writeValueAsString(o));
             } else {
-                out.printf(Locale.ROOT, "table bench: %d boxes%s, %s polled every %d ms, %dx%d at %.0f fps, %.1f s played (%d frames rendered beforehand in %.1f s), %d processors%n",
+                out.printf(Locale.ROOT, "table bench: %d boxes%s, %s polled every %d ms, whole frame searched every %d, %dx%d at %.0f fps, %.1f s played (%d frames rendered beforehand in %.1f s), %d processors%n",
                         opts.boxes(), opts.sameClass() ? " of the same class" : "", zones.isEmpty() ? "1 antenna" : zones.zones().size() + " antenna zones",
-                        pollPeriod.toMillis(), size.width(), size.height(), fps, secs, rendered, renderS, Runtime.getRuntime().availableProcessors());
+                        pollPeriod.toMillis(), fullFrameEvery, size.width(), size.height(), fps, secs, rendered, renderS, Runtime.getRuntime().availableProcessors());
                 out.printf(Locale.ROOT, "frames      %d processed (%.1f/s), %d dropped%n", frames, frames / secs, stats.dropped());
                 out.printf(Locale.ROOT, "box-frames  %d with the marker in view, %d of them bound, %d correct (right EPC, <= 2 mm, <= 1 deg): %.2f %% once bound%n",
                         inView, inViewBound, correct, 100 * correctShare);
@@ -324,6 +347,7 @@ final class TableBenchCommand {
                 out.printf(Locale.ROOT, "binding     frames from the arrival's read to the first pose: median %.0f, max %.0f (%d arrivals: %s)%n", b[0], maxBind, latency.size(),
                         latency);
                 out.printf(Locale.ROOT, "            with the frames waiting for the class's ONS/PML lookup: %s%n", latencyWithLookup);
+                out.printf(Locale.ROOT, "            frames from a box's first frame in view to its marker's first detection: %s%n", firstDetection);
                 out.printf(Locale.ROOT, "%-22s %10s %10s%n", "", "median ms", "p95 ms");
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "latency capture->event", l[0], l[1]);
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "  detect", d[0], d[1]);
