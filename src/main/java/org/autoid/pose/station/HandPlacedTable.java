@@ -66,9 +66,11 @@ public final class HandPlacedTable implements TableScene {
         }
     }
 
-    /** Where new boxes go: the demo script's home slots, the first one clear of every box. */
+    /** Where new boxes go (over the rig's view, at least 85 mm apart): the first one clear of every box. */
     private static final double[][] SLOTS = {{-0.07, -0.06}, {0.05, -0.06}, {0.17, -0.06}, {-0.07, 0.06}, {0.05, 0.06}, {0.17, 0.06},
-            {-0.07, 0.0}, {0.17, 0.0}, {0.05, 0.0}};
+            {-0.01, 0.0}, {0.11, 0.0}};
+    /** A slot is clear when no box is (or slides to) nearer than this: boxes of 0.10 × 0.05 m do not overlap. */
+    private static final double CLEAR_M = 0.08;
 
     private final LongSupplier clock;
     private volatile List<Piece> pieces = List.of();
@@ -119,20 +121,25 @@ public final class HandPlacedTable implements TableScene {
         return new double[] {ps.get(index).toX, ps.get(index).toY};
     }
 
-    /** Adds a box of {@code product} at the first slot clear of every box (side 1 up); returns its index. */
+    /**
+     * Adds a box of {@code product} at the first slot clear of every box (side 1 up); returns its index.
+     *
+     * @throws IllegalStateException when every slot is taken
+     */
     public synchronized int add(Product product) {
         long now = clock.getAsLong();
-        double[] at = SLOTS[0];
+        double[] at = null;
         outer:
         for (double[] s : SLOTS) {
             for (Piece p : pieces) {
                 if (!p.present) continue;
                 double[] xy = p.at(now);
-                if (Math.hypot(xy[0] - s[0], xy[1] - s[1]) < 0.1 || Math.hypot(p.toX - s[0], p.toY - s[1]) < 0.1) continue outer;
+                if (Math.hypot(xy[0] - s[0], xy[1] - s[1]) < CLEAR_M || Math.hypot(p.toX - s[0], p.toY - s[1]) < CLEAR_M) continue outer;
             }
             at = s;
             break;
         }
+        if (at == null) throw new IllegalStateException("no free place on the table for another box (" + SLOTS.length + " places): move or remove one first");
         return addAt(product, at[0], at[1], 20 + 37 * pieces.size(), Side.TOP);
     }
 

@@ -418,7 +418,12 @@ public final class TablePlanController {
         HandPlacedTable placed = ctx.placedTableProperty().get();
         if (placed == null) return;
         HandPlacedTable.Product p = productChoice.getValue() == null ? HandPlacedTable.Product.SAMPLE : productChoice.getValue();
-        select(placed.add(p));
+        try {
+            select(placed.add(p));
+            ctx.model().error(null);
+        } catch (IllegalStateException e) {
+            ctx.model().error("table placed by hand: " + e.getMessage());
+        }
     }
 
     @FXML private void onRemoveBox() {
