@@ -37,6 +37,8 @@ public final class Binder {
     private final Map<Long, Long> heirs = new HashMap<>();
     private final Map<Long, Double> heldSince = new HashMap<>();
     private final Map<Long, Double> lostFrom = new HashMap<>();
+    /** The tracks seen in the previous frame: a track seen now and not then came back (re-acquired, or followed on after a brief miss). */
+    private Set<Long> seenLast = Set.of();
     private double lastReadAt = Double.NEGATIVE_INFINITY;
     private final Map<Long, ZoneMemo> zoneMemo = new HashMap<>();
     private final Map<String, String> departReasons = new HashMap<>();
@@ -130,7 +132,8 @@ public final class Binder {
                 it.remove();
                 continue;
             }
-            if (old.seen() && old.reacquiredAt() == t) {
+            // back by re-acquisition, or followed on after a brief miss (no re-acquisition then, but back all the same)
+            if (old.seen() && (old.reacquiredAt() == t || !seenLast.contains(old.id()))) {
                 unbindTrack(t, e.getValue(), String.format(Locale.ROOT, "track %d came back after passing its binding to track %d",
                         old.id(), e.getValue()));
                 it.remove();
@@ -238,6 +241,9 @@ public final class Binder {
                         : "bound to track " + b.track + " by " + b.rule.word));
             } else out.add(new TagBinding(e.epc(), -1, null, false, candidates(e, live, contested), reasons.getOrDefault(e.epc(), "")));
         }
+        Set<Long> seen = new HashSet<>();
+        for (Track tr : live.values()) if (tr.seen()) seen.add(tr.id());
+        seenLast = seen;
         BinderFrame bf = new BinderFrame(out, events);
         events.clear();
         return bf;

@@ -238,4 +238,35 @@ class TrackerBinderTest {
         tb = b2.update(tr2.update(t, sightings(new double[] {0.01, 0})), field, 0.2).tag("A");
         assertThat(tb.reportable()).isTrue();
     }
+
+    /**
+     * A bound track A is missed; another marker B (a box of the class whose tag is not in the field)
+     * is born inside A's grown gate and inherits A's EPC, held; then A's own marker is back within the
+     * brief-miss time inside its follow gate (followed on, not re-acquired). A came back: B must lose
+     * the EPC it inherited, even though no re-acquisition was flagged.
+     */
+    @Test
+    void anHeirLosesTheBindingWhenTheLostTrackIsFollowedOnAfterABriefMiss() {
+        Tracker tr = new Tracker();
+        Binder b = new Binder(BinderConfig.DEFAULT, tr, AntennaZones.NONE);
+        List<FieldTag> field = List.of(FieldTag.of("A", BOX, 0));
+        double t = 0;
+        BinderFrame bf = null;
+        for (int i = 0; i < 10; i++, t += DT) bf = b.update(tr.update(t, sightings(new double[] {0, 0})), field, t);
+        long a = bf.tag("A").trackId();
+        double lastA = t - DT;
+        // A unseen; B shows 38 mm away after 0.2 s and is born after three sightings, A lost by then
+        while (t - lastA < 0.2) { b.update(tr.update(t, List.of()), field, 0.2); t += DT; }
+        long heir = -1;
+        for (int i = 0; i < 4; i++, t += DT) {
+            bf = b.update(tr.update(t, sightings(new double[] {0.038, 0})), field, 0.2);
+            if (bf.tag("A").trackId() != a) heir = bf.tag("A").trackId();
+        }
+        assertThat(heir).as("B inherited A's EPC (held)").isPositive();
+        assertThat(t - lastA).isLessThan(0.5);
+        // A's marker back where it was: a brief miss
+        bf = b.update(tr.update(t, sightings(new double[] {0, 0}, new double[] {0.038, 0})), field, 0.2);
+        assertThat(tr.tracks().stream().filter(k -> k.id() == a).findFirst().orElseThrow().seen()).isTrue();
+        assertThat(bf.tag("A").trackId()).isNotEqualTo(heir);
+    }
 }
