@@ -89,7 +89,7 @@ public class DetectorStagesBenchmark {
 
     @Benchmark public int grayAndHistogram() { GrayConverter.convert(frame, gray, hist, scratch); return hist[128]; }
 
-    @Benchmark public int coarseGray() { GrayConverter.convertSubsampled(frame, coarse, hist, scratch); return hist[128]; }
+    @Benchmark public int coarseGray() { GrayConverter.convertDecimated(frame, 2, coarse, hist, scratch); return hist[128]; }
 
     @Benchmark public int threshold() { return ThresholdSelector.select(hist, work).value(); }
 

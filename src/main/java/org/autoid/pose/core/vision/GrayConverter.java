@@ -9,88 +9,94 @@ import java.util.Arrays;
  * Colour to gray with the NTSC luma weights 0.299 R + 0.587 G + 0.114 B (paper §4.2), fused with
  * the 256-bin histogram the threshold needs, so the frame is read once.
  *
- * <p>The histogram is counted into two interleaved halves of a caller-owned scratch array
- * (neighbouring pixels are usually the same gray, and one shared counter would make every
- * increment wait for the previous one); the detector passes its own, so a frame allocates nothing
- * here. (One 32-bit load a pixel instead of three byte loads was tried and was no faster on this
- * machine: docs/performance.md.)
+ * <p>The detector's kernels count the histogram into four interleaved quarters of a caller-owned
+ * scratch array: neighbouring pixels are usually the same gray, and one shared counter would make
+ * every increment wait for the previous one's store (four instead of two: 5–10 % less time here,
+ * docs/performance.md). The detector passes its own scratch, so a frame allocates nothing here.
+ * (One 32-bit load a pixel instead of three byte loads was tried and was no faster on this
+ * machine.)
  */
 public final class GrayConverter {
     // 16-bit fixed point weights; they sum to 65536 so white stays 255.
     private static final int WR = 19595, WG = 38470, WB = 7471;
-    /** Length of the scratch histogram the overloads with {@code scratch} need. */
-    public static final int SCRATCH = 512;
+    /** Length of the scratch histogram the overloads with {@code scratch} need: four interleaved histograms. */
+    public static final int SCRATCH = 1024;
 
     private GrayConverter() {}
 
-    /** Writes {@code dst} (same size as {@code src}) and fills {@code hist} (256 bins) if not null. Allocates 2 KB; see the scratch overload. */
+    /**
+     * Writes {@code dst} (same size as {@code src}) and fills {@code hist} (256 bins) if not null,
+     * counting straight into {@code hist}: no allocation, but slower than the scratch overload the
+     * detector uses (for views and tests).
+     */
     public static void convert(RgbU8 src, GrayU8 dst, int[] hist) {
-        convert(src, dst, hist, hist != null ? new int[SCRATCH] : null);
+        if (hist == null) { convert(src, dst, null, null); return; }
+        checkSameSize(src, dst);
+        Arrays.fill(hist, 0, 256, 0);
+        byte[] s = src.data, d = dst.data;
+        for (int y = 0; y < src.height; y++) {
+            int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride, end = di + src.width;
+            for (; di < end; di++, si += 3) {
+                int g = gray(s, si);
+                d[di] = (byte) g;
+                hist[g]++;
+            }
+        }
     }
 
     /** As {@link #convert(RgbU8, GrayU8, int[])}, counting into {@code scratch} ({@link #SCRATCH} ints, any content). */
     public static void convert(RgbU8 src, GrayU8 dst, int[] hist, int[] scratch) {
-        if (dst.width != src.width || dst.height != src.height) throw new IllegalArgumentException("gray size differs from colour size");
-        byte[] s = src.data, d = dst.data;
-        int w = src.width;
-        int[] h = scratch;
-        if (hist != null) Arrays.fill(h, 0, SCRATCH, 0);
-        for (int y = 0; y < src.height; y++) {
-            int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride, end = di + w;
-            if (hist != null) {
-                for (; di + 1 < end; di += 2, si += 6) {
-                    int g0 = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
-                    int g1 = (WR * (s[si + 3] & 0xFF) + WG * (s[si + 4] & 0xFF) + WB * (s[si + 5] & 0xFF) + 32768) >>> 16;
-                    d[di] = (byte) g0;
-                    d[di + 1] = (byte) g1;
-                    h[g0]++;
-                    h[256 + g1]++;
-                }
-                if (di < end) {
-                    int g = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
-                    d[di] = (byte) g;
-                    h[g]++;
-                }
-            } else {
-                for (; di < end; di++, si += 3)
-                    d[di] = (byte) ((WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16);
+        checkSameSize(src, dst);
+        if (hist == null) {
+            byte[] s = src.data, d = dst.data;
+            for (int y = 0; y < src.height; y++) {
+                int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride, end = di + src.width;
+                for (; di < end; di++, si += 3) d[di] = (byte) gray(s, si);
             }
+            return;
         }
-        if (hist != null) for (int i = 0; i < 256; i++) hist[i] = h[i] + h[256 + i];
+        decimate(src, 1, dst, hist, scratch);
     }
 
     /**
-     * Every second pixel of every second row, to gray, with the histogram: the coarse image the
-     * detector searches first on large frames ({@code dst} is {@code ⌊w/2⌋ × ⌊h/2⌋}). Reads a
-     * quarter of the frame. Allocates 2 KB; see the scratch overload.
+     * Every {@code step}-th pixel of every {@code step}-th row, to gray, with the histogram of all of
+     * them: the coarse image the detector searches first on large frames ({@code dst} is
+     * {@code ⌊w/step⌋ × ⌊h/step⌋}; coarse pixel (i, j) is frame pixel (step·i, step·j)). Reads
+     * 1/step of the frame's rows, so a fraction of its memory.
      */
-    public static void convertSubsampled(RgbU8 src, GrayU8 dst, int[] hist) {
-        convertSubsampled(src, dst, hist, new int[SCRATCH]);
+    public static void convertDecimated(RgbU8 src, int step, GrayU8 dst, int[] hist, int[] scratch) {
+        if (step < 1) throw new IllegalArgumentException("decimation step must be at least 1, not " + step);
+        if (dst.width != src.width / step || dst.height != src.height / step)
+            throw new IllegalArgumentException("coarse gray " + dst.width + "x" + dst.height + " is not 1/" + step + " of the colour size " + src.width + "x" + src.height);
+        decimate(src, step, dst, hist, scratch);
     }
 
-    /** As {@link #convertSubsampled(RgbU8, GrayU8, int[])}, counting into {@code scratch} ({@link #SCRATCH} ints). */
-    public static void convertSubsampled(RgbU8 src, GrayU8 dst, int[] hist, int[] scratch) {
-        if (dst.width != src.width / 2 || dst.height != src.height / 2) throw new IllegalArgumentException("coarse gray must be half the colour size");
+    /** The fused kernel: four pixels an iteration, each counted into its own quarter of {@code scratch}. */
+    private static void decimate(RgbU8 src, int step, GrayU8 dst, int[] hist, int[] scratch) {
         int[] h = scratch;
         Arrays.fill(h, 0, SCRATCH, 0);
         byte[] s = src.data, d = dst.data;
+        int p = 3 * step, rowStep = step * src.stride;
         for (int y = 0; y < dst.height; y++) {
-            int si = src.offset + 2 * y * src.stride, di = dst.offset + y * dst.stride, end = di + dst.width;
-            for (; di + 1 < end; di += 2, si += 12) {
-                int g0 = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
-                int g1 = (WR * (s[si + 6] & 0xFF) + WG * (s[si + 7] & 0xFF) + WB * (s[si + 8] & 0xFF) + 32768) >>> 16;
+            int si = src.offset + y * rowStep, di = dst.offset + y * dst.stride, end = di + dst.width;
+            for (; di + 3 < end; di += 4, si += 4 * p) {
+                int g0 = gray(s, si), g1 = gray(s, si + p), g2 = gray(s, si + 2 * p), g3 = gray(s, si + 3 * p);
                 d[di] = (byte) g0;
                 d[di + 1] = (byte) g1;
+                d[di + 2] = (byte) g2;
+                d[di + 3] = (byte) g3;
                 h[g0]++;
                 h[256 + g1]++;
+                h[512 + g2]++;
+                h[768 + g3]++;
             }
-            if (di < end) {
-                int g = (WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16;
+            for (; di < end; di++, si += p) {
+                int g = gray(s, si);
                 d[di] = (byte) g;
                 h[g]++;
             }
         }
-        for (int i = 0; i < 256; i++) hist[i] = h[i] + h[256 + i];
+        for (int i = 0; i < 256; i++) hist[i] = h[i] + h[256 + i] + h[512 + i] + h[768 + i];
     }
 
     /** Converts only the rectangle [x0, x1) × [y0, y1) of {@code src} into the same place of {@code dst}. */
@@ -98,17 +104,25 @@ public final class GrayConverter {
         byte[] s = src.data, d = dst.data;
         for (int y = y0; y < y1; y++) {
             int si = src.offset + y * src.stride + 3 * x0, di = dst.offset + y * dst.stride + x0, end = di + (x1 - x0);
-            for (; di < end; di++, si += 3)
-                d[di] = (byte) ((WR * (s[si] & 0xFF) + WG * (s[si + 1] & 0xFF) + WB * (s[si + 2] & 0xFF) + 32768) >>> 16);
+            for (; di < end; di++, si += 3) d[di] = (byte) gray(s, si);
         }
     }
 
     /** Histogram of a gray image (for frames that arrive gray). */
     public static void histogram(GrayU8 img, int[] hist) {
-        java.util.Arrays.fill(hist, 0);
+        Arrays.fill(hist, 0);
         for (int y = 0; y < img.height; y++) {
             int i = img.offset + y * img.stride, end = i + img.width;
             for (; i < end; i++) hist[img.data[i] & 0xFF]++;
         }
+    }
+
+    private static int gray(byte[] s, int i) {
+        return (WR * (s[i] & 0xFF) + WG * (s[i + 1] & 0xFF) + WB * (s[i + 2] & 0xFF) + 32768) >>> 16;
+    }
+
+    private static void checkSameSize(RgbU8 src, GrayU8 dst) {
+        if (dst.width != src.width || dst.height != src.height)
+            throw new IllegalArgumentException("gray " + dst.width + "x" + dst.height + " differs from colour " + src.width + "x" + src.height);
     }
 }

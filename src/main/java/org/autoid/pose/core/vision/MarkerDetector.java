@@ -62,10 +62,27 @@ public final class MarkerDetector {
     // Work space of the gray and threshold kernels, kept so a frame allocates only its result.
     private final int[] histScratch = new int[GrayConverter.SCRATCH];
     private final double[] thresholdWork = new double[ThresholdSelector.WORK];
-    private GrayU8 gray, coarse;
-    /** Set while scanning the coarse image: candidates are refined on this frame's full-resolution gray. */
+    private GrayU8 gray;
+    /** The coarse images of the levels searched (index 0: the coarsest), kept from frame to frame. */
+    private final GrayU8[] coarse = new GrayU8[2];
+    /** Set while scanning a coarse image: candidates are refined on this frame's full-resolution gray. */
     private RgbU8 fineFrame;
+    /** Frame pixels per coarse pixel while {@link #fineFrame} is set, else 1. */
+    private int coarseStep = 1;
     private static final int COARSE_MIN_WIDTH = 640;
+    /**
+     * Coarse images are about this wide: 640×480 is searched at step 2, 1280×720 at 4, 1920×1080 at 6,
+     * so the paper rig's 5 mm module is ≈ 4.3 coarse pixels at every size, as at 640×480.
+     */
+    private static final int COARSE_WIDTH = 320;
+    /**
+     * How far beyond the marker's rectangle (modules) the full-resolution readers look, at most:
+     * the edge fit ±0.6 module around each edge and its glare guard 1 module out, the cell reader's
+     * quiet zone samples at ±2.25 (0.75 beyond the long edges), the blur model's region ±4 × ±2.2,
+     * the new paths' quiet zone ½ module out. A reader that looks farther must grow this:
+     * {@code CoarseWindowTest} fails when a reading differs from one on the whole frame's gray.
+     */
+    static final double WINDOW_MODULES = 1.5;
 
     public MarkerDetector() { this(DetectorConfig.defaults()); }
 
@@ -85,19 +102,32 @@ public final class MarkerDetector {
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
         long[] coarseNanos = null;
         if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
-            DetectionResult r = detectCoarse(frame);
-            if (r.found()) return r;
-            coarseNanos = r.stageNanos();
-            proposals.clear(); // the full-resolution pass finds them again, in its own pixels
+            // Coarsest first (step ≈ width / 320); nothing there → step 2 (smaller modules); then full resolution.
+            int first = Math.max(2, Math.min(frame.width / COARSE_WIDTH, frame.height / 120));
+            for (int level = 0, step = first; level < 2; level++, step = 2) {
+                DetectionResult r = detectCoarse(frame, level, step, step == 2);
+                coarseNanos = add(coarseNanos, r.stageNanos());
+                if (r.found()) return level == 0 ? r : withNanos(r, coarseNanos);
+                proposals.clear(); // the next level finds them again, in its own pixels
+                if (step == 2) break;
+            }
         }
         long t0 = System.nanoTime();
         GrayConverter.convert(frame, gray, hist, histScratch);
         long t1 = System.nanoTime();
         DetectionResult r = detectGray(gray, t1 - t0);
-        if (coarseNanos == null) return r;
-        long[] n = r.stageNanos();
-        for (int i = 0; i < n.length; i++) n[i] += coarseNanos[i];
-        return new DetectionResult(r.markers(), r.threshold(), r.usedLocal(), r.candidates(), r.rejections(), n);
+        return coarseNanos == null ? r : withNanos(r, add(coarseNanos, r.stageNanos()));
+    }
+
+    private static long[] add(long[] sum, long[] n) {
+        if (sum == null) return n;
+        for (int i = 0; i < n.length; i++) sum[i] += n[i];
+        return sum;
+    }
+
+    /** The result with the stage times of every level searched for it. */
+    private static DetectionResult withNanos(DetectionResult r, long[] nanos) {
+        return new DetectionResult(r.markers(), r.threshold(), r.usedLocal(), r.candidates(), r.rejections(), nanos);
     }
 
     /**
@@ -105,15 +135,20 @@ public final class MarkerDetector {
      * second pixel of every second row, a quarter of the reading), then convert to full-resolution
      * gray only around each candidate and refine and read it there as usual. Sub-pixel results come
      * from the full-resolution pixels; the coarse image only says where to look. Nothing found →
-     * the caller runs the full-resolution pipeline, so small markers are not lost.
+     * the caller runs the next level (step 2), then the full-resolution pipeline, so small markers
+     * are not lost. A level coarser than 2 ({@code full} false) runs only the plain scan: glare's
+     * threshold ladder and the second path are left to step 2, which runs them as before.
      */
-    private DetectionResult detectCoarse(RgbU8 frame) {
+    private DetectionResult detectCoarse(RgbU8 frame, int level, int step, boolean full) {
         long[] nanos = {0, 0, 0, 0};
         long t = System.nanoTime();
-        if (coarse == null || coarse.width != frame.width / 2 || coarse.height != frame.height / 2) coarse = new GrayU8(frame.width / 2, frame.height / 2);
-        GrayConverter.convertSubsampled(frame, coarse, hist, histScratch);
+        GrayU8 coarse = this.coarse[level];
+        if (coarse == null || coarse.width != frame.width / step || coarse.height != frame.height / step)
+            this.coarse[level] = coarse = new GrayU8(frame.width / step, frame.height / step);
+        GrayConverter.convertDecimated(frame, step, coarse, hist, histScratch);
         nanos[0] += System.nanoTime() - t;
-        glareInView = glare(coarse);
+        // Light at clipping, counted in coarse pixels: coarser than step 2 one pixel is as many frame pixels as three at step 2.
+        glareInView = glare(coarse, step <= 2 ? 3 : 1);
         t = System.nanoTime();
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;
@@ -121,21 +156,22 @@ public final class MarkerDetector {
         List<MarkerObservation> found = new ArrayList<>();
         int[] candidates = {0};
         Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
-        for (Polarity p : order) {
-            fineFrame = frame;
-            scan(coarse, p, choice.value(), null, choice.method(), found, rej, candidates, nanos);
+        fineFrame = frame;
+        coarseStep = step;
+        try {
+            for (Polarity p : order) {
+                scan(coarse, p, choice.value(), null, choice.method(), found, rej, candidates, nanos);
+                if (!found.isEmpty()) break;
+            }
+            if (glareInView && full) glareScans(coarse, order, choice, found, rej, candidates, nanos);
+        } finally {
             fineFrame = null;
-            if (!found.isEmpty()) break;
-        }
-        if (glareInView) {
-            fineFrame = frame;
-            glareScans(coarse, order, choice, found, rej, candidates, nanos);
-            fineFrame = null;
+            coarseStep = 1;
         }
         // The second path: where nothing was found, or glare is in view (it may hide a marker next to
         // one found). A clean frame with its marker found never runs it: a rejected candidate there
         // is a side face's foreshortened marker.
-        if (!proposals.isEmpty() && (found.isEmpty() || glareInView)) {
+        if (full && !proposals.isEmpty() && (found.isEmpty() || glareInView)) {
             t = System.nanoTime();
             // The second path reads full-resolution gray: convert around each proposal only.
             for (Proposal pr : proposals) {
@@ -171,7 +207,7 @@ public final class MarkerDetector {
         long t = System.nanoTime();
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;
-        glareInView = glare(g);
+        glareInView = glare(g, 3);
         Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
         int[] candidates = {0};
         List<MarkerObservation> found = new ArrayList<>();
@@ -219,7 +255,7 @@ public final class MarkerDetector {
             if (pcs.minX(c) <= 0 || pcs.minY(c) <= 0 || pcs.maxX(c) >= g.width - 1 || pcs.maxY(c) >= g.height - 1) continue;
             // A marker already found (in an earlier pass) is not examined again.
             if (!found.isEmpty()) {
-                double sc = fineFrame == null ? 1 : 2;
+                double sc = coarseStep;
                 if (covered(found, sc * pcs.centroidX(c), sc * pcs.centroidY(c))) continue;
             }
             // Cheap shape test on the raw collection before any per-pixel work.
@@ -249,9 +285,11 @@ public final class MarkerDetector {
         double tol = cfg.aspectTolerance();
         // On the coarse image the shape checks use the coarse bar; the refinement and every
         // reported position use the same bar in full-resolution pixels (coarse pixel centre
-        // i + 0.5 is full-resolution pixel 2i, centre 2i + 0.5).
+        // i + 0.5 is full-resolution pixel s·i, centre s·i + 0.5, s the step).
+        int s = coarseStep;
         FilledBar fine = fineFrame == null ? bar
-                : new FilledBar(bar.area() * 4, bar.holes(), 2 * bar.cx() - 0.5, 2 * bar.cy() - 0.5, bar.theta(), 2 * bar.length(), 2 * bar.width());
+                : new FilledBar(bar.area() * s * s, bar.holes(), s * bar.cx() - (s - 1) / 2.0, s * bar.cy() - (s - 1) / 2.0, bar.theta(),
+                        s * bar.length(), s * bar.width());
         // A marker has 1 or 2 holes; blur can close them, so 0 is allowed and the cells decide.
         if (bar.holes() > 3) return reject(rej, fine, bar.holes() + " holes (a marker has 1 or 2)");
         if (Math.abs(bar.aspect() / ASPECT - 1) > 1.6 * tol) return reject(rej, fine, String.format(Locale.ROOT, "filled aspect %.2f, not 7:3", bar.aspect()));
@@ -260,9 +298,12 @@ public final class MarkerDetector {
         bar = fine;
         if (fineFrame != null) {
             g = gray;
-            double r = Math.hypot(bar.length(), bar.width()) / 2 + 3 * bar.length() / 7 + 4;
-            GrayConverter.convertRegion(fineFrame, gray, Math.max(0, (int) (bar.cx() - r)), Math.max(0, (int) (bar.cy() - r)),
-                    Math.min(gray.width, (int) (bar.cx() + r) + 1), Math.min(gray.height, (int) (bar.cy() + r) + 1));
+            // Full-resolution gray only where the refinement and the readers look: the bounding box
+            // of every point within WINDOW_MODULES (+ the coarse bar's uncertainty) of the bar's rectangle.
+            double grow = WINDOW_MODULES * bar.length() / 7 + 2 * s + 2, cs = Math.abs(Math.cos(bar.theta())), sn = Math.abs(Math.sin(bar.theta()));
+            double hx = cs * bar.length() / 2 + sn * bar.width() / 2 + grow, hy = sn * bar.length() / 2 + cs * bar.width() / 2 + grow;
+            GrayConverter.convertRegion(fineFrame, gray, Math.max(0, (int) (bar.cx() - hx)), Math.max(0, (int) (bar.cy() - hy)),
+                    Math.min(gray.width, (int) (bar.cx() + hx) + 1), Math.min(gray.height, (int) (bar.cy() + hy) + 1));
         }
         return read(g, bar, light, method, rej, false);
     }
@@ -332,10 +373,10 @@ public final class MarkerDetector {
      * Whether the last histogram shows light at or next to clipping (245–255): glare in view, or an
      * overexposed print. A clean frame has none (the print renders at 230, the paper's white).
      */
-    private boolean glare(GrayU8 g) {
+    private boolean glare(GrayU8 g, int minPixels) {
         int n = 0;
         for (int i = 245; i < 256; i++) n += hist[i];
-        return n >= 3;
+        return n >= minPixels;
     }
 
     /**
@@ -428,7 +469,7 @@ public final class MarkerDetector {
     /** Remembers collection c (of the image being scanned) for the second path, in full-resolution pixels. */
     private void propose(GrayU8 g, int c, boolean light) {
         if (proposals.size() >= MAX_PROPOSALS) return;
-        int s = fineFrame == null ? 1 : 2;
+        int s = coarseStep;
         Proposal p = new Proposal(pcs.minX(c) * s, pcs.minY(c) * s, pcs.maxX(c) * s + s - 1, pcs.maxY(c) * s + s - 1, light);
         for (Proposal q : proposals) if (q.light() == light && overlapsMostly(p, q)) return;
         proposals.add(p);
