@@ -70,8 +70,8 @@ public final class RegionSearch {
         int candidates = 0;
         boolean usedLocal = false;
         for (SearchHint h : hints) {
-            int side = Math.min(Math.min(frame.width, frame.height), roundUp((int) Math.ceil(2 * h.radiusPx())));
-            int x0 = clamp((int) Math.round(h.u() - side / 2.0), frame.width - side), y0 = clamp((int) Math.round(h.v() - side / 2.0), frame.height - side);
+            int[] sq = square(h, frame.width, frame.height);
+            int x0 = sq[0], y0 = sq[1], side = sq[2];
             RgbU8 view = new RgbU8(frame.data, side, side, frame.stride, frame.index(x0, y0));
             DetectionResult d = region.detect(view);
             if (!d.found()) return null;
@@ -101,6 +101,15 @@ public final class RegionSearch {
         for (int i = 0; i < k.length; i += 2) { k[i] += dx; k[i + 1] += dy; }
         return new MarkerObservation(m.side(), m.u() + dx, m.v() + dy, m.angleImgDeg(), k, m.modulePx(), m.quality(), m.polarity(),
                 m.threshold(), m.bits(), m.edgeRmsPx());
+    }
+
+    /**
+     * The square of the frame searched for a hint, {x0, y0, side}: the hint's circle, its side rounded
+     * up to {@link #QUANTUM}, inside the frame. Nothing outside it is read on a tracked frame.
+     */
+    static int[] square(SearchHint h, int width, int height) {
+        int side = Math.min(Math.min(width, height), roundUp((int) Math.ceil(2 * h.radiusPx())));
+        return new int[] {clamp((int) Math.round(h.u() - side / 2.0), width - side), clamp((int) Math.round(h.v() - side / 2.0), height - side), side};
     }
 
     private static int roundUp(int n) { return (n + QUANTUM - 1) / QUANTUM * QUANTUM; }

@@ -80,6 +80,48 @@ class RegionSearchTest {
     }
 
     @Test
+    void aTrackedFrameReadsOnlyItsRegions() {
+        // Issue 16: a tracked frame costs its regions, not the frame. The same frames searched twice, the
+        // second time with every pixel outside the predicted squares overwritten: the results must not change.
+        List<RgbU8> frames = sliding(Side.values()[0], 55);
+        List<SearchHint> used = new ArrayList<>();
+        MarkerPredictor last = new LastDetections();
+        MarkerPredictor recording = new MarkerPredictor() {
+            @Override public List<SearchHint> predict() { used.clear(); used.addAll(last.predict()); return last.predict(); }
+            @Override public void observe(DetectionResult r) { last.observe(r); }
+        };
+        RegionSearch clean = new RegionSearch(DetectorConfig.defaults(), 15), blind = new RegionSearch(DetectorConfig.defaults(), recording, 15);
+        int tracked = 0;
+        for (int i = 0; i < frames.size(); i++) {
+            RgbU8 f = frames.get(i);
+            DetectionResult a = clean.detect(f);
+            if (i > 0) {
+                // The hints the blind search will use are its predictor's now: blank everything outside their squares.
+                List<SearchHint> hints = new ArrayList<>(last.predict());
+                RgbU8 g = new RgbU8(f.data.clone(), f.width, f.height, f.stride, f.offset);
+                boolean[] keep = new boolean[f.width * f.height];
+                for (SearchHint h : hints) {
+                    int[] sq = RegionSearch.square(h, f.width, f.height);
+                    for (int y = sq[1]; y < sq[1] + sq[2]; y++) for (int x = sq[0]; x < sq[0] + sq[2]; x++) keep[y * f.width + x] = true;
+                }
+                for (int y = 0; y < f.height; y++) for (int x = 0; x < f.width; x++)
+                    if (!keep[y * f.width + x]) { int v = ((x >> 2) + (y >> 2)) % 2 == 0 ? 0 : 255; g.set(x, y, v, v, v); }
+                f = g;
+            }
+            DetectionResult b = blind.detect(f);
+            assertThat(blind.lastWasRegions()).isEqualTo(clean.lastWasRegions());
+            if (i == 0) continue;
+            assertThat(blind.lastWasRegions()).as("frame %d is tracked", i).isTrue();
+            assertThat(used).isNotEmpty();
+            tracked++;
+            assertThat(b.markers()).hasSameSizeAs(a.markers()).isNotEmpty();
+            assertThat(b.markers().get(0).corners()).isEqualTo(a.markers().get(0).corners());
+            assertThat(b.markers().get(0).side()).isEqualTo(a.markers().get(0).side());
+        }
+        assertThat(tracked).isEqualTo(frames.size() - 1);
+    }
+
+    @Test
     void everyFrameWholeWithOne() {
         List<RgbU8> frames = sliding(Side.values()[1], 80).subList(0, 3);
         RegionSearch search = new RegionSearch(DetectorConfig.defaults(), 1);
