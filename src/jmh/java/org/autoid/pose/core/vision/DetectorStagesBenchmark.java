@@ -64,7 +64,7 @@ public class DetectorStagesBenchmark {
         frame = SceneRenderer.render(s.toBuilder().camera(cam).resting(side, xy[0], xy[1], s.pose().yawDeg()).build()).image();
         gray = new GrayU8(w, ht);
         coarse = new GrayU8(w / 2, ht / 2);
-        GrayConverter.convert(frame, gray, hist, scratch);
+        GrayConverter.convert(frame, gray, hist);
         threshold = ThresholdSelector.select(hist, work).value();
         DetectionResult r = detector.detect(frame);
         if (!r.found()) throw new IllegalStateException("no marker in the benchmark frame: " + r.rejections());
@@ -87,7 +87,7 @@ public class DetectorStagesBenchmark {
 
     private boolean lightMarker;
 
-    @Benchmark public int grayAndHistogram() { GrayConverter.convert(frame, gray, hist, scratch); return hist[128]; }
+    @Benchmark public int grayAndHistogram() { GrayConverter.convert(frame, gray, hist); return hist[128]; }
 
     @Benchmark public int coarseGray() { GrayConverter.convertDecimated(frame, 2, coarse, hist, scratch); return hist[128]; }
 

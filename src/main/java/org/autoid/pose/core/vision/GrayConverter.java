@@ -9,31 +9,35 @@ import java.util.Arrays;
  * Colour to gray with the NTSC luma weights 0.299 R + 0.587 G + 0.114 B (paper §4.2), fused with
  * the 256-bin histogram the threshold needs, so the frame is read once.
  *
- * <p>The detector's kernels count the histogram into four interleaved quarters of a caller-owned
- * scratch array: neighbouring pixels are usually the same gray, and one shared counter would make
- * every increment wait for the previous one's store (four instead of two: 5–10 % less time here,
- * docs/performance.md). The detector passes its own scratch, so a frame allocates nothing here.
- * (One 32-bit load a pixel instead of three byte loads was tried and was no faster on this
- * machine.)
+ * <p>Which histogram layout is fastest was measured, not assumed (docs/performance.md): the
+ * full-resolution loop counts into one histogram; the decimated loop (the coarse image) into four
+ * interleaved quarters of a caller-owned scratch array. Neither allocates. (One 32-bit load a
+ * pixel instead of three byte loads was tried earlier and was no faster on this machine.)
  */
 public final class GrayConverter {
     // 16-bit fixed point weights; they sum to 65536 so white stays 255.
     private static final int WR = 19595, WG = 38470, WB = 7471;
-    /** Length of the scratch histogram the overloads with {@code scratch} need: four interleaved histograms. */
+    /** Length of the scratch {@link #convertDecimated} counts into: four interleaved histograms. */
     public static final int SCRATCH = 1024;
 
     private GrayConverter() {}
 
     /**
-     * Writes {@code dst} (same size as {@code src}) and fills {@code hist} (256 bins) if not null,
-     * counting straight into {@code hist}: no allocation, but slower than the scratch overload the
-     * detector uses (for views and tests).
+     * Writes {@code dst} (same size as {@code src}) and fills {@code hist} (256 bins) if not null.
+     * One plain loop, counting straight into {@code hist}: at full resolution that measured faster
+     * here than two or four interleaved histograms (docs/performance.md), and allocates nothing.
      */
     public static void convert(RgbU8 src, GrayU8 dst, int[] hist) {
-        if (hist == null) { convert(src, dst, null, null); return; }
         checkSameSize(src, dst);
-        Arrays.fill(hist, 0, 256, 0);
         byte[] s = src.data, d = dst.data;
+        if (hist == null) {
+            for (int y = 0; y < src.height; y++) {
+                int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride, end = di + src.width;
+                for (; di < end; di++, si += 3) d[di] = (byte) gray(s, si);
+            }
+            return;
+        }
+        Arrays.fill(hist, 0, 256, 0);
         for (int y = 0; y < src.height; y++) {
             int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride, end = di + src.width;
             for (; di < end; di++, si += 3) {
@@ -42,20 +46,6 @@ public final class GrayConverter {
                 hist[g]++;
             }
         }
-    }
-
-    /** As {@link #convert(RgbU8, GrayU8, int[])}, counting into {@code scratch} ({@link #SCRATCH} ints, any content). */
-    public static void convert(RgbU8 src, GrayU8 dst, int[] hist, int[] scratch) {
-        checkSameSize(src, dst);
-        if (hist == null) {
-            byte[] s = src.data, d = dst.data;
-            for (int y = 0; y < src.height; y++) {
-                int si = src.offset + y * src.stride, di = dst.offset + y * dst.stride, end = di + src.width;
-                for (; di < end; di++, si += 3) d[di] = (byte) gray(s, si);
-            }
-            return;
-        }
-        decimate(src, 1, dst, hist, scratch);
     }
 
     /**
@@ -68,11 +58,8 @@ public final class GrayConverter {
         if (step < 1) throw new IllegalArgumentException("decimation step must be at least 1, not " + step);
         if (dst.width != src.width / step || dst.height != src.height / step)
             throw new IllegalArgumentException("coarse gray " + dst.width + "x" + dst.height + " is not 1/" + step + " of the colour size " + src.width + "x" + src.height);
-        decimate(src, step, dst, hist, scratch);
-    }
-
-    /** The fused kernel: four pixels an iteration, each counted into its own quarter of {@code scratch}. */
-    private static void decimate(RgbU8 src, int step, GrayU8 dst, int[] hist, int[] scratch) {
+        // Four pixels an iteration, each counted into its own quarter of the scratch: with strided
+        // reads this measured faster than one histogram (the reverse of the full-resolution loop).
         int[] h = scratch;
         Arrays.fill(h, 0, SCRATCH, 0);
         byte[] s = src.data, d = dst.data;

@@ -113,7 +113,7 @@ public final class MarkerDetector {
             }
         }
         long t0 = System.nanoTime();
-        GrayConverter.convert(frame, gray, hist, histScratch);
+        GrayConverter.convert(frame, gray, hist);
         long t1 = System.nanoTime();
         DetectionResult r = detectGray(gray, t1 - t0);
         return coarseNanos == null ? r : withNanos(r, add(coarseNanos, r.stageNanos()));

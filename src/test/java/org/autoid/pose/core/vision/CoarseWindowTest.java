@@ -32,7 +32,7 @@ class CoarseWindowTest {
             if (garbage.lastGray() == null) { garbage.detect(f); whole.detect(f); }
             GrayU8 g = garbage.lastGray();
             for (int y = 0; y < g.height; y++) for (int x = 0; x < g.width; x++) g.set(x, y, ((x >> 1) + (y >> 1)) % 2 == 0 ? 0 : 255);
-            GrayConverter.convert(f, whole.lastGray(), null, null);
+            GrayConverter.convert(f, whole.lastGray(), null);
             DetectionResult a = garbage.detect(f), b = whole.detect(f);
             assertThat(a.markers()).as("scene %d of %s: markers with windowed gray", compared, suite).hasSameSizeAs(b.markers());
             for (int i = 0; i < a.markers().size(); i++) {

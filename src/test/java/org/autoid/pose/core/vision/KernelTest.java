@@ -5,6 +5,7 @@ import org.autoid.pose.core.vision.image.RgbU8;
 import org.junit.jupiter.api.Test;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
 /** Each kernel against values worked out by hand. */
@@ -32,6 +33,34 @@ class KernelTest {
         assertThat(hist[76]).isEqualTo(1);
         assertThat(hist[150]).isEqualTo(1);
         assertThat(java.util.Arrays.stream(hist).sum()).isEqualTo(3);
+    }
+
+    @Test
+    void decimatedGrayIsEveryStepthPixelOfEveryStepthRowWithItsHistogram() {
+        // 23 x 14 with a pseudo-random colour per pixel, a row stride with padding, steps 1 to 6.
+        java.util.SplittableRandom rng = new java.util.SplittableRandom(16);
+        byte[] data = new byte[14 * 80 + 5];
+        rng.nextBytes(data);
+        RgbU8 c = new RgbU8(data, 23, 14, 80, 5);
+        GrayU8 full = new GrayU8(23, 14);
+        int[] fullHist = new int[256];
+        GrayConverter.convert(c, full, fullHist);
+        assertThat(java.util.Arrays.stream(fullHist).sum()).isEqualTo(23 * 14);
+        for (int step = 1; step <= 6; step++) {
+            GrayU8 g = new GrayU8(23 / step, 14 / step);
+            int[] hist = new int[256], expected = new int[256], scratch = new int[GrayConverter.SCRATCH];
+            java.util.Arrays.fill(scratch, 77); // any content
+            GrayConverter.convertDecimated(c, step, g, hist, scratch);
+            for (int y = 0; y < g.height; y++)
+                for (int x = 0; x < g.width; x++) {
+                    assertThat(g.get(x, y)).as("step %d pixel %d,%d", step, x, y).isEqualTo(full.get(step * x, step * y));
+                    expected[full.get(step * x, step * y)]++;
+                }
+            assertThat(hist).as("step %d histogram", step).isEqualTo(expected);
+        }
+        int step = 4;
+        assertThatThrownBy(() -> GrayConverter.convertDecimated(c, step, new GrayU8(6, 3), new int[256], new int[GrayConverter.SCRATCH]))
+                .hasMessageContaining("1/4");
     }
 
     @Test
