@@ -71,10 +71,12 @@ public final class MarkerDetector {
     private int coarseStep = 1;
     private static final int COARSE_MIN_WIDTH = 640;
     /**
-     * Coarse images are about this wide: 640×480 is searched at step 2, 1280×720 at 4, 1920×1080 at 6,
-     * so the paper rig's 5 mm module is ≈ 4.3 coarse pixels at every size, as at 640×480.
+     * From 1280 px wide the coarsest image is about this wide: 1280×720 is searched at step 6,
+     * 1920×1080 at 9, so the paper rig's 5 mm module is ≈ 2.9 coarse pixels (found at 2.2 and up).
+     * Narrower frames start at step 2 (640×480: module ≈ 4.3 coarse pixels); step 3 there read
+     * fewer rows but measured no faster overall (docs/performance.md).
      */
-    private static final int COARSE_WIDTH = 320;
+    private static final int COARSE_WIDTH = 213, COARSE_MIN_WIDTH_STEPPED = 1280;
     /**
      * How far beyond the marker's rectangle (modules) the full-resolution readers look, at most:
      * the edge fit ±0.6 module around each edge and its glare guard 1 module out, the cell reader's
@@ -102,8 +104,8 @@ public final class MarkerDetector {
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
         long[] coarseNanos = null;
         if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
-            // Coarsest first (step ≈ width / 320); nothing there → step 2 (smaller modules); then full resolution.
-            int first = Math.max(2, Math.min(frame.width / COARSE_WIDTH, frame.height / 120));
+            // Coarsest first (step ≈ width / 213 from 1280 px); nothing there → step 2 (smaller modules); then full resolution.
+            int first = frame.width < COARSE_MIN_WIDTH_STEPPED ? 2 : Math.max(2, Math.min(frame.width / COARSE_WIDTH, frame.height / 120));
             for (int level = 0, step = first; level < 2; level++, step = 2) {
                 DetectionResult r = detectCoarse(frame, level, step, step == 2);
                 coarseNanos = add(coarseNanos, r.stageNanos());
