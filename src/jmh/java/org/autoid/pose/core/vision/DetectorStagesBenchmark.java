@@ -6,6 +6,7 @@ import org.autoid.pose.core.sim.SceneSpec;
 import org.autoid.pose.core.sim.SceneSuites;
 import org.autoid.pose.core.vision.image.GrayU8;
 import org.autoid.pose.core.vision.image.RgbU8;
+import org.autoid.pose.core.vision.region.RegionSearch;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -23,8 +24,9 @@ import java.util.concurrent.TimeUnit;
 
 /**
  * Each stage of the detector (issue 16) on one rendered frame of the bench's kind (nominal scene,
- * paper rig at the size, marker in view): gray + histogram, coarse gray, threshold, labelling,
- * hole filling, edge fit, cell reading, and the whole detection. Run:
+ * paper rig at the size, marker in view): gray + histogram, coarse gray (the first level's step),
+ * threshold, labelling, hole filling, edge fit, cell reading, the whole detection, and a tracked
+ * frame (region search around the last marker). {@code -p size=1280x720} for other sizes. Run:
  * {@code mvn -P jmh package -DskipTests && java -jar target/benchmarks.jar}.
  */
 @State(Scope.Thread)
@@ -36,6 +38,9 @@ import java.util.concurrent.TimeUnit;
 @Fork(1)
 public class DetectorStagesBenchmark {
     @Param({"640x480"}) public String size;
+    /** The detector's first coarse level at this size (2 at 640×480, 6 at 1280×720). */
+    private int step;
+    private RegionSearch tracked;
 
     private RgbU8 frame;
     private GrayU8 gray, coarse;
@@ -63,7 +68,11 @@ public class DetectorStagesBenchmark {
         double[] xy = SceneSuites.placeMarkerInFrame(cam, s.box(), side, s.pose().yawDeg(), new SplittableRandom(7));
         frame = SceneRenderer.render(s.toBuilder().camera(cam).resting(side, xy[0], xy[1], s.pose().yawDeg()).build()).image();
         gray = new GrayU8(w, ht);
-        coarse = new GrayU8(w / 2, ht / 2);
+        step = MarkerDetector.firstCoarseStep(w, ht);
+        coarse = new GrayU8(w / step, ht / step);
+        // Tracked frames only: the whole frame once, then the region around the last marker every call.
+        tracked = new RegionSearch(DetectorConfig.defaults(), Integer.MAX_VALUE);
+        tracked.detect(frame);
         GrayConverter.convert(frame, gray, hist);
         threshold = ThresholdSelector.select(hist, work).value();
         DetectionResult r = detector.detect(frame);
@@ -89,7 +98,7 @@ public class DetectorStagesBenchmark {
 
     @Benchmark public int grayAndHistogram() { GrayConverter.convert(frame, gray, hist); return hist[128]; }
 
-    @Benchmark public int coarseGray() { GrayConverter.convertDecimated(frame, 2, coarse, hist, scratch); return hist[128]; }
+    @Benchmark public int coarseGray() { GrayConverter.convertDecimated(frame, step, coarse, hist, scratch); return hist[128]; }
 
     @Benchmark public int threshold() { return ThresholdSelector.select(hist, work).value(); }
 
@@ -102,4 +111,7 @@ public class DetectorStagesBenchmark {
     @Benchmark public SideReader.Reading cellReading() { return reader.read(gray, h, 10, lightMarker); }
 
     @Benchmark public DetectionResult wholeDetection() { return detector.detect(frame); }
+
+    /** A tracked frame of the live station: only the square around the last marker (docs/performance.md). */
+    @Benchmark public DetectionResult trackedFrame() { return tracked.detect(frame); }
 }

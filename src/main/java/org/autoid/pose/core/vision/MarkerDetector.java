@@ -105,7 +105,7 @@ public final class MarkerDetector {
         long[] coarseNanos = null;
         if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
             // Coarsest first (step ≈ width / 213 from 1280 px); nothing there → step 2 (smaller modules); then full resolution.
-            int first = frame.width < COARSE_MIN_WIDTH_STEPPED ? 2 : Math.max(2, Math.min(frame.width / COARSE_WIDTH, frame.height / 120));
+            int first = firstCoarseStep(frame.width, frame.height);
             for (int level = 0, step = first; level < 2; level++, step = 2) {
                 DetectionResult r = detectCoarse(frame, level, step, step == 2);
                 coarseNanos = add(coarseNanos, r.stageNanos());
@@ -119,6 +119,11 @@ public final class MarkerDetector {
         long t1 = System.nanoTime();
         DetectionResult r = detectGray(gray, t1 - t0);
         return coarseNanos == null ? r : withNanos(r, add(coarseNanos, r.stageNanos()));
+    }
+
+    /** The step of the coarsest level searched in a frame of this size (frames of 640×480 and more). */
+    static int firstCoarseStep(int width, int height) {
+        return width < COARSE_MIN_WIDTH_STEPPED ? 2 : Math.max(2, Math.min(width / COARSE_WIDTH, height / 120));
     }
 
     private static long[] add(long[] sum, long[] n) {
