@@ -72,9 +72,10 @@ public final class MarkerDetector {
     private static final int COARSE_MIN_WIDTH = 640;
     /**
      * From 1280 px wide the coarsest image is about this wide: 1280×720 is searched at step 6,
-     * 1920×1080 at 9, so the paper rig's 5 mm module is ≈ 2.9 coarse pixels (found at 2.2 and up).
-     * Narrower frames start at step 2 (640×480: module ≈ 4.3 coarse pixels); step 3 there read
-     * fewer rows but measured no faster overall (docs/performance.md).
+     * 1920×1080 at 9, so the paper rig's 5 mm module is ≈ 2.9 coarse pixels (found from 2.2 up).
+     * Narrower frames start at step 2 (640×480: module ≈ 4.3 coarse pixels). Step 3 at 640×480
+     * saved ≈ 0.04 ms but moved the 640×480 accuracy figures (a few for the worse, from the
+     * coarser starting bar), so 640×480 keeps step 2 and its figures to the bit (docs/performance.md).
      */
     private static final int COARSE_WIDTH = 213, COARSE_MIN_WIDTH_STEPPED = 1280;
     /**
@@ -104,7 +105,7 @@ public final class MarkerDetector {
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
         long[] coarseNanos = null;
         if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
-            // Coarsest first (step ≈ width / 213 from 1280 px); nothing there → step 2 (smaller modules); then full resolution.
+            // Coarsest first (step ≈ width / 213 from 1280 px); nothing there, or glare in view → step 2; then full resolution.
             int first = firstCoarseStep(frame.width, frame.height);
             for (int level = 0, step = first; level < 2; level++, step = 2) {
                 DetectionResult r = detectCoarse(frame, level, step, step == 2);
@@ -156,6 +157,10 @@ public final class MarkerDetector {
         nanos[0] += System.nanoTime() - t;
         // Light at clipping, counted in coarse pixels: coarser than step 2 one pixel is as many frame pixels as three at step 2.
         glareInView = glare(coarse, step <= 2 ? 3 : 1);
+        // Glare in view: the threshold ladder and the second path may be needed, and they run at step 2.
+        // A plain scan here could find only an unglared marker beside it and end the search (measured:
+        // real-light at 640×480 read 33 % instead of 85 % that way), so the frame goes to step 2 as before.
+        if (glareInView && !full) return new DetectionResult(List.of(), new ThresholdSelector.Choice(0, ThresholdSelector.Method.OTSU, -1, -1), false, 0, List.of(), nanos);
         t = System.nanoTime();
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;

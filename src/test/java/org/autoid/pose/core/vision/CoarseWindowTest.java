@@ -18,7 +18,7 @@ import static org.assertj.core.api.Assertions.assertThat;
  * filled with a 0/255 checkerboard before each frame (anything read outside a window is that
  * garbage) and once with it holding the whole frame's gray; the markers and the rejections must
  * be the same to the last bit. Suites with blur (the blur model's region) and glare (the guards,
- * the ladder, the second path) are in, at 640×480 (step 2) and 1280×720 (step 6, then 2).
+ * the ladder, the second path) are in, at 640×480 (step 2) and 1280×720 (step 6, then 2; glare: step 2).
  */
 class CoarseWindowTest {
     @ParameterizedTest(name = "{0} at {1}x{2}")
