@@ -10,6 +10,7 @@ import org.autoid.pose.core.pose.ErrorTable;
 import org.autoid.pose.core.sim.RenderedScene;
 import org.autoid.pose.core.sim.SceneRenderer;
 import org.autoid.pose.core.sim.SceneSpec;
+import org.autoid.pose.core.vision.DetectionResult;
 import org.autoid.pose.core.vision.image.RgbU8;
 import org.autoid.pose.station.AntennaField;
 import org.autoid.pose.station.BuiltStation;
@@ -84,7 +85,12 @@ final class StationBenchCommand {
             st.addListener(e -> {
                 if (e instanceof FrameEvent f && measuring.get()) {
                     var t = f.frame().timings();
-                    samples.add(new double[] {t.latencyMs(), t.detectMs(), t.poseMs(), t.regionsOnly() ? 1 : 0});
+                    // Columns 4..7: the detector's own stages (gray, threshold, label, localize), to see where a frame's time goes.
+                    long[] stages = f.frame().detection() == null ? new long[DetectionResult.STAGES.length] : f.frame().detection().stageNanos();
+                    double[] row = new double[4 + DetectionResult.STAGES.length];
+                    row[0] = t.latencyMs(); row[1] = t.detectMs(); row[2] = t.poseMs(); row[3] = t.regionsOnly() ? 1 : 0;
+                    for (int i = 0; i < stages.length && i < DetectionResult.STAGES.length; i++) row[4 + i] = stages[i] / 1e6;
+                    samples.add(row);
                     all.incrementAndGet();
                     if (!f.results().isEmpty() && f.results().get(0).status() == TagResult.Status.OK) ok.incrementAndGet();
                 }
@@ -121,6 +127,8 @@ final class StationBenchCommand {
             o.put("full_frame_every", fullFrameEvery); o.put("tracked_fraction", trackedFraction);
             o.put("detect_tracked_median_ms", dTracked[0]); o.put("detect_tracked_p95_ms", dTracked[1]);
             o.put("detect_full_median_ms", dWhole[0]); o.put("detect_full_p95_ms", dWhole[1]);
+            for (int i = 0; i < DetectionResult.STAGES.length; i++)
+                o.put("detect_tracked_" + DetectionResult.STAGES[i] + "_median_ms", ErrorTable.stats(column(samples, 4 + i, 1))[0]);
             out.println(new ObjectMapper().writeValueAsString(o));
         } else {
             out.printf(Locale.ROOT, "station bench: %dx%d simulated frames at %.0f fps requested, %.1f s measured (after 2 s warm-up), %d processors%n",
@@ -131,6 +139,10 @@ final class StationBenchCommand {
             out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "latency capture->event", l[0], l[1]);
             out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "  detect", dt[0], dt[1]);
             out.printf(Locale.ROOT, "%-22s %10.3f %10.3f   (%.0f %% of frames; whole frame every %d)%n", "    tracked frames", dTracked[0], dTracked[1], 100 * trackedFraction, fullFrameEvery);
+            StringBuilder stages = new StringBuilder();
+            for (int i = 0; i < DetectionResult.STAGES.length; i++)
+                stages.append(String.format(Locale.ROOT, "  %s %.3f", DetectionResult.STAGES[i], ErrorTable.stats(column(samples, 4 + i, 1))[0]));
+            out.printf(Locale.ROOT, "%-22s%s   (medians, ms)%n", "      stages", stages);
             out.printf(Locale.ROOT, "%-22s %10.3f %10.3f%n", "    whole-frame search", dWhole[0], dWhole[1]);
             out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "  match+pose", ps[0], ps[1]);
             out.printf(Locale.ROOT, "cpu         %.2f cores used by the process (render beforehand: %.1f ms/frame, not counted)%n", cores, renderMs);

@@ -138,5 +138,9 @@ class StationCliTest {
         assertThat(n.get("processed_fps").asDouble()).isGreaterThan(10);
         assertThat(n.get("latency_median_ms").asDouble()).isGreaterThan(0).isLessThan(1000);
         assertThat(n.get("ok_fraction").asDouble()).isGreaterThan(0.9);
+        // Tracked frames and where their time goes (issue 16): the detector's own stages, medians.
+        assertThat(n.get("tracked_fraction").asDouble()).isGreaterThan(0.5);
+        for (String stage : new String[] {"gray", "threshold", "label", "localize"})
+            assertThat(n.get("detect_tracked_" + stage + "_median_ms").asDouble()).as(stage).isGreaterThan(0).isLessThan(n.get("detect_tracked_p95_ms").asDouble() + 1e-9);
     }
 }
