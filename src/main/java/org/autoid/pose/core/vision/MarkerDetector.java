@@ -139,13 +139,14 @@ public final class MarkerDetector {
     }
 
     /**
-     * Coarse to fine, for frames of 640 px and more: search a half-resolution gray image (every
-     * second pixel of every second row, a quarter of the reading), then convert to full-resolution
-     * gray only around each candidate and refine and read it there as usual. Sub-pixel results come
-     * from the full-resolution pixels; the coarse image only says where to look. Nothing found →
-     * the caller runs the next level (step 2), then the full-resolution pipeline, so small markers
-     * are not lost. A level coarser than 2 ({@code full} false) runs only the plain scan: glare's
-     * threshold ladder and the second path are left to step 2, which runs them as before.
+     * Coarse to fine, for frames of 640 px and more: search a decimated gray image (every step-th
+     * pixel of every step-th row), then convert to full-resolution gray only in a window around each
+     * candidate and refine and read it there as usual. Sub-pixel results come from the
+     * full-resolution pixels; the coarse image only says where to look. Nothing found → the caller
+     * runs the next level (step 2), then the full-resolution pipeline, so small markers are not
+     * lost. A level coarser than 2 ({@code full} false) runs only the plain scan, and not at all
+     * with glare in view: glare's threshold ladder and the second path are left to step 2, which
+     * runs them as before.
      */
     private DetectionResult detectCoarse(RgbU8 frame, int level, int step, boolean full) {
         long[] nanos = {0, 0, 0, 0};
