@@ -56,6 +56,8 @@ public final class MarkerDetector {
     private boolean newPath;
     /** The frame's histogram shows light at clipping: the edge fit and the cell reader run their glare guards. */
     private boolean glareInView;
+    /** The frame has pixels clipped at 255: the cell reader checks light-reading cells against the light ceiling. */
+    private boolean clipInView;
     /** Below 3.5 px a 7:3 box of light strokes (table text at 640×480) reads as a marker too easily. */
     private static final double NEW_PATH_MIN_MODULE_PX = 3.5;
     private final int[] hist = new int[256];
@@ -282,10 +284,11 @@ public final class MarkerDetector {
             if (h == null) return reject(rej, bar, "degenerate corners");
             // The print's own light and dark, as its edges measured them: the reader's guard against glare.
             double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
+            reader.ceilingGuard(clipInView);
             r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
             why = r == null ? SEEN + reader.lastFailure() : null;
             // Glare over the cells: the blur model would fit the lamp's light as well as the print's.
-            if (r == null && glareInView && reader.lastFailureIsGlare()) return reject(rej, bar, why);
+            if (r == null && (glareInView || reader.lastFailureIsCeiling()) && reader.lastFailureIsGlare()) return reject(rej, bar, why);
         } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
         if (!blurred(edges, bar)) {
             if (r == null) return reject(rej, bar, why);
@@ -333,6 +336,7 @@ public final class MarkerDetector {
      * overexposed print. A clean frame has none (the print renders at 230, the paper's white).
      */
     private boolean glare(GrayU8 g) {
+        clipInView = hist[255] > 0;
         int n = 0;
         for (int i = 245; i < 256; i++) n += hist[i];
         return n >= 3;

@@ -57,6 +57,7 @@ public final class SideReader {
         double sign = light ? 1 : -1;
         double[] cellMean = new double[5], darkRef = new double[5], lightBeside = new double[5];
         boolean[] clippedCell = new boolean[5];
+        if (ceilingGuard) sampleLightRows(g, h, light);
         for (int i = 0; i < 5; i++) {
             double x = -2 + i;
             double fg = reference(g, h, x, 1.0), bg = reference(g, h, x, 2.0);
@@ -66,13 +67,15 @@ public final class SideReader {
             if (contrast < minContrast) { failure = "frame band beside cell " + i + " has no contrast"; return null; }
             double level = (fg + bg) / 2;
             double sum = 0, lo = 255, hi = 0;
-            int clearlyFg = 0, clearlyBg = 0, clippedSamples = 0;
+            int clearlyFg = 0, clearlyBg = 0, clippedSamples = 0, ns = 0;
             for (double dy : OFF)
                 for (double dx : OFF) {
-                    double v = clipHigh || clipLow ? atFlagged(g, h, x + dx, dy) : at(g, h, x + dx, dy);
+                    double v = clipHigh || clipLow || ceilingGuard ? atFlagged(g, h, x + dx, dy) : at(g, h, x + dx, dy);
                     if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
-                    if (v >= Bilinear.CLIPPED) { v -= Bilinear.CLIPPED; if (clipHigh || clipLow) clippedSamples++; }
+                    boolean clippedNow = v >= Bilinear.CLIPPED;
+                    if (clippedNow) { v -= Bilinear.CLIPPED; if (clipHigh || clipLow) clippedSamples++; }
                     lo = Math.min(lo, v); hi = Math.max(hi, v);
+                    cellSamples[ns++] = clippedNow ? 255 : v;
                     double s = sign * (v - level) / (contrast / 2); // +1 = marker colour, -1 = surround
                     sum += s;
                     if (s > 0.25) clearlyFg++;
@@ -92,6 +95,21 @@ public final class SideReader {
             double mean = sum / 9;
             if (Math.abs(mean) < 0.1) { failure = "cell " + i + " is neither light nor dark"; return null; }
             fgCell[i] = mean > 0 ? 1 : 0;
+            // A cell that reads the print's light: is it more light than the print can show here, or
+            // is the dark print beside it lifted as no shading can lift it?
+            if (ceilingGuard && (fgCell[i] == 1) == light) {
+                double ceiling = lightCeiling(x), median = median9(cellSamples);
+                if (DEBUG) System.err.printf(java.util.Locale.ROOT, "cell %d hi %.0f lo %.0f median %.0f ceiling %.0f contrast %.0f darkLift %.1f%n", i, hi, lo, median, ceiling, contrast, darkLift(x));
+                if (median > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f where the print's light beside it is at most %.0f)", i, median, ceiling);
+                    return null;
+                }
+                double lift = darkLift(x);
+                if (lift > DARK_LIFT_NOISE + DARK_LIFT_CONTRAST * contrast) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (the dark print beside it lifted by %.0f where the print's light beside it is at most %.0f)", i, lift, ceiling);
+                    return null;
+                }
+            }
             worst = Math.min(worst, Math.abs(mean));
             cellMean[i] = level + sign * mean * contrast / 2;
             darkRef[i] = light ? bg : fg;
@@ -134,6 +152,96 @@ public final class SideReader {
         int side = bits[1] * 4 + bits[2] * 2 + bits[3];
         if (side == 0 || side == 7) { failure = "code " + bits[1] + bits[2] + bits[3] + " is not a side"; return null; }
         return new Reading(side, reversed, bits, Math.min(1, worst));
+    }
+
+    /**
+     * Whether the next readings check each light-reading cell against the light ceiling (the frame
+     * shows clipped pixels): see {@link #lightCeiling}.
+     */
+    public void ceilingGuard(boolean on) { ceilingGuard = on; }
+    private boolean ceilingGuard;
+    static final boolean DEBUG = System.getenv("SR_DEBUG") != null;
+
+    /** Margins over the ceiling: gradient along a module or two (3 %), noise, and never less than 8 % of the contrast. */
+    static final double CEILING_GAIN = 0.03, CEILING_NOISE = 4;
+    /** How far the dark print beside a cell may stand above the darker end of its row, times 1.1 for a gradient along the marker: noise plus 4 % of the contrast. */
+    static final double DARK_LIFT_NOISE = 6, DARK_LIFT_CONTRAST = 0.12;
+    private final double[] cellSamples = new double[9], nine = new double[9];
+    private final double[][] darkRow = new double[2][17];
+    private int darkN;
+    private double darkX0;
+
+    private double median9(double[] v) {
+        System.arraycopy(v, 0, nine, 0, 9);
+        java.util.Arrays.sort(nine);
+        return nine[4];
+    }
+
+    /**
+     * How far the dark print's references beside cell column x (mean of three, half a module
+     * apart) stand above what shading allows: the larger end of their row (mean of its two
+     * outermost samples) times 1.1 (a gradient along the marker); the larger of the two rows. A
+     * gradient and a shadow band never make a line's interior lighter than both its ends; a lamp's
+     * spot does. A clipped dark reference counts as lifted to 255.
+     */
+    private double darkLift(double x) {
+        int idx = (int) Math.round((x - darkX0) / 0.5);
+        double product = 1;
+        for (int r = 0; r < 2; r++) {
+            double[] row = darkRow[r];
+            double ends = Math.max((row[0] + row[1]) / 2, (row[darkN - 1] + row[darkN - 2]) / 2);
+            double here = (row[idx - 1] + row[idx] + row[idx + 1]) / 3;
+            product *= Math.max(0, here - 1.1 * ends);
+        }
+        return Math.sqrt(product);
+    }
+    /** Rows of the print's light references: two, sampled every half module; value, NaN = clipped or outside the image. */
+    private final double[][] lightRow = new double[2][17];
+    private double rowX0;
+    private int rowN;
+
+    private void sampleLightRows(GrayU8 g, Homography h, boolean light) {
+        // Light marker: the frame band's centre lines y = ±1 (x -3..3); dark marker: the quiet zone's, y = ±2 (x -4..4).
+        double y = light ? 1.0 : 2.0;
+        rowX0 = light ? -3 : -4;
+        rowN = light ? 13 : 17;
+        for (int r = 0; r < 2; r++)
+            for (int j = 0; j < rowN; j++) {
+                double v = atFlagged(g, h, rowX0 + 0.5 * j, r == 0 ? -y : y);
+                lightRow[r][j] = v >= Bilinear.CLIPPED ? Double.NaN : v;
+            }
+        double yd = light ? 2.0 : 1.0;
+        darkX0 = light ? -4 : -3;
+        darkN = light ? 17 : 13;
+        for (int r = 0; r < 2; r++)
+            for (int j = 0; j < darkN; j++) {
+                double v = atFlagged(g, h, darkX0 + 0.5 * j, r == 0 ? -yd : yd);
+                darkRow[r][j] = Double.isNaN(v) ? 0 : v >= Bilinear.CLIPPED ? 255 : v;
+            }
+    }
+
+    /**
+     * The most light the print can show at cell column x: on each row of light references, the
+     * nearest unclipped reference on either side of the column (one module further out, past the
+     * tail of a lamp's spot, where there is one), the larger of the two; the larger of the two
+     * rows. Shading, a lighting gradient and a shadow band only multiply the light, and along a
+     * straight line a linear gradient times one band is never higher inside an interval than at
+     * both its ends: light above that ceiling was added (a lamp's spot). A row clipped to its end
+     * on either side bounds nothing (clipped pixels are evidence of nothing): the ceiling is then
+     * infinite, so uniformly overexposed paper is not glare.
+     */
+    private double lightCeiling(double x) {
+        int idx = (int) Math.round((x - rowX0) / 0.5);
+        double best = Double.NEGATIVE_INFINITY;
+        for (int r = 0; r < 2; r++) {
+            double[] row = lightRow[r];
+            double left = Double.NaN, right = Double.NaN;
+            for (int j = idx; j >= 0; j--) if (!Double.isNaN(row[j])) { left = j >= 2 && !Double.isNaN(row[j - 2]) ? row[j - 2] : row[j]; break; }
+            for (int j = idx; j < rowN; j++) if (!Double.isNaN(row[j])) { right = j + 2 < rowN && !Double.isNaN(row[j + 2]) ? row[j + 2] : row[j]; break; }
+            if (Double.isNaN(left) || Double.isNaN(right)) return Double.POSITIVE_INFINITY;
+            best = Math.max(best, Math.max(left, right));
+        }
+        return best;
     }
 
     private double at(GrayU8 g, Homography h, double mx, double my) {
@@ -201,4 +309,7 @@ public final class SideReader {
 
     /** Whether the last reading failed because of glare (clipped or lamp-lifted cells): no other reading of these cells is to be trusted. */
     public boolean lastFailureIsGlare() { return failure != null && failure.contains("glare"); }
+
+    /** Whether the last reading failed on the light ceiling: a cell lit beyond what the print can show. */
+    public boolean lastFailureIsCeiling() { return failure != null && failure.contains("where the print's light beside it"); }
 }
