@@ -67,12 +67,13 @@ public final class SideReader {
             if (contrast < minContrast) { failure = "frame band beside cell " + i + " has no contrast"; return null; }
             double level = (fg + bg) / 2;
             double sum = 0, lo = 255, hi = 0;
-            int clearlyFg = 0, clearlyBg = 0, clippedSamples = 0, ns = 0;
+            int clearlyFg = 0, clearlyBg = 0, clippedSamples = 0, ns = 0, cellClipped = 0;
             for (double dy : OFF)
                 for (double dx : OFF) {
                     double v = clipHigh || clipLow || ceilingGuard ? atFlagged(g, h, x + dx, dy) : at(g, h, x + dx, dy);
                     if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
                     boolean clippedNow = v >= Bilinear.CLIPPED;
+                    if (clippedNow) cellClipped++;
                     if (clippedNow) { v -= Bilinear.CLIPPED; if (clipHigh || clipLow) clippedSamples++; }
                     lo = Math.min(lo, v); hi = Math.max(hi, v);
                     cellSamples[ns++] = clippedNow ? 255 : v;
@@ -102,6 +103,16 @@ public final class SideReader {
                 if (DEBUG) System.err.printf(java.util.Locale.ROOT, "cell %d hi %.0f lo %.0f median %.0f ceiling %.0f contrast %.0f darkLift %.1f%n", i, hi, lo, median, ceiling, contrast, darkLift(x));
                 if (median > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE) {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f where the print's light beside it is at most %.0f)", i, median, ceiling);
+                    return null;
+                }
+                // A lamp's spot on a dark cell: it rises above the print's light at its peak and falls off within the cell.
+                if (cellClipped > 0 && hi > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE && hi - lo > BUMP_SPREAD * contrast) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (a spot: %.0f to %.0f where the print's light beside it is at most %.0f)", i, lo, hi, ceiling);
+                    return null;
+                }
+                // The frame band beside the cell clipped on both sides, the cell well short of the print's light: lamp light on a dark cell.
+                if (bandClippedBothSides(x, light) && !Double.isInfinite(ceiling) && median < darkBeside(x) + SHORT_OF_LIGHT * (ceiling - darkBeside(x))) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f, short of the print's light %.0f beside a clipped frame band)", i, median, ceiling);
                     return null;
                 }
                 double lift = darkLift(x);
@@ -170,6 +181,22 @@ public final class SideReader {
     private final double[][] darkRow = new double[2][17];
     private int darkN;
     private double darkX0;
+
+    static final double BUMP_SPREAD = 0.25, SHORT_OF_LIGHT = 0.8;
+    /** The dark print's brighter side at cell column x (mean of three samples). */
+    private double darkBeside(double x) {
+        int idx = (int) Math.round((x - darkX0) / 0.5);
+        double best = 0;
+        for (int r = 0; r < 2; r++) best = Math.max(best, (darkRow[r][idx - 1] + darkRow[r][idx] + darkRow[r][idx + 1]) / 3);
+        return best;
+    }
+
+    /** Whether the light references at cell column x (frame band of a light marker, quiet zone of a dark one) are clipped on both sides of the window. */
+    private boolean bandClippedBothSides(double x, boolean light) {
+        int idx = (int) Math.round((x - rowX0) / 0.5);
+        return Double.isNaN(lightRow[0][idx]) && Double.isNaN(lightRow[1][idx]);
+    }
+
 
     private double median9(double[] v) {
         System.arraycopy(v, 0, nine, 0, 9);
