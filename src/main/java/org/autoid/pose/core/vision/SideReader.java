@@ -100,7 +100,7 @@ public final class SideReader {
             // is the dark print beside it lifted as no shading can lift it?
             if (ceilingGuard && (fgCell[i] == 1) == light) {
                 double ceiling = lightCeiling(x), median = median9(cellSamples);
-                if (DEBUG) System.err.printf(java.util.Locale.ROOT, "cell %d hi %.0f lo %.0f median %.0f ceiling %.0f contrast %.0f darkLift %.1f%n", i, hi, lo, median, ceiling, contrast, darkLift(x));
+                if (DEBUG) System.err.printf(java.util.Locale.ROOT, "cell %d hi %.0f lo %.0f median %.0f ceiling %.0f contrast %.0f darkLift %.1f %s %s%n", i, hi, lo, median, ceiling, contrast, darkLift(x), java.util.Arrays.toString(java.util.Arrays.stream(lightRow[0]).mapToLong(Math::round).toArray()), java.util.Arrays.toString(java.util.Arrays.stream(lightRow[1]).mapToLong(Math::round).toArray()));
                 if (median > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE) {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f where the print's light beside it is at most %.0f)", i, median, ceiling);
                     return null;
@@ -224,6 +224,27 @@ public final class SideReader {
     }
     /** Rows of the print's light references: two, sampled every half module; value, NaN = clipped or outside the image. */
     private final double[][] lightRow = new double[2][17];
+    private final double[] loop = new double[48];
+    private int loopN, ends;
+    private boolean darkFlat;
+    /** Most the dark print may vary over the marker (quarter rows' means) for the light to count as free of shadow edges. */
+    static final double FLAT_DARK = 1.15;
+
+    /** Whether the dark references' quarter-row means all lie within {@link #FLAT_DARK} of each other: no shadow edge across the marker. */
+    private boolean darkRowsFlat() {
+        double lo = Double.POSITIVE_INFINITY, hi = 0;
+        for (int r = 0; r < 2; r++)
+            for (int part = 0; part < 4; part++) {
+                int j0 = part * darkN / 4, j1 = (part + 1) * darkN / 4;
+                double sum = 0;
+                for (int j = j0; j < j1; j++) sum += darkRow[r][j];
+                double m = sum / (j1 - j0);
+                lo = Math.min(lo, m); hi = Math.max(hi, m);
+            }
+        return lo > 0 && hi <= FLAT_DARK * lo;
+    }
+
+    private static double clippedAsNaN(double v) { return v >= Bilinear.CLIPPED ? Double.NaN : v; }
     private double rowX0;
     private int rowN;
 
@@ -237,6 +258,15 @@ public final class SideReader {
                 double v = atFlagged(g, h, rowX0 + 0.5 * j, r == 0 ? -y : y);
                 lightRow[r][j] = v >= Bilinear.CLIPPED ? Double.NaN : v;
             }
+        // The same references as one loop round the marker (row y = -y, end x = +x, row y = +y backwards,
+        // end x = -x): a run clipped to a row's end continues round the corner.
+        ends = (int) Math.round(2 * y / 0.5) - 1;
+        loopN = 2 * rowN + 2 * ends;
+        int k = 0;
+        for (int j = 0; j < rowN; j++) loop[k++] = lightRow[0][j];
+        for (int e = 1; e <= ends; e++) loop[k++] = clippedAsNaN(atFlagged(g, h, -rowX0, -y + 0.5 * e));
+        for (int j = rowN - 1; j >= 0; j--) loop[k++] = lightRow[1][j];
+        for (int e = 1; e <= ends; e++) loop[k++] = clippedAsNaN(atFlagged(g, h, rowX0, y - 0.5 * e));
         double yd = light ? 2.0 : 1.0;
         darkX0 = light ? -4 : -3;
         darkN = light ? 17 : 13;
@@ -245,6 +275,7 @@ public final class SideReader {
                 double v = atFlagged(g, h, darkX0 + 0.5 * j, r == 0 ? -yd : yd);
                 darkRow[r][j] = Double.isNaN(v) ? 0 : v >= Bilinear.CLIPPED ? 255 : v;
             }
+        darkFlat = darkRowsFlat();
     }
 
     /**
@@ -261,14 +292,27 @@ public final class SideReader {
         int idx = (int) Math.round((x - rowX0) / 0.5);
         double best = Double.NEGATIVE_INFINITY;
         for (int r = 0; r < 2; r++) {
-            double[] row = lightRow[r];
-            double left = Double.NaN, right = Double.NaN;
-            for (int j = idx; j >= 0; j--) if (!Double.isNaN(row[j])) { left = j >= 2 && !Double.isNaN(row[j - 2]) ? row[j - 2] : row[j]; break; }
-            for (int j = idx; j < rowN; j++) if (!Double.isNaN(row[j])) { right = j + 2 < rowN && !Double.isNaN(row[j + 2]) ? row[j + 2] : row[j]; break; }
-            if (Double.isNaN(left) || Double.isNaN(right)) return Double.POSITIVE_INFINITY;
-            best = Math.max(best, Math.max(left, right));
+            int p = r == 0 ? idx : rowN + ends + (rowN - 1 - idx);
+            // Round a corner only where the dark print says no shadow edge crosses the marker: a
+            // straight edge can cut a lit corner off with both ends of the run in its shade.
+            int lo = r == 0 ? 0 : rowN + ends, hi = lo + rowN - 1;
+            double fwd = bracket(p, 1, lo, hi), back = bracket(p, -1, lo, hi);
+            if (Double.isNaN(fwd) || Double.isNaN(back)) return Double.POSITIVE_INFINITY;
+            best = Math.max(best, Math.max(fwd, back));
         }
         return best;
+    }
+
+    /** From loop position p in direction dir: the first unclipped reference, or the one a module beyond it if that is unclipped too; NaN if the whole loop is clipped. */
+    private double bracket(int p, int dir, int lo, int hi) {
+        for (int k = 0; k < loopN; k++) {
+            int q = Math.floorMod(p + dir * k, loopN);
+            if ((q < lo || q > hi) && !darkFlat) return Double.NaN;
+            if (Double.isNaN(loop[q])) continue;
+            double beyond = loop[Math.floorMod(q + 2 * dir, loopN)];
+            return Double.isNaN(beyond) ? loop[q] : beyond;
+        }
+        return Double.NaN;
     }
 
     private double at(GrayU8 g, Homography h, double mx, double my) {
