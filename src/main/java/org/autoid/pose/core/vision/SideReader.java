@@ -115,6 +115,11 @@ public final class SideReader {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f, short of the print's light %.0f beside a clipped frame band)", i, median, ceiling);
                     return null;
                 }
+                // Beside a clipped frame band, a cell reading the print's light only faintly is lamp light on a dark cell.
+                if (bandClippedBothSides(x, light) && mean < FAINT) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (only %.2f of the way to the print's light beside a clipped frame band)", i, (1 + mean) / 2);
+                    return null;
+                }
                 double lift = darkLift(x);
                 if (lift > DARK_LIFT_NOISE + DARK_LIFT_CONTRAST * contrast) {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (the dark print beside it lifted by %.0f where the print's light beside it is at most %.0f)", i, lift, ceiling);
@@ -189,6 +194,13 @@ public final class SideReader {
         double best = 0;
         for (int r = 0; r < 2; r++) best = Math.max(best, (darkRow[r][idx - 1] + darkRow[r][idx] + darkRow[r][idx + 1]) / 3);
         return best;
+    }
+
+    static final double FAINT = 0.5;
+
+    private boolean bandClippedOneSide(double x) {
+        int idx = (int) Math.round((x - rowX0) / 0.5);
+        return Double.isNaN(lightRow[0][idx]) || Double.isNaN(lightRow[1][idx]);
     }
 
     /** Whether the light references at cell column x (frame band of a light marker, quiet zone of a dark one) are clipped on both sides of the window. */
