@@ -120,6 +120,11 @@ public final class SideReader {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (only %.2f of the way to the print's light beside a clipped frame band)", i, (1 + mean) / 2);
                     return null;
                 }
+                // Beside a frame band clipped on one side, a light reading that falls off within the cell is a spot's flank.
+                if (bandClippedOneSide(x) && hi - lo > FLANK_SPREAD * contrast && darkSidesAlike(x)) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f to %.0f within the cell beside a clipped frame band)", i, lo, hi);
+                    return null;
+                }
                 double lift = darkLift(x);
                 if (lift > DARK_LIFT_NOISE + DARK_LIFT_CONTRAST * contrast) {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (the dark print beside it lifted by %.0f where the print's light beside it is at most %.0f)", i, lift, ceiling);
@@ -179,7 +184,7 @@ public final class SideReader {
     static final boolean DEBUG = System.getenv("SR_DEBUG") != null;
 
     /** Margins over the ceiling: gradient along a module or two (3 %), noise, and never less than 8 % of the contrast. */
-    static final double CEILING_GAIN = 0.03, CEILING_NOISE = 4;
+    static final double CEILING_GAIN = 0.025, CEILING_NOISE = 2;
     /** How far the dark print beside a cell may stand above the darker end of its row, times 1.1 for a gradient along the marker: noise plus 4 % of the contrast. */
     static final double DARK_LIFT_NOISE = 6, DARK_LIFT_CONTRAST = 0.12;
     private final double[] cellSamples = new double[9], nine = new double[9];
@@ -196,7 +201,14 @@ public final class SideReader {
         return best;
     }
 
-    static final double FAINT = 0.5;
+    static final double FAINT = 0.5, FLANK_SPREAD = 0.45;
+
+    /** Whether the dark print on both sides of cell column x is alike (within 20 %): no shadow edge between them. */
+    private boolean darkSidesAlike(double x) {
+        int idx = (int) Math.round((x - darkX0) / 0.5);
+        double a = (darkRow[0][idx - 1] + darkRow[0][idx] + darkRow[0][idx + 1]) / 3, b = (darkRow[1][idx - 1] + darkRow[1][idx] + darkRow[1][idx + 1]) / 3;
+        return Math.max(a, b) <= 1.2 * Math.min(a, b) + 2;
+    }
 
     private boolean bandClippedOneSide(double x) {
         int idx = (int) Math.round((x - rowX0) / 0.5);
@@ -315,16 +327,47 @@ public final class SideReader {
         return best;
     }
 
-    /** From loop position p in direction dir: the first unclipped reference, or the one a module beyond it if that is unclipped too; NaN if the whole loop is clipped. */
+    /**
+     * From loop position p in direction dir: the first unclipped reference, or the one a module
+     * beyond it if that is unclipped too; NaN if the whole loop is clipped. Past a corner of the
+     * marker (positions outside lo..hi) only where the dark print says no shadow edge cuts that
+     * corner off: a straight shadow edge can leave a lit corner with both ends of the run in its
+     * shade, and then the dark print at the corner stands {@link #CORNER_DARK} above the dark print
+     * where the run ends (a lamp's spot lifts the dark print near itself, not out at the corner).
+     */
     private double bracket(int p, int dir, int lo, int hi) {
+        double cornerDark = 0;
+        boolean rounded = false;
         for (int k = 0; k < loopN; k++) {
             int q = Math.floorMod(p + dir * k, loopN);
-            if ((q < lo || q > hi) && !darkFlat) return Double.NaN;
+            if (q < lo || q > hi) {
+                if (!rounded) cornerDark = Math.max(darkNear(q > hi ? Math.floorMod(hi, loopN) : lo, true), 0);
+                rounded = true;
+            }
             if (Double.isNaN(loop[q])) continue;
+            if (rounded && !darkFlat && cornerDark > CORNER_DARK * darkNear(q, false) + 3) return Double.NaN;
             double beyond = loop[Math.floorMod(q + 2 * dir, loopN)];
             return Double.isNaN(beyond) ? loop[q] : beyond;
         }
         return Double.NaN;
+    }
+    static final double CORNER_DARK = 1.12;
+
+    /**
+     * The dark print beside loop position q (mean of three dark references on the row of its side,
+     * at its x); with {@code corner}, out at the end of that row nearest q.
+     */
+    private double darkNear(int q, boolean corner) {
+        double x;
+        int side;
+        if (q < rowN) { x = rowX0 + 0.5 * q; side = 0; }
+        else if (q < rowN + ends) { x = -rowX0; side = q - rowN + 1 <= ends / 2 ? 0 : 1; }
+        else if (q < 2 * rowN + ends) { x = rowX0 + 0.5 * (rowN - 1 - (q - rowN - ends)); side = 1; }
+        else { x = rowX0; side = q - 2 * rowN - ends + 1 <= ends / 2 ? 1 : 0; }
+        if (corner) x = x < 0 ? darkX0 : -darkX0;
+        int idx = (int) Math.round((Math.max(darkX0, Math.min(-darkX0, x)) - darkX0) / 0.5);
+        idx = Math.max(1, Math.min(darkN - 2, idx));
+        return (darkRow[side][idx - 1] + darkRow[side][idx] + darkRow[side][idx + 1]) / 3;
     }
 
     private double at(GrayU8 g, Homography h, double mx, double my) {
