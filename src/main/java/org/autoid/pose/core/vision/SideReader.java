@@ -73,10 +73,10 @@ public final class SideReader {
                     double v = clipHigh || clipLow || ceilingGuard ? atFlagged(g, h, x + dx, dy) : at(g, h, x + dx, dy);
                     if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
                     boolean clippedNow = v >= Bilinear.CLIPPED;
-                    if (clippedNow) cellClipped++;
                     if (clippedNow) { v -= Bilinear.CLIPPED; if (clipHigh || clipLow) clippedSamples++; }
+                    if (clippedNow && v > 127) cellClipped++;
                     lo = Math.min(lo, v); hi = Math.max(hi, v);
-                    cellSamples[ns++] = clippedNow ? 255 : v;
+                    cellSamples[ns++] = clippedNow && v > 127 ? 255 : v;
                     double s = sign * (v - level) / (contrast / 2); // +1 = marker colour, -1 = surround
                     sum += s;
                     if (s > 0.25) clearlyFg++;
@@ -116,8 +116,8 @@ public final class SideReader {
                     return null;
                 }
                 // Beside a clipped frame band, a cell reading the print's light only faintly is lamp light on a dark cell.
-                if (bandClippedBothSides(x, light) && mean < FAINT) {
-                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (only %.2f of the way to the print's light beside a clipped frame band)", i, (1 + mean) / 2);
+                if (bandClippedBothSides(x, light) && Math.abs(mean) < FAINT) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (only %.2f of the way to the print's light beside a clipped frame band)", i, (1 + Math.abs(mean)) / 2);
                     return null;
                 }
                 // Beside a frame band clipped on one side, a light reading that falls off within the cell is a spot's flank.
@@ -268,7 +268,8 @@ public final class SideReader {
         return lo > 0 && hi <= FLAT_DARK * lo;
     }
 
-    private static double clippedAsNaN(double v) { return v >= Bilinear.CLIPPED ? Double.NaN : v; }
+    /** A flagged sample reading a pixel at 255 as NaN (evidence of nothing); one flagged only for a pixel at 0 keeps its value. */
+    private static double clippedAsNaN(double v) { return v >= Bilinear.CLIPPED ? (v - Bilinear.CLIPPED > 127 ? Double.NaN : v - Bilinear.CLIPPED) : v; }
     private double rowX0;
     private int rowN;
 
@@ -280,7 +281,7 @@ public final class SideReader {
         for (int r = 0; r < 2; r++)
             for (int j = 0; j < rowN; j++) {
                 double v = atFlagged(g, h, rowX0 + 0.5 * j, r == 0 ? -y : y);
-                lightRow[r][j] = v >= Bilinear.CLIPPED ? Double.NaN : v;
+                lightRow[r][j] = clippedAsNaN(v);
             }
         // The same references as one loop round the marker (row y = -y, end x = +x, row y = +y backwards,
         // end x = -x): a run clipped to a row's end continues round the corner.
@@ -297,7 +298,7 @@ public final class SideReader {
         for (int r = 0; r < 2; r++)
             for (int j = 0; j < darkN; j++) {
                 double v = atFlagged(g, h, darkX0 + 0.5 * j, r == 0 ? -yd : yd);
-                darkRow[r][j] = Double.isNaN(v) ? 0 : v >= Bilinear.CLIPPED ? 255 : v;
+                darkRow[r][j] = Double.isNaN(v) ? 0 : v >= Bilinear.CLIPPED ? (v - Bilinear.CLIPPED > 127 ? 255 : v - Bilinear.CLIPPED) : v;
             }
         darkFlat = darkRowsFlat();
     }
