@@ -100,7 +100,6 @@ public final class SideReader {
             // is the dark print beside it lifted as no shading can lift it?
             if (ceilingGuard && (fgCell[i] == 1) == light) {
                 double ceiling = lightCeiling(x), median = median9(cellSamples);
-                if (DEBUG) System.err.printf(java.util.Locale.ROOT, "cell %d hi %.0f lo %.0f median %.0f ceiling %.0f contrast %.0f darkLift %.1f %s %s%n", i, hi, lo, median, ceiling, contrast, darkLift(x), java.util.Arrays.toString(java.util.Arrays.stream(lightRow[0]).mapToLong(Math::round).toArray()), java.util.Arrays.toString(java.util.Arrays.stream(lightRow[1]).mapToLong(Math::round).toArray()));
                 if (median > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE) {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f where the print's light beside it is at most %.0f)", i, median, ceiling);
                     return null;
@@ -181,7 +180,6 @@ public final class SideReader {
      */
     public void ceilingGuard(boolean on) { ceilingGuard = on; }
     private boolean ceilingGuard;
-    static final boolean DEBUG = System.getenv("SR_DEBUG") != null;
 
     /** Margins over the ceiling: gradient along a module or two (3 %), noise, and never less than 8 % of the contrast. */
     static final double CEILING_GAIN = 0.025, CEILING_NOISE = 2;

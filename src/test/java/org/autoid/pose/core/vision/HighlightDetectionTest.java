@@ -93,6 +93,37 @@ class HighlightDetectionTest {
         assertThat(read + unreadable + unclear.size()).isEqualTo(specs.size());
     }
 
+    /**
+     * The {@code highlight-cells} scenes (seed 2002, as {@code pose accuracy} draws them) that read a
+     * wrong side before the light ceiling: a lamp's spot clips a dark cell and the frame band beside
+     * it (both polarities), a large soft spot lifts a dark cell to a faint light reading between two
+     * clipped bands, a spot's flank reaches a dark cell. Each must now be read right or be a no-marker
+     * that says the marker was seen but its cells were unreadable. Clipped white paper, which reads
+     * 255 everywhere, is covered by MarkerSheetTest's rendered PDF sheets.
+     */
+    @ParameterizedTest(name = "{0}x{1} scenes {2}")
+    @CsvSource({"320,240,'39 95 100 135 193 263 405 438 440'", "640,480,'95 100 135 193 263 291 401 440'"})
+    void theSpotsThatReadWrongSidesAreNowUnreadable(int w, int h, String scenes) {
+        List<SceneSpec> specs = SceneSuites.suite(SceneSuites.HIGHLIGHT_CELLS, 500, 2002, w, h);
+        PoseFinder finder = new PoseFinder(new PoseSolver(new ExactCamera(specs.get(0).camera()), 0.12));
+        MarkerDetector det = new MarkerDetector();
+        List<String> wrong = new ArrayList<>(), unclear = new ArrayList<>();
+        int unreadable = 0;
+        for (String n : scenes.split(" ")) {
+            SceneSpec s = specs.get(Integer.parseInt(n));
+            RenderedScene scene = SceneRenderer.render(s);
+            FramePose fp = finder.find(det.detect(scene.image()), s.box());
+            if (fp.status() == FrameStatus.OK) {
+                if (fp.estimate().pose().sideUp().number != scene.truth().sideUp())
+                    wrong.add("#" + n + " read side " + fp.estimate().pose().sideUp().number + ", truth " + scene.truth().sideUp());
+            } else if (fp.status() == FrameStatus.NO_MARKER && fp.message().contains("marker seen") && fp.message().contains("cells unreadable")) unreadable++;
+            else unclear.add("#" + n + " " + fp.status().word + ": " + fp.message());
+        }
+        System.out.printf(Locale.ROOT, "[spots that read wrong sides %dx%d] %d said cells unreadable, %d wrong, %d other%n", w, h, unreadable, wrong.size(), unclear.size());
+        assertThat(wrong).as("wrong sides").isEmpty();
+        assertThat(unclear).as("misses that do not say the cells were unreadable").isEmpty();
+    }
+
     /** The clip test asks about pixels outside the image too (a frame band end beyond the border): no pixel there, no clip, no exception. */
     @Test
     void theClipTestOutsideTheImageIsFalse() {
