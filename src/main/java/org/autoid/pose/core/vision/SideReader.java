@@ -181,7 +181,7 @@ public final class SideReader {
     public void ceilingGuard(boolean on) { ceilingGuard = on; }
     private boolean ceilingGuard;
 
-    /** Margins over the ceiling: gradient along a module or two (3 %), noise, and never less than 8 % of the contrast. */
+    /** Margins over the ceiling: a gradient along a module or two (2.5 %) and noise (2 grey levels; the median of nine samples). */
     static final double CEILING_GAIN = 0.025, CEILING_NOISE = 2;
     /** How far the dark print beside a cell may stand above the darker end of its row, times 1.1 for a gradient along the marker: noise plus 4 % of the contrast. */
     static final double DARK_LIFT_NOISE = 6, DARK_LIFT_CONTRAST = 0.12;
