@@ -85,7 +85,7 @@ public final class SideReader {
             // Clipped pixels in a cell are no reading of the print when glare is the cause: a clipped
             // cell that also falls off within itself (a lamp's spot on a dark cell), or whose
             // surround is lifted toward the light on a side.
-            if (clippedSamples > 0 && (hi - lo > 0.25 * contrast || underGlare(g, h, x, light, true))) {
+            if (clippedSamples > 0 && ((hi - lo > 0.25 * contrast && (!ceilingGuard || !shadeBeside(x))) || underGlare(g, h, x, light, true))) {
                 failure = "cell " + i + " saturated by glare";
                 return null;
             }
@@ -178,6 +178,25 @@ public final class SideReader {
      * Whether the next readings check each light-reading cell against the light ceiling (the frame
      * shows clipped pixels): see {@link #lightCeiling}.
      */
+    /**
+     * Whether a shadow reaches the surround of cell column x: a dark reference there (x − 1 … x + 1,
+     * both sides) below {@link #SHADE} of the marker's median dark reference. A lamp's spot only
+     * lifts the dark print; a shadow band's edge crossing a clipped light cell is what splits it.
+     */
+    private boolean shadeBeside(double x) {
+        double[] all = new double[2 * darkN];
+        int n = 0;
+        for (int r = 0; r < 2; r++) for (int j = 0; j < darkN; j++) all[n++] = darkRow[r][j];
+        java.util.Arrays.sort(all, 0, n);
+        double median = all[n / 2];
+        int idx = (int) Math.round((x - darkX0) / 0.5);
+        for (int r = 0; r < 2; r++)
+            for (int j = Math.max(0, idx - 2); j <= Math.min(darkN - 1, idx + 2); j++)
+                if (darkRow[r][j] < SHADE * median) return true;
+        return false;
+    }
+    static final double SHADE = 0.85;
+
     public void ceilingGuard(boolean on) { ceilingGuard = on; }
     private boolean ceilingGuard;
 
