@@ -110,7 +110,9 @@ public final class SideReader {
                     return null;
                 }
                 // The frame band beside the cell clipped on both sides, the cell well short of the print's light: lamp light on a dark cell.
-                if (bandClippedBothSides(x, light) && !Double.isInfinite(ceiling) && median < darkBeside(x) + SHORT_OF_LIGHT * (ceiling - darkBeside(x))) {
+                // With one side clipped only where the dark print on both sides is alike (no shadow edge between them).
+                if ((bandClippedBothSides(x, light) || (bandClippedOneSide(x) && darkSidesAlike(x))) && !Double.isInfinite(ceiling)
+                        && median < darkBeside(x) + SHORT_OF_LIGHT * (ceiling - darkBeside(x))) {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f, short of the print's light %.0f beside a clipped frame band)", i, median, ceiling);
                     return null;
                 }
