@@ -456,6 +456,6 @@ public final class SideReader {
     /** Whether the last reading failed because of glare (clipped or lamp-lifted cells): no other reading of these cells is to be trusted. */
     public boolean lastFailureIsGlare() { return failure != null && failure.contains("glare"); }
 
-    /** Whether the last reading failed on the light ceiling: a cell lit beyond what the print can show. */
-    public boolean lastFailureIsCeiling() { return failure != null && failure.contains("where the print's light beside it"); }
+    /** Whether the last reading failed on the light ceiling's rules (every one says "glare over cell i (…)"): a cell lit beyond what the print can show. */
+    public boolean lastFailureIsCeiling() { return failure != null && failure.startsWith("glare over cell"); }
 }
