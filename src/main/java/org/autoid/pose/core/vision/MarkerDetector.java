@@ -56,6 +56,8 @@ public final class MarkerDetector {
     private boolean newPath;
     /** The frame's histogram shows light at clipping: the edge fit and the cell reader run their glare guards. */
     private boolean glareInView;
+    /** The frame has pixels clipped at 255: the cell reader checks light-reading cells against the light ceiling. */
+    private boolean clipInView;
     /** Below 3.5 px a 7:3 box of light strokes (table text at 640×480) reads as a marker too easily. */
     private static final double NEW_PATH_MIN_MODULE_PX = 3.5;
     private final int[] hist = new int[256];
@@ -336,10 +338,13 @@ public final class MarkerDetector {
             if (h == null) return reject(rej, bar, "degenerate corners");
             // The print's own light and dark, as its edges measured them: the reader's guard against glare.
             double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
+            // The frame flag comes from the histogram of the level that found the bar; from 1280 px wide
+            // that level samples every 6th or 9th pixel and can miss a small clipped spot the cells see.
+            reader.ceilingGuard(clipInView || clippedNear(g, k, bar.length() / 7));
             r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
             why = r == null ? SEEN + reader.lastFailure() : null;
             // Glare over the cells: the blur model would fit the lamp's light as well as the print's.
-            if (r == null && glareInView && reader.lastFailureIsGlare()) return reject(rej, bar, why);
+            if (r == null && (glareInView || reader.lastFailureIsCeiling()) && reader.lastFailureIsGlare()) return reject(rej, bar, why);
         } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
         if (!blurred(edges, bar)) {
             if (r == null) return reject(rej, bar, why);
@@ -386,7 +391,23 @@ public final class MarkerDetector {
      * Whether the last histogram shows light at or next to clipping (245–255): glare in view, or an
      * overexposed print. A clean frame has none (the print renders at 230, the paper's white).
      */
+    /** Whether {@code g} has a pixel at 255 within a module of the corners' bounding box. */
+    private static boolean clippedNear(GrayU8 g, double[] k, double module) {
+        double x0 = Double.MAX_VALUE, y0 = Double.MAX_VALUE, x1 = -Double.MAX_VALUE, y1 = -Double.MAX_VALUE;
+        for (int i = 0; i + 1 < k.length; i += 2) {
+            x0 = Math.min(x0, k[i]); x1 = Math.max(x1, k[i]); y0 = Math.min(y0, k[i + 1]); y1 = Math.max(y1, k[i + 1]);
+        }
+        int ax = Math.max(0, (int) (x0 - module)), ay = Math.max(0, (int) (y0 - module));
+        int bx = Math.min(g.width - 1, (int) (x1 + module) + 1), by = Math.min(g.height - 1, (int) (y1 + module) + 1);
+        byte[] d = g.data;
+        for (int y = ay; y <= by; y++)
+            for (int i = g.offset + y * g.stride + ax, end = i + bx - ax; i <= end; i++)
+                if (d[i] == (byte) 255) return true;
+        return false;
+    }
+
     private boolean glare(GrayU8 g, int minPixels) {
+        clipInView = hist[255] > 0;
         int n = 0;
         for (int i = 245; i < 256; i++) n += hist[i];
         return n >= minPixels;

@@ -57,6 +57,7 @@ public final class SideReader {
         double sign = light ? 1 : -1;
         double[] cellMean = new double[5], darkRef = new double[5], lightBeside = new double[5];
         boolean[] clippedCell = new boolean[5];
+        if (ceilingGuard) sampleLightRows(g, h, light);
         for (int i = 0; i < 5; i++) {
             double x = -2 + i;
             double fg = reference(g, h, x, 1.0), bg = reference(g, h, x, 2.0);
@@ -66,13 +67,16 @@ public final class SideReader {
             if (contrast < minContrast) { failure = "frame band beside cell " + i + " has no contrast"; return null; }
             double level = (fg + bg) / 2;
             double sum = 0, lo = 255, hi = 0;
-            int clearlyFg = 0, clearlyBg = 0, clippedSamples = 0;
+            int clearlyFg = 0, clearlyBg = 0, clippedSamples = 0, ns = 0, cellClipped = 0;
             for (double dy : OFF)
                 for (double dx : OFF) {
-                    double v = clipHigh || clipLow ? atFlagged(g, h, x + dx, dy) : at(g, h, x + dx, dy);
+                    double v = clipHigh || clipLow || ceilingGuard ? atFlagged(g, h, x + dx, dy) : at(g, h, x + dx, dy);
                     if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
-                    if (v >= Bilinear.CLIPPED) { v -= Bilinear.CLIPPED; if (clipHigh || clipLow) clippedSamples++; }
+                    boolean clippedNow = v >= Bilinear.CLIPPED;
+                    if (clippedNow) { v -= Bilinear.CLIPPED; if (clipHigh || clipLow) clippedSamples++; }
+                    if (clippedNow && v > 127) cellClipped++;
                     lo = Math.min(lo, v); hi = Math.max(hi, v);
+                    cellSamples[ns++] = clippedNow && v > 127 ? 255 : v;
                     double s = sign * (v - level) / (contrast / 2); // +1 = marker colour, -1 = surround
                     sum += s;
                     if (s > 0.25) clearlyFg++;
@@ -81,7 +85,7 @@ public final class SideReader {
             // Clipped pixels in a cell are no reading of the print when glare is the cause: a clipped
             // cell that also falls off within itself (a lamp's spot on a dark cell), or whose
             // surround is lifted toward the light on a side.
-            if (clippedSamples > 0 && (hi - lo > 0.25 * contrast || underGlare(g, h, x, light, true))) {
+            if (clippedSamples > 0 && ((hi - lo > 0.25 * contrast && (!ceilingGuard || !shadeBeside(x))) || underGlare(g, h, x, light, true))) {
                 failure = "cell " + i + " saturated by glare";
                 return null;
             }
@@ -92,6 +96,42 @@ public final class SideReader {
             double mean = sum / 9;
             if (Math.abs(mean) < 0.1) { failure = "cell " + i + " is neither light nor dark"; return null; }
             fgCell[i] = mean > 0 ? 1 : 0;
+            // A cell that reads the print's light: is it more light than the print can show here, or
+            // is the dark print beside it lifted as no shading can lift it?
+            if (ceilingGuard && (fgCell[i] == 1) == light) {
+                double ceiling = lightCeiling(x), median = median9(cellSamples);
+                if (median > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f where the print's light beside it is at most %.0f)", i, median, ceiling);
+                    return null;
+                }
+                // A lamp's spot on a dark cell: it rises above the print's light at its peak and falls off within the cell.
+                if (cellClipped > 0 && hi > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE && hi - lo > BUMP_SPREAD * contrast) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (a spot: %.0f to %.0f where the print's light beside it is at most %.0f)", i, lo, hi, ceiling);
+                    return null;
+                }
+                // The frame band beside the cell clipped on both sides, the cell well short of the print's light: lamp light on a dark cell.
+                // With one side clipped only where the dark print on both sides is alike (no shadow edge between them).
+                if ((bandClippedBothSides(x, light) || (bandClippedOneSide(x) && darkSidesAlike(x))) && !Double.isInfinite(ceiling)
+                        && median < darkBeside(x) + SHORT_OF_LIGHT * (ceiling - darkBeside(x))) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f, short of the print's light %.0f beside a clipped frame band)", i, median, ceiling);
+                    return null;
+                }
+                // Beside a clipped frame band, a cell reading the print's light only faintly is lamp light on a dark cell.
+                if (bandClippedBothSides(x, light) && Math.abs(mean) < FAINT) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (only %.2f of the way to the print's light beside a clipped frame band)", i, (1 + Math.abs(mean)) / 2);
+                    return null;
+                }
+                // Beside a frame band clipped on one side, a light reading that falls off within the cell is a spot's flank.
+                if (bandClippedOneSide(x) && hi - lo > FLANK_SPREAD * contrast && darkSidesAlike(x)) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f to %.0f within the cell beside a clipped frame band)", i, lo, hi);
+                    return null;
+                }
+                double lift = darkLift(x);
+                if (lift > DARK_LIFT_NOISE + DARK_LIFT_CONTRAST * contrast) {
+                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (the dark print beside it lifted by %.0f where the print's light beside it is at most %.0f)", i, lift, ceiling);
+                    return null;
+                }
+            }
             worst = Math.min(worst, Math.abs(mean));
             cellMean[i] = level + sign * mean * contrast / 2;
             darkRef[i] = light ? bg : fg;
@@ -134,6 +174,220 @@ public final class SideReader {
         int side = bits[1] * 4 + bits[2] * 2 + bits[3];
         if (side == 0 || side == 7) { failure = "code " + bits[1] + bits[2] + bits[3] + " is not a side"; return null; }
         return new Reading(side, reversed, bits, Math.min(1, worst));
+    }
+
+    /**
+     * Whether the next readings check each light-reading cell against the light ceiling (the frame
+     * shows clipped pixels): see {@link #lightCeiling}.
+     */
+    /**
+     * Whether a shadow reaches the surround of cell column x: a dark reference there (x − 1 … x + 1,
+     * both sides) below {@link #SHADE} of the marker's median dark reference. A lamp's spot only
+     * lifts the dark print; a shadow band's edge crossing a clipped light cell is what splits it.
+     */
+    private boolean shadeBeside(double x) {
+        double[] all = new double[2 * darkN];
+        int n = 0;
+        for (int r = 0; r < 2; r++) for (int j = 0; j < darkN; j++) all[n++] = darkRow[r][j];
+        java.util.Arrays.sort(all, 0, n);
+        double median = all[n / 2];
+        int idx = (int) Math.round((x - darkX0) / 0.5);
+        for (int r = 0; r < 2; r++)
+            for (int j = Math.max(0, idx - 2); j <= Math.min(darkN - 1, idx + 2); j++)
+                if (darkRow[r][j] < SHADE * median) return true;
+        return false;
+    }
+    static final double SHADE = 0.85;
+
+    public void ceilingGuard(boolean on) { ceilingGuard = on; }
+    private boolean ceilingGuard;
+
+    /** Margins over the ceiling: a gradient along a module or two (2.5 %) and noise (2 grey levels; the median of nine samples). */
+    static final double CEILING_GAIN = 0.025, CEILING_NOISE = 2;
+    /** How far the dark print beside a cell may stand above the darker end of its row, times 1.1 for a gradient along the marker: noise plus 4 % of the contrast. */
+    static final double DARK_LIFT_NOISE = 6, DARK_LIFT_CONTRAST = 0.12;
+    private final double[] cellSamples = new double[9], nine = new double[9];
+    private final double[][] darkRow = new double[2][17];
+    private int darkN;
+    private double darkX0;
+
+    static final double BUMP_SPREAD = 0.25, SHORT_OF_LIGHT = 0.8;
+    /** The dark print's brighter side at cell column x (mean of three samples). */
+    private double darkBeside(double x) {
+        int idx = (int) Math.round((x - darkX0) / 0.5);
+        double best = 0;
+        for (int r = 0; r < 2; r++) best = Math.max(best, (darkRow[r][idx - 1] + darkRow[r][idx] + darkRow[r][idx + 1]) / 3);
+        return best;
+    }
+
+    static final double FAINT = 0.5, FLANK_SPREAD = 0.45;
+
+    /** Whether the dark print on both sides of cell column x is alike (within 20 %): no shadow edge between them. */
+    private boolean darkSidesAlike(double x) {
+        int idx = (int) Math.round((x - darkX0) / 0.5);
+        double a = (darkRow[0][idx - 1] + darkRow[0][idx] + darkRow[0][idx + 1]) / 3, b = (darkRow[1][idx - 1] + darkRow[1][idx] + darkRow[1][idx + 1]) / 3;
+        return Math.max(a, b) <= 1.2 * Math.min(a, b) + 2;
+    }
+
+    private boolean bandClippedOneSide(double x) {
+        int idx = (int) Math.round((x - rowX0) / 0.5);
+        return Double.isNaN(lightRow[0][idx]) || Double.isNaN(lightRow[1][idx]);
+    }
+
+    /** Whether the light references at cell column x (frame band of a light marker, quiet zone of a dark one) are clipped on both sides of the window. */
+    private boolean bandClippedBothSides(double x, boolean light) {
+        int idx = (int) Math.round((x - rowX0) / 0.5);
+        return Double.isNaN(lightRow[0][idx]) && Double.isNaN(lightRow[1][idx]);
+    }
+
+
+    private double median9(double[] v) {
+        System.arraycopy(v, 0, nine, 0, 9);
+        java.util.Arrays.sort(nine);
+        return nine[4];
+    }
+
+    /**
+     * How far the dark print's references beside cell column x (mean of three, half a module
+     * apart) stand above what shading allows: the larger end of their row (mean of its two
+     * outermost samples) times 1.1 (a gradient along the marker); the larger of the two rows. A
+     * gradient and a shadow band never make a line's interior lighter than both its ends; a lamp's
+     * spot does. A clipped dark reference counts as lifted to 255.
+     */
+    private double darkLift(double x) {
+        int idx = (int) Math.round((x - darkX0) / 0.5);
+        double product = 1;
+        for (int r = 0; r < 2; r++) {
+            double[] row = darkRow[r];
+            double ends = Math.max((row[0] + row[1]) / 2, (row[darkN - 1] + row[darkN - 2]) / 2);
+            double here = (row[idx - 1] + row[idx] + row[idx + 1]) / 3;
+            product *= Math.max(0, here - 1.1 * ends);
+        }
+        return Math.sqrt(product);
+    }
+    /** Rows of the print's light references: two, sampled every half module; value, NaN = clipped or outside the image. */
+    private final double[][] lightRow = new double[2][17];
+    private final double[] loop = new double[48];
+    private int loopN, ends;
+    private boolean darkFlat;
+    /** Most the dark print may vary over the marker (quarter rows' means) for the light to count as free of shadow edges. */
+    static final double FLAT_DARK = 1.15;
+
+    /** Whether the dark references' quarter-row means all lie within {@link #FLAT_DARK} of each other: no shadow edge across the marker. */
+    private boolean darkRowsFlat() {
+        double lo = Double.POSITIVE_INFINITY, hi = 0;
+        for (int r = 0; r < 2; r++)
+            for (int part = 0; part < 4; part++) {
+                int j0 = part * darkN / 4, j1 = (part + 1) * darkN / 4;
+                double sum = 0;
+                for (int j = j0; j < j1; j++) sum += darkRow[r][j];
+                double m = sum / (j1 - j0);
+                lo = Math.min(lo, m); hi = Math.max(hi, m);
+            }
+        return lo > 0 && hi <= FLAT_DARK * lo;
+    }
+
+    /** A flagged sample reading a pixel at 255 as NaN (evidence of nothing); one flagged only for a pixel at 0 keeps its value. */
+    private static double clippedAsNaN(double v) { return v >= Bilinear.CLIPPED ? (v - Bilinear.CLIPPED > 127 ? Double.NaN : v - Bilinear.CLIPPED) : v; }
+    private double rowX0;
+    private int rowN;
+
+    private void sampleLightRows(GrayU8 g, Homography h, boolean light) {
+        // Light marker: the frame band's centre lines y = ±1 (x -3..3); dark marker: the quiet zone's, y = ±2 (x -4..4).
+        double y = light ? 1.0 : 2.0;
+        rowX0 = light ? -3 : -4;
+        rowN = light ? 13 : 17;
+        for (int r = 0; r < 2; r++)
+            for (int j = 0; j < rowN; j++) {
+                double v = atFlagged(g, h, rowX0 + 0.5 * j, r == 0 ? -y : y);
+                lightRow[r][j] = clippedAsNaN(v);
+            }
+        // The same references as one loop round the marker (row y = -y, end x = +x, row y = +y backwards,
+        // end x = -x): a run clipped to a row's end continues round the corner.
+        ends = (int) Math.round(2 * y / 0.5) - 1;
+        loopN = 2 * rowN + 2 * ends;
+        int k = 0;
+        for (int j = 0; j < rowN; j++) loop[k++] = lightRow[0][j];
+        for (int e = 1; e <= ends; e++) loop[k++] = clippedAsNaN(atFlagged(g, h, -rowX0, -y + 0.5 * e));
+        for (int j = rowN - 1; j >= 0; j--) loop[k++] = lightRow[1][j];
+        for (int e = 1; e <= ends; e++) loop[k++] = clippedAsNaN(atFlagged(g, h, rowX0, y - 0.5 * e));
+        double yd = light ? 2.0 : 1.0;
+        darkX0 = light ? -4 : -3;
+        darkN = light ? 17 : 13;
+        for (int r = 0; r < 2; r++)
+            for (int j = 0; j < darkN; j++) {
+                double v = atFlagged(g, h, darkX0 + 0.5 * j, r == 0 ? -yd : yd);
+                darkRow[r][j] = Double.isNaN(v) ? 0 : v >= Bilinear.CLIPPED ? (v - Bilinear.CLIPPED > 127 ? 255 : v - Bilinear.CLIPPED) : v;
+            }
+        darkFlat = darkRowsFlat();
+    }
+
+    /**
+     * The most light the print can show at cell column x: on each row of light references, the
+     * nearest unclipped reference on either side of the column (one module further out, past the
+     * tail of a lamp's spot, where there is one), the larger of the two; the larger of the two
+     * rows. Shading, a lighting gradient and a shadow band only multiply the light, and along a
+     * straight line a linear gradient times one band is never higher inside an interval than at
+     * both its ends: light above that ceiling was added (a lamp's spot). A row clipped to its end
+     * on either side bounds nothing (clipped pixels are evidence of nothing): the ceiling is then
+     * infinite, so uniformly overexposed paper is not glare.
+     */
+    private double lightCeiling(double x) {
+        int idx = (int) Math.round((x - rowX0) / 0.5);
+        double best = Double.NEGATIVE_INFINITY;
+        for (int r = 0; r < 2; r++) {
+            int p = r == 0 ? idx : rowN + ends + (rowN - 1 - idx);
+            // Round a corner only where the dark print says no shadow edge crosses the marker: a
+            // straight edge can cut a lit corner off with both ends of the run in its shade.
+            int lo = r == 0 ? 0 : rowN + ends, hi = lo + rowN - 1;
+            double fwd = bracket(p, 1, lo, hi), back = bracket(p, -1, lo, hi);
+            if (Double.isNaN(fwd) || Double.isNaN(back)) return Double.POSITIVE_INFINITY;
+            best = Math.max(best, Math.max(fwd, back));
+        }
+        return best;
+    }
+
+    /**
+     * From loop position p in direction dir: the first unclipped reference, or the one a module
+     * beyond it if that is unclipped too; NaN if the whole loop is clipped. Past a corner of the
+     * marker (positions outside lo..hi) only where the dark print says no shadow edge cuts that
+     * corner off: a straight shadow edge can leave a lit corner with both ends of the run in its
+     * shade, and then the dark print at the corner stands {@link #CORNER_DARK} above the dark print
+     * where the run ends (a lamp's spot lifts the dark print near itself, not out at the corner).
+     */
+    private double bracket(int p, int dir, int lo, int hi) {
+        double cornerDark = 0;
+        boolean rounded = false;
+        for (int k = 0; k < loopN; k++) {
+            int q = Math.floorMod(p + dir * k, loopN);
+            if (q < lo || q > hi) {
+                if (!rounded) cornerDark = Math.max(darkNear(q > hi ? Math.floorMod(hi, loopN) : lo, true), 0);
+                rounded = true;
+            }
+            if (Double.isNaN(loop[q])) continue;
+            if (rounded && !darkFlat && cornerDark > CORNER_DARK * darkNear(q, false) + 3) return Double.NaN;
+            double beyond = loop[Math.floorMod(q + 2 * dir, loopN)];
+            return Double.isNaN(beyond) ? loop[q] : beyond;
+        }
+        return Double.NaN;
+    }
+    static final double CORNER_DARK = 1.12;
+
+    /**
+     * The dark print beside loop position q (mean of three dark references on the row of its side,
+     * at its x); with {@code corner}, out at the end of that row nearest q.
+     */
+    private double darkNear(int q, boolean corner) {
+        double x;
+        int side;
+        if (q < rowN) { x = rowX0 + 0.5 * q; side = 0; }
+        else if (q < rowN + ends) { x = -rowX0; side = q - rowN + 1 <= ends / 2 ? 0 : 1; }
+        else if (q < 2 * rowN + ends) { x = rowX0 + 0.5 * (rowN - 1 - (q - rowN - ends)); side = 1; }
+        else { x = rowX0; side = q - 2 * rowN - ends + 1 <= ends / 2 ? 1 : 0; }
+        if (corner) x = x < 0 ? darkX0 : -darkX0;
+        int idx = (int) Math.round((Math.max(darkX0, Math.min(-darkX0, x)) - darkX0) / 0.5);
+        idx = Math.max(1, Math.min(darkN - 2, idx));
+        return (darkRow[side][idx - 1] + darkRow[side][idx] + darkRow[side][idx + 1]) / 3;
     }
 
     private double at(GrayU8 g, Homography h, double mx, double my) {
@@ -201,4 +455,7 @@ public final class SideReader {
 
     /** Whether the last reading failed because of glare (clipped or lamp-lifted cells): no other reading of these cells is to be trusted. */
     public boolean lastFailureIsGlare() { return failure != null && failure.contains("glare"); }
+
+    /** Whether the last reading failed on the light ceiling's rules (every one says "glare over cell i (…)"): a cell lit beyond what the print can show. */
+    public boolean lastFailureIsCeiling() { return failure != null && failure.startsWith("glare over cell"); }
 }
