@@ -26,6 +26,8 @@ import java.util.function.Predicate;
 /** Opens the main window on the simulator under Monocle for each test; helpers to wait and read on the FX thread. */
 @ExtendWith(ApplicationExtension.class)
 abstract class GuiTestSupport {
+    /** The shortest deadline of a wait: generous, since a wait ends as soon as its condition holds. */
+    static final double MIN_DEADLINE_S = 60;
     protected MainWindow window;
     protected Stage stage;
 
@@ -39,12 +41,12 @@ abstract class GuiTestSupport {
 
     @AfterEach
     void closeWindow() throws Exception {
-        WaitForAsyncUtils.asyncFx(() -> { window.close(); stage.close(); }).get(5, TimeUnit.SECONDS);
+        WaitForAsyncUtils.asyncFx(() -> { window.close(); stage.close(); }).get(60, TimeUnit.SECONDS);
     }
 
     static <T> T fx(Callable<T> c) {
         try {
-            return WaitForAsyncUtils.asyncFx(c).get(10, TimeUnit.SECONDS);
+            return WaitForAsyncUtils.asyncFx(c).get(60, TimeUnit.SECONDS);
         } catch (Exception e) {
             throw new AssertionError("FX call failed: " + e, e);
         }
@@ -76,11 +78,18 @@ abstract class GuiTestSupport {
         }
     }
 
+    /**
+     * Polls {@code cond} on the FX thread until it holds. The deadline is the test's figure for an idle
+     * machine stretched to at least {@link #MIN_DEADLINE_S}: it costs nothing when the condition comes,
+     * and CI runs on a loaded 2-core machine where a frame can take seconds (a 15 s wait for the
+     * first pose timed out once under load).
+     */
     static void waitUntil(String what, double seconds, Callable<Boolean> cond) {
+        double deadline = Math.max(MIN_DEADLINE_S, 4 * seconds);
         try {
-            WaitForAsyncUtils.waitFor((long) (seconds * 1000), TimeUnit.MILLISECONDS, () -> fx(cond));
+            WaitForAsyncUtils.waitFor((long) (deadline * 1000), TimeUnit.MILLISECONDS, () -> fx(cond));
         } catch (java.util.concurrent.TimeoutException e) {
-            throw new AssertionError("timed out after " + seconds + " s waiting for " + what);
+            throw new AssertionError("timed out after " + deadline + " s waiting for " + what);
         }
     }
 

@@ -22,7 +22,7 @@ import static org.assertj.core.api.Assertions.assertThat;
  */
 class CoarseWindowTest {
     @ParameterizedTest(name = "{0} at {1}x{2}")
-    @CsvSource({"nominal,640,480,8", "motion-blur,640,480,8", "highlight,640,480,8", "highlight-cells,640,480,10",
+    @CsvSource({"nominal,640,480,8", "motion-blur,640,480,8", "highlight,640,480,8", "highlight-cells,640,480,100",
             "gradient-shadow,640,480,6", "dark-polarity,640,480,6", "real-light,640,480,6", "nominal,1280,720,6", "motion-blur,1280,720,5"})
     void windowsHoldEveryPixelTheReadersLookAt(String suite, int w, int h, int count) {
         MarkerDetector garbage = new MarkerDetector(), whole = new MarkerDetector();
