@@ -112,6 +112,8 @@ public final class FrameAnalyzer {
     private final RegionSearch detector;
     private final BoxMatcher matcher;
     private final TableTracker identity;
+    /** The last frame's identity step: which tags had a track (a tag that arrived and has none makes the next frame whole). */
+    private TableTracker.Step lastStep;
     private final long origin = Instant.now().getEpochSecond();
     private double lastT = Double.NEGATIVE_INFINITY;
 
@@ -155,6 +157,25 @@ public final class FrameAnalyzer {
         return analyze(frame, field, lookups, ReadState.of(field));
     }
 
+    /**
+     * Whether a tag arrived within the arrival window and no track holds it yet: its box may be
+     * anywhere in view, not where the tracked markers are, so the whole frame is searched until it
+     * is bound or the window has passed (at most 2 s of whole frames an arrival; docs/performance.md).
+     */
+    private boolean awaitsItsBox(Frame frame, List<TagRead> field, ReadState reads) {
+        if (field.isEmpty() || frame.time() == null) return false;
+        double t = seconds(frame.time());
+        for (TagRead r : field)
+            if (!placedLastFrame(r.epcHex()) && t - seconds(reads.arrivedAt(r)) <= BinderConfig.STATION.arrivalWindowS()) return true;
+        return false;
+    }
+
+    /** Whether the last frame gave {@code epcHex} a track by a rule (module, arrival, zone). */
+    private boolean placedLastFrame(String epcHex) {
+        TableTracker.Outcome o = lastStep == null ? null : lastStep.outcomes().get(epcHex);
+        return o != null && o.boundBy() != null;
+    }
+
     /** Seconds on the frames' clock (from the analyzer's creation), never going back. */
     private double seconds(Instant i) {
         return i == null ? Double.NEGATIVE_INFINITY : (i.getEpochSecond() - origin) + i.getNano() / 1e9;
@@ -168,6 +189,7 @@ public final class FrameAnalyzer {
         long t0 = System.nanoTime();
         RgbU8 image = frame.image();
         boolean sizeOk = image.width == camera.width() && image.height == camera.height();
+        if (sizeOk && awaitsItsBox(frame, field, reads)) detector.searchWholeFrameNext();
         DetectionResult det = sizeOk ? detector.detect(image) : null;
         long tDet = System.nanoTime();
         TagResult[] out = new TagResult[field.size()];
@@ -217,6 +239,7 @@ public final class FrameAnalyzer {
             lastT = t;
             Instant lr = reads.lastReadAt();
             step = identity.step(t, det, tags, lookups.knownBoxes(), lr == null ? Double.POSITIVE_INFINITY : seconds(lr));
+            lastStep = step;
             for (int k = 0; k < boxes.size(); k++) {
                 int i = resolvedIdx.get(k);
                 String hex = field.get(i).epcHex();

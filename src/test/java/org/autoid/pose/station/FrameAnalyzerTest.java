@@ -67,6 +67,34 @@ class FrameAnalyzerTest {
         return ObjectInfo.of(null, SCENE.box().length(), SCENE.box().width(), SCENE.box().height(), SCENE.box().module(), "box");
     }
 
+    /** Issue 13: a tag that arrived and no track holds yet makes the frame whole; once bound, regions again. */
+    @Test
+    void anArrivedUnboundTagMakesTheFrameWhole() {
+        RenderedScene scene = SceneRenderer.render(SCENE);
+        FrameAnalyzer fa = new FrameAnalyzer(SCENE.camera(), false, PoseSolver.DEFAULT_MODULE_TOLERANCE, DetectorConfig.defaults(), 15,
+                org.autoid.pose.core.track.AntennaZones.NONE);
+        Table table = new Table(Map.of(SAMPLE, new LookupState.Found(sampleBox())));
+        List<Boolean> regions = new ArrayList<>();
+        List<String> boundBy = new ArrayList<>();
+        for (int i = 0; i < 8; i++) {
+            Instant t = Instant.EPOCH.plusMillis(100L * i);
+            // the tag arrives with frame 4
+            List<TagRead> field = i < 4 ? List.of() : List.of(new TagRead(SAMPLE, 1, Instant.EPOCH.plusMillis(400)));
+            FrameAnalyzer.Analysis a = fa.analyze(new Frame(scene.image(), i, t, System.nanoTime(), 0), field, table);
+            regions.add(a.regionsOnly());
+            if (!a.results().isEmpty()) {
+                assertThat(a.results().get(0).status()).isEqualTo(TagResult.Status.OK);
+                boundBy.add(a.results().get(0).boundBy());
+            }
+        }
+        assertThat(regions.subList(0, 5)).containsExactly(false, true, true, true, false);
+        // whole frames while the tag waits for its binding, regions from the frame after it is bound
+        int bound = 0;
+        while (bound < boundBy.size() && boundBy.get(bound) == null) bound++;
+        assertThat(bound).as("bound within the run: %s", boundBy).isLessThan(3);
+        for (int i = 5; i < 8; i++) assertThat(regions.get(i)).as("frame %d (bound by %s)", i, boundBy).isEqualTo(i - 4 > bound);
+    }
+
     @Test
     void everyTagInTheFieldGetsItsOutcomeInFieldOrder() {
         RenderedScene scene = SceneRenderer.render(SCENE);

@@ -30,6 +30,7 @@ public final class RegionSearch {
     private final MarkerPredictor predictor;
     private final int fullFrameEvery;
     private int sinceFull = Integer.MAX_VALUE / 2;
+    private boolean wholeNext;
     private boolean lastWasRegions;
 
     public RegionSearch(DetectorConfig cfg, MarkerPredictor predictor, int fullFrameEvery) {
@@ -48,10 +49,18 @@ public final class RegionSearch {
     /** Whether the last {@link #detect} searched only the predicted regions (a tracked frame). */
     public boolean lastWasRegions() { return lastWasRegions; }
 
+    /**
+     * The next {@link #detect} searches the whole frame: a tag has arrived whose box no track holds
+     * yet, and its marker, wherever it is, must not wait for the next whole frame (issue 13: bound
+     * within 3 frames of the arrival's read).
+     */
+    public void searchWholeFrameNext() { wholeNext = true; }
+
     public DetectionResult detect(RgbU8 frame) {
         List<SearchHint> hints = predictor.predict();
         DetectionResult r = null;
-        if (!hints.isEmpty() && sinceFull + 1 < fullFrameEvery) r = searchRegions(frame, hints);
+        if (!hints.isEmpty() && sinceFull + 1 < fullFrameEvery && !wholeNext) r = searchRegions(frame, hints);
+        wholeNext = false;
         lastWasRegions = r != null;
         if (r == null) {
             r = full.detect(frame);

@@ -62,6 +62,19 @@ class RegionSearchTest {
     }
 
     @Test
+    void aWholeFrameOnRequestThenRegionsAgain() {
+        List<RgbU8> frames = sliding(Side.values()[1], 20);
+        RegionSearch search = new RegionSearch(DetectorConfig.defaults(), 15);
+        List<Boolean> regions = new ArrayList<>();
+        for (int i = 0; i < 6; i++) {
+            if (i == 3) search.searchWholeFrameNext(); // a tag arrived whose box no track holds
+            assertThat(search.detect(frames.get(i)).found()).isTrue();
+            regions.add(search.lastWasRegions());
+        }
+        assertThat(regions).containsExactly(false, true, true, false, true, true);
+    }
+
+    @Test
     void aLostMarkerIsLookedForInTheWholeFrameAtOnce() {
         List<RgbU8> a = sliding(Side.values()[0], 10), b = sliding(Side.values()[0], 10, 0.10);
         RegionSearch search = new RegionSearch(DetectorConfig.defaults(), 15);
