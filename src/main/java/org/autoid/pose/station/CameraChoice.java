@@ -103,8 +103,7 @@ public interface CameraChoice {
 
         @Override
         public SimulatedTable table() {
-            var scene = SimulatedStation.scene(width, height, 2);
-            if (camera != null) scene = scene.toBuilder().camera(camera).build();
+            var scene = TableRig.scene(width, height, camera);
             var s = org.autoid.pose.core.sim.TableScript.demo(script, scene.camera().heightM());
             return new SimulatedTable(scene, s, zones, fps);
         }
@@ -113,6 +112,12 @@ public interface CameraChoice {
     /** (issue 13) A simulated table the {@link StationBuilder} opens with its reader: the scripted one or the one placed by hand. */
     interface TableRig {
         SimulatedTable table();
+
+        /** The table's scene: the paper's rig at width×height, seen through {@code camera} when one is given. */
+        static org.autoid.pose.core.sim.SceneSpec scene(int width, int height, CameraParams camera) {
+            var scene = SimulatedStation.scene(width, height, 2);
+            return camera == null ? scene : scene.toBuilder().camera(camera).build();
+        }
     }
 
     /**
@@ -136,9 +141,7 @@ public interface CameraChoice {
 
         @Override
         public SimulatedTable table() {
-            var scene = SimulatedStation.scene(width, height, 2);
-            if (camera != null) scene = scene.toBuilder().camera(camera).build();
-            return new SimulatedTable(scene, boxes, zones, fps);
+            return new SimulatedTable(TableRig.scene(width, height, camera), boxes, zones, fps);
         }
     }
 
