@@ -58,6 +58,8 @@ public final class MarkerDetector {
     private boolean glareInView;
     /** The frame has pixels clipped at 255: the cell reader checks light-reading cells against the light ceiling. */
     private boolean clipInView;
+    /** {@link #clipInView} came from a decimated level's histogram, which can miss a small clipped spot. */
+    private boolean clipSampled;
     /** Below 3.5 px a 7:3 box of light strokes (table text at 640×480) reads as a marker too easily. */
     private static final double NEW_PATH_MIN_MODULE_PX = 3.5;
     private final int[] hist = new int[256];
@@ -160,6 +162,7 @@ public final class MarkerDetector {
         nanos[0] += System.nanoTime() - t;
         // Light at clipping, counted in coarse pixels: coarser than step 2 one pixel is as many frame pixels as three at step 2.
         glareInView = glare(coarse, step <= 2 ? 3 : 1);
+        clipSampled = true;
         // Glare in view: the threshold ladder and the second path may be needed, and they run at step 2.
         // A plain scan here could find only an unglared marker beside it and end the search (measured:
         // real-light at 640×480 read 33 % instead of 85 % that way), so the frame goes to step 2 as before.
@@ -223,6 +226,7 @@ public final class MarkerDetector {
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;
         glareInView = glare(g, 3);
+        clipSampled = false;
         Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
         int[] candidates = {0};
         List<MarkerObservation> found = new ArrayList<>();
@@ -338,9 +342,9 @@ public final class MarkerDetector {
             if (h == null) return reject(rej, bar, "degenerate corners");
             // The print's own light and dark, as its edges measured them: the reader's guard against glare.
             double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
-            // The frame flag comes from the histogram of the level that found the bar; from 1280 px wide
-            // that level samples every 6th or 9th pixel and can miss a small clipped spot the cells see.
-            reader.ceilingGuard(clipInView || clippedNear(g, k, bar.length() / 7));
+            // A decimated level's histogram (every 2nd pixel, from 1280 px wide every 6th or 9th) can miss a
+            // small clipped spot the cells see: then the marker's own window is looked at; a full one cannot.
+            reader.ceilingGuard(clipInView || clipSampled && clippedNear(g, k, bar.length() / 7));
             r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
             why = r == null ? SEEN + reader.lastFailure() : null;
             // Glare over the cells: the blur model would fit the lamp's light as well as the print's.
