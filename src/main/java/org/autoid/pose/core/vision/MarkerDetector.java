@@ -58,8 +58,6 @@ public final class MarkerDetector {
     private boolean glareInView;
     /** The frame has pixels clipped at 255: the cell reader checks light-reading cells against the light ceiling. */
     private boolean clipInView;
-    /** {@link #clipInView} came from a decimated level's histogram, which can miss a small clipped spot. */
-    private boolean clipSampled;
     /** Below 3.5 px a 7:3 box of light strokes (table text at 640×480) reads as a marker too easily. */
     private static final double NEW_PATH_MIN_MODULE_PX = 3.5;
     private final int[] hist = new int[256];
@@ -162,7 +160,6 @@ public final class MarkerDetector {
         nanos[0] += System.nanoTime() - t;
         // Light at clipping, counted in coarse pixels: coarser than step 2 one pixel is as many frame pixels as three at step 2.
         glareInView = glare(coarse, step <= 2 ? 3 : 1);
-        clipSampled = true;
         // Glare in view: the threshold ladder and the second path may be needed, and they run at step 2.
         // A plain scan here could find only an unglared marker beside it and end the search (measured:
         // real-light at 640×480 read 33 % instead of 85 % that way), so the frame goes to step 2 as before.
@@ -226,7 +223,6 @@ public final class MarkerDetector {
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;
         glareInView = glare(g, 3);
-        clipSampled = false;
         Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
         int[] candidates = {0};
         List<MarkerObservation> found = new ArrayList<>();
@@ -342,9 +338,7 @@ public final class MarkerDetector {
             if (h == null) return reject(rej, bar, "degenerate corners");
             // The print's own light and dark, as its edges measured them: the reader's guard against glare.
             double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
-            // A decimated level's histogram (every 2nd pixel, from 1280 px wide every 6th or 9th) can miss a
-            // small clipped spot the cells see: then the marker's own window is looked at; a full one cannot.
-            reader.ceilingGuard(clipInView || clipSampled && clippedNear(g, k, bar.length() / 7));
+            reader.ceilingGuard(clipInView);
             r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
             why = r == null ? SEEN + reader.lastFailure() : null;
             // Glare over the cells: the blur model would fit the lamp's light as well as the print's.
@@ -395,21 +389,6 @@ public final class MarkerDetector {
      * Whether the last histogram shows light at or next to clipping (245–255): glare in view, or an
      * overexposed print. A clean frame has none (the print renders at 230, the paper's white).
      */
-    /** Whether {@code g} has a pixel at 255 within a module of the corners' bounding box. */
-    private static boolean clippedNear(GrayU8 g, double[] k, double module) {
-        double x0 = Double.MAX_VALUE, y0 = Double.MAX_VALUE, x1 = -Double.MAX_VALUE, y1 = -Double.MAX_VALUE;
-        for (int i = 0; i + 1 < k.length; i += 2) {
-            x0 = Math.min(x0, k[i]); x1 = Math.max(x1, k[i]); y0 = Math.min(y0, k[i + 1]); y1 = Math.max(y1, k[i + 1]);
-        }
-        int ax = Math.max(0, (int) (x0 - module)), ay = Math.max(0, (int) (y0 - module));
-        int bx = Math.min(g.width - 1, (int) (x1 + module) + 1), by = Math.min(g.height - 1, (int) (y1 + module) + 1);
-        byte[] d = g.data;
-        for (int y = ay; y <= by; y++)
-            for (int i = g.offset + y * g.stride + ax, end = i + bx - ax; i <= end; i++)
-                if (d[i] == (byte) 255) return true;
-        return false;
-    }
-
     private boolean glare(GrayU8 g, int minPixels) {
         clipInView = hist[255] > 0;
         int n = 0;
