@@ -20,6 +20,7 @@ import org.autoid.pose.core.track.TableTracker;
 import org.autoid.pose.core.track.TrackerConfig;
 import org.autoid.pose.core.vision.DetectionResult;
 import org.autoid.pose.core.vision.DetectorConfig;
+import org.autoid.pose.core.vision.region.ChangeDetector;
 import org.autoid.pose.core.vision.region.RegionSearch;
 import org.autoid.pose.core.vision.image.RgbU8;
 
@@ -110,6 +111,8 @@ public final class FrameAnalyzer {
 
     private final CameraParams camera;
     private final RegionSearch detector;
+    /** Something changed away from the tracked markers: a box may have come into view (issue 13, docs/station.md). */
+    private final ChangeDetector change = new ChangeDetector();
     private final BoxMatcher matcher;
     private final TableTracker identity;
     /** The last frame's identity step: which tags had a track (a tag that arrived and has none makes the next frame whole). */
@@ -189,7 +192,10 @@ public final class FrameAnalyzer {
         long t0 = System.nanoTime();
         RgbU8 image = frame.image();
         boolean sizeOk = image.width == camera.width() && image.height == camera.height();
-        if (sizeOk && awaitsItsBox(frame, field, reads)) detector.searchWholeFrameNext();
+        // a change away from every tracked marker makes this frame whole, so a new box's marker is seen as it comes into
+        // view, before the read that names it (else the binder waits a poll); run on every frame, to keep its last grid
+        boolean changed = sizeOk && change.changedOutside(image, detector.expected());
+        if (sizeOk && (changed || awaitsItsBox(frame, field, reads))) detector.searchWholeFrameNext();
         DetectionResult det = sizeOk ? detector.detect(image) : null;
         long tDet = System.nanoTime();
         TagResult[] out = new TagResult[field.size()];

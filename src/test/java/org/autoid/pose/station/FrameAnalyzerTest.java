@@ -143,4 +143,89 @@ class FrameAnalyzerTest {
             assertThat(r.message()).isEqualTo("frame is 160x120 but the camera file says 320x240");
         });
     }
+
+    /**
+     * Issue 13, "bound within 3 frames of the arrival's read": a second identical box put down while the first is
+     * tracked. The region search looks only around the first box's marker, so before the change detector the second
+     * marker was found only when its tag arrived (a whole frame then): first seen after the read that brought the
+     * tag, so not covered by it, and bound one poll later (8 frames here). Seen as it comes into view, before that
+     * read, it is bound as soon as its track is born. The reader's reads are scripted: asked for every 250 ms,
+     * answered 10 ms later, each holding the boxes on the table when it was asked for; the periodic whole-frame
+     * search is out of the way (every 1000 frames), so only the change detector can find the box early.
+     */
+    @Test
+    void aBoxPutDownBesideATrackedOneIsSeenBeforeItsReadAndBoundWithinThreeFrames() {
+        SceneSpec scene = SimulatedStation.scene(320, 240, 2);
+        org.autoid.pose.core.sim.TableScript script = org.autoid.pose.core.sim.TableScript.demo(
+                org.autoid.pose.core.sim.TableScript.Options.of(2, true), scene.camera().heightM());
+        List<org.autoid.pose.core.sim.TableScript.Actor> actors = script.actors();
+        assertThat(actors.get(1).arriveS()).isEqualTo(2.1, org.assertj.core.data.Offset.offset(1e-9));
+        FrameAnalyzer fa = new FrameAnalyzer(scene.camera(), false, PoseSolver.DEFAULT_MODULE_TOLERANCE, DetectorConfig.defaults(), 1000,
+                org.autoid.pose.core.track.AntennaZones.NONE);
+        Map<String, LookupState> found = new java.util.HashMap<>();
+        for (var a : actors) found.put(a.epcHex(), new LookupState.Found(sampleBox()));
+        Table table = new Table(found);
+        ScriptedReads reads = new ScriptedReads(script, 0.15, 0.25, 0.01); // box 1 appears at 2.10 s, the read that sees it is asked for at 2.15 s
+        Map<String, Integer> framesInField = new java.util.HashMap<>(), framesToPose = new java.util.HashMap<>();
+        for (int i = 0; i <= 95; i++) {
+            double t = i / 30.0;
+            var r = org.autoid.pose.adapter.camera.SimulatedTableCamera.render(scene.toBuilder().seed(i + 1).build(), script, t);
+            List<TagRead> field = reads.fieldAt(t);
+            FrameAnalyzer.Analysis a = fa.analyze(new Frame(r.image(), i, at(t), System.nanoTime(), 0), field, table, reads);
+            for (TagResult res : a.results()) {
+                int n = framesInField.merge(res.epcHex(), 1, Integer::sum);
+                if (res.status() == TagResult.Status.OK) {
+                    framesToPose.putIfAbsent(res.epcHex(), n);
+                    // never under the other box's EPC: the pose is this box's own
+                    var truth = r.boxes().stream().filter(b -> b.epcHex().equals(res.epcHex())).findFirst().orElseThrow();
+                    assertThat(res.pose().estimate().pose().centre().minus(truth.truth().pose().centre()).norm()).as("frame %d, %s", i, res.epcHex())
+                            .isLessThan(0.002);
+                }
+            }
+        }
+        // frames in the field until the first pose, the frame that brought the tag being frame 1
+        assertThat(framesToPose.get(actors.get(0).epcHex())).as("the first box, alone").isLessThanOrEqualTo(3);
+        assertThat(framesToPose.get(actors.get(1).epcHex())).as("the second box, beside the tracked first: %s", framesToPose).isLessThanOrEqualTo(3);
+    }
+
+    private static Instant at(double s) {
+        return Instant.EPOCH.plusNanos(Math.round(s * 1e9));
+    }
+
+    /**
+     * A reader asked for a read every {@code period} s from {@code first} s, each answered {@code replyS} later and
+     * holding the boxes present when it was asked for; a tag arrives with the reply of the first read that holds it.
+     * {@link #fieldAt} sets the time the other answers are for (the frame's).
+     */
+    private static final class ScriptedReads implements FrameAnalyzer.ReadState {
+        private final org.autoid.pose.core.sim.TableScript script;
+        private final double first, period, replyS;
+        private double lastRequest = Double.NaN;
+
+        ScriptedReads(org.autoid.pose.core.sim.TableScript script, double first, double period, double replyS) {
+            this.script = script;
+            this.first = first;
+            this.period = period;
+            this.replyS = replyS;
+        }
+
+        /** The field at {@code t}: every tag some read answered by then held (no box leaves in this script's first 4 s). */
+        List<TagRead> fieldAt(double t) {
+            double k = Math.floor((t - replyS - first) / period + 1e-9);
+            lastRequest = k < 0 ? Double.NaN : first + k * period;
+            List<TagRead> out = new ArrayList<>();
+            for (int b = 0; b < script.actors().size(); b++)
+                for (int q = 0; q <= k; q++)
+                    if (script.at(first + q * period).get(b).present()) {
+                        out.add(new TagRead(script.actors().get(b).epcHex(), 1, at(first + q * period + replyS)));
+                        break;
+                    }
+            return out;
+        }
+
+        @Override public Instant arrivedAt(TagRead tag) { return tag.time(); }
+        @Override public java.util.Set<Integer> antennas(TagRead tag) { return java.util.Set.of(1); }
+        @Override public Instant readAt(TagRead tag) { return at(lastRequest); }
+        @Override public Instant lastReadAt() { return Double.isNaN(lastRequest) ? null : at(lastRequest); }
+    }
 }

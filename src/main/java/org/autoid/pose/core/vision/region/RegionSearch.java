@@ -49,6 +49,9 @@ public final class RegionSearch {
     /** Whether the last {@link #detect} searched only the predicted regions (a tracked frame). */
     public boolean lastWasRegions() { return lastWasRegions; }
 
+    /** Where markers are expected in the next frame (the predictor's hints): what a {@link ChangeDetector} leaves aside. */
+    public List<SearchHint> expected() { return predictor.predict(); }
+
     /**
      * The next {@link #detect} searches the whole frame: a tag has arrived whose box no track holds
      * yet, and its marker, wherever it is, must not wait for the next whole frame (issue 13: bound

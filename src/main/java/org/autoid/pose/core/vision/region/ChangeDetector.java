@@ -1,0 +1,133 @@
+package org.autoid.pose.core.vision.region;
+
+import org.autoid.pose.core.vision.image.RgbU8;
+
+import java.util.List;
+
+/**
+ * Tells whether something changed in the frame away from every expected marker: a box put down,
+ * slid into view, or uncovered, whose marker the region search would otherwise find only at its
+ * next whole-frame search (issue 13: a new box's marker must be seen before the read that names it,
+ * or the binder waits a poll). It keeps a decimated gray grid — one pixel of each
+ * {@code step × step} cell, about {@value #COLUMNS} columns whatever the frame size — and compares
+ * each frame's grid with the previous frame's. A cell counts when its gray moved by more than the
+ * threshold and its centre lies outside every expected marker's disc grown by {@code grow} (the
+ * disc covers the marker; the box around it, which moves with it, reaches farther). At least
+ * {@code minCells} such cells: changed.
+ *
+ * <p>Cost: one gray per cell, 3 072 cells (64 × 48) at 640×480 or 320×240, and a look at the hints only for the cells
+ * that changed (docs/performance.md). Not thread-safe: one per detection thread.
+ */
+public final class ChangeDetector {
+    /** Columns of the grid: the cell side is the frame width over this (at least 2 px): 5 px at 320×240, 10 at 640×480. */
+    public static final int COLUMNS = 64;
+    /** Gray levels a cell must move by: above sensor noise and JPEG ringing (the bench's noise, σ 2 with JPEG q95, moved no cell of a still scene that far). */
+    public static final int DEFAULT_THRESHOLD = 40;
+    /** Changed cells needed: a box (5 cm across is 8–10 cells at the rig's 320×240) changes many, one noisy pixel one. */
+    public static final int DEFAULT_MIN_CELLS = 3;
+    /**
+     * The expected marker's disc (its half diagonal + 2 modules + 4 px, {@link LastDetections}) is grown this much to
+     * cover the box moving around it: the sample box's top reaches 1.7 discs from its centre. More leaves out boxes put
+     * down next to a tracked one (the 8-box script's middle slot, 60 mm from two others); less makes moving boxes
+     * count (measured on the demo script, docs/performance.md).
+     */
+    public static final double DEFAULT_GROW = 1.8;
+
+    private final int threshold, minCells, columns;
+    private final double grow;
+    private byte[] grid = new byte[0];
+    private int width = -1, height = -1, step, cols, rows;
+    private int changed;
+    private int minX, minY, maxX, maxY;
+
+    public ChangeDetector(int threshold, int minCells, double grow) {
+        this(threshold, minCells, grow, COLUMNS);
+    }
+
+    /** @param columns grid columns (the cell side is the frame width over this) */
+    public ChangeDetector(int threshold, int minCells, double grow, int columns) {
+        if (columns < 4) throw new IllegalArgumentException("grid columns must be at least 4, not " + columns);
+        this.columns = columns;
+        if (threshold < 1 || threshold > 254) throw new IllegalArgumentException("change threshold must be 1..254 gray levels, not " + threshold);
+        if (minCells < 1) throw new IllegalArgumentException("changed cells needed must be at least 1, not " + minCells);
+        if (!(grow >= 1)) throw new IllegalArgumentException("hint growth must be at least 1, not " + grow);
+        this.threshold = threshold;
+        this.minCells = minCells;
+        this.grow = grow;
+    }
+
+    public ChangeDetector() {
+        this(DEFAULT_THRESHOLD, DEFAULT_MIN_CELLS, DEFAULT_GROW);
+    }
+
+    /**
+     * Samples {@code frame} into the grid and compares it with the previous frame's. True when at
+     * least {@code minCells} cells changed outside every hint's grown disc, and on the first frame
+     * (or one of another size): there is nothing to compare with.
+     */
+    public boolean changedOutside(RgbU8 frame, List<SearchHint> hints) {
+        boolean fresh = frame.width != width || frame.height != height;
+        if (fresh) resize(frame.width, frame.height);
+        changed = 0;
+        minX = minY = Integer.MAX_VALUE;
+        maxX = maxY = Integer.MIN_VALUE;
+        byte[] d = frame.data, g = grid;
+        int half = step / 2, th = threshold;
+        for (int j = 0, k = 0; j < rows; j++) {
+            int y = j * step + half;
+            int si = frame.offset + y * frame.stride + 3 * half;
+            for (int i = 0; i < cols; i++, k++, si += 3 * step) {
+                // NTSC luma, 16-bit fixed point (GrayConverter's weights)
+                int v = (19595 * (d[si] & 0xFF) + 38470 * (d[si + 1] & 0xFF) + 7471 * (d[si + 2] & 0xFF) + 32768) >>> 16;
+                int old = g[k] & 0xFF;
+                g[k] = (byte) v;
+                int diff = v - old;
+                if ((diff > th || -diff > th) && !fresh && outside(i * step + half, y, hints)) {
+                    changed++;
+                    if (i < minX) minX = i;
+                    if (i > maxX) maxX = i;
+                    if (j < minY) minY = j;
+                    if (j > maxY) maxY = j;
+                }
+            }
+        }
+        return fresh || changed >= minCells;
+    }
+
+    private boolean outside(int x, int y, List<SearchHint> hints) {
+        for (int h = 0, n = hints.size(); h < n; h++) {
+            SearchHint s = hints.get(h);
+            double r = grow * s.radiusPx() + step, dx = x - s.u(), dy = y - s.v();
+            if (dx * dx + dy * dy <= r * r) return false;
+        }
+        return true;
+    }
+
+    private void resize(int w, int h) {
+        width = w;
+        height = h;
+        step = Math.max(2, w / columns);
+        cols = w / step;
+        rows = h / step;
+        grid = new byte[cols * rows];
+    }
+
+    /** Cells that changed outside the hints in the last frame compared. */
+    public int changedCells() {
+        return changed;
+    }
+
+    /** The cell side in pixels for the last frame's size. */
+    public int step() {
+        return step;
+    }
+
+    /**
+     * The pixel box {x0, y0, x1, y1} (x1, y1 exclusive) of the cells that changed outside the hints in
+     * the last frame; null when none did.
+     */
+    public int[] changedBox() {
+        if (changed == 0) return null;
+        return new int[] {minX * step, minY * step, Math.min(width, (maxX + 1) * step), Math.min(height, (maxY + 1) * step)};
+    }
+}
