@@ -97,7 +97,8 @@ final class TableBenchCommand {
         double renderS = (System.nanoTime() - r0) / 1e9;
         SimulatedTable table = new SimulatedTable(scene, script, zones, fps);
         Map<Long, SimulatedTableCamera.Rendered> bySeq = new ConcurrentHashMap<>();
-        Played src = new Played(jpeg, truth, fps, table, bySeq);
+        Map<Long, long[]> clocks = new ConcurrentHashMap<>();
+        Played src = new Played(jpeg, truth, fps, table, bySeq, clocks);
         Station st = new Station(StationConfig.builder(src, table.newInProcessReader(), scene.camera()).ons(StaticOnsTable.embedded())
                 .antennaZones(zones).pollPeriod(pollPeriod).fullFrameEvery(fullFrameEvery).build());
         Score score = new Score();
@@ -105,7 +106,7 @@ final class TableBenchCommand {
         st.addListener(e -> {
             if (e instanceof FrameEvent f) {
                 SimulatedTableCamera.Rendered t = bySeq.remove(f.frame().seq());
-                if (t != null) score.frame(f, t);
+                if (t != null) score.frame(f, t, clocks.remove(f.frame().seq()));
             } else if (e instanceof org.autoid.pose.station.TagBindingEvent b) {
                 score.binding(b);
             } else if (e instanceof TagArrivedEvent a) {
@@ -133,10 +134,14 @@ final class TableBenchCommand {
         private final long periodNanos;
         private final SimulatedTable table;
         private final Map<Long, SimulatedTableCamera.Rendered> bySeq;
+        /** Per frame: when the reader's tags were moved to it, and when it was stamped (System.nanoTime). */
+        private final Map<Long, long[]> clocks;
         private long next = -1, seq;
         private volatile boolean closed;
 
-        Played(byte[][] jpeg, SimulatedTableCamera.Rendered[] truth, double fps, SimulatedTable table, Map<Long, SimulatedTableCamera.Rendered> bySeq) {
+        Played(byte[][] jpeg, SimulatedTableCamera.Rendered[] truth, double fps, SimulatedTable table, Map<Long, SimulatedTableCamera.Rendered> bySeq,
+               Map<Long, long[]> clocks) {
+            this.clocks = clocks;
             this.jpeg = jpeg;
             this.truth = truth;
             this.periodNanos = (long) (1e9 / fps);
@@ -155,12 +160,15 @@ final class TableBenchCommand {
             if (wait > 0) TimeUnit.NANOSECONDS.sleep(wait);
             next += periodNanos;
             int i = (int) seq++;
+            // the tags follow the script from here: a box that appears in this frame is readable from now on
+            long synced = System.nanoTime();
             table.sync(truth[i].states());
             long t0 = System.nanoTime();
             try {
                 var img = Jpeg.decode(jpeg[i]);
                 long t1 = System.nanoTime();
                 bySeq.put(seq, truth[i]);
+                clocks.put(seq, new long[] {synced, System.nanoTime()});
                 return new Frame(img, seq, Instant.now(), t1, (t1 - t0) / 1e6);
             } catch (IOException e) {
                 throw new FrameSourceException(FrameSourceException.Kind.CORRUPT_FRAME, e.getMessage());
@@ -196,6 +204,13 @@ final class TableBenchCommand {
         /** Per box on the table not yet detected since it appeared: frames since its first frame in view; and the counts once detected. */
         final Map<String, Integer> undetected = new HashMap<>();
         final List<Integer> firstDetection = new ArrayList<>();
+        /**
+         * Per box on the table not yet detected: when its tag became readable (the sync of its first frame); and per arrival
+         * the window from then to the stamp of the frame its marker was first detected in, plus the binder's read lag: a read
+         * asked for inside it holds the tag but cannot vouch for the marker (docs/station.md), so its binding waits a poll.
+         */
+        final Map<String, Long> readableFrom = new HashMap<>();
+        final List<Double> windowMs = new ArrayList<>();
         final java.util.Set<String> onTable = new java.util.HashSet<>();
         /** Frames since each box was last under a hand (absent: never). */
         final Map<String, Integer> sinceHand = new HashMap<>();
@@ -221,7 +236,7 @@ final class TableBenchCommand {
             bound.remove(epc);
         }
 
-        synchronized void frame(FrameEvent f, SimulatedTableCamera.Rendered t) {
+        synchronized void frame(FrameEvent f, SimulatedTableCamera.Rendered t, long[] clock) {
             frames++;
             var tm = f.frame().timings();
             times.add(new double[] {tm.latencyMs(), tm.detectMs(), tm.trackMs()});
@@ -261,8 +276,11 @@ final class TableBenchCommand {
             }
             for (SimulatedTableCamera.BoxTruth b : t.boxes()) {
                 // a box that just came onto the table: frames until a detected marker lies on its marker (4 px)
-                if (!b.present()) { onTable.remove(b.epcHex()); undetected.remove(b.epcHex()); continue; }
-                if (onTable.add(b.epcHex()) && b.truth().markerInFrame() && !b.occluded()) undetected.put(b.epcHex(), 0);
+                if (!b.present()) { onTable.remove(b.epcHex()); undetected.remove(b.epcHex()); readableFrom.remove(b.epcHex()); continue; }
+                if (onTable.add(b.epcHex()) && b.truth().markerInFrame() && !b.occluded()) {
+                    undetected.put(b.epcHex(), 0);
+                    if (clock != null) readableFrom.put(b.epcHex(), clock[0]);
+                }
                 Integer u = undetected.get(b.epcHex());
                 if (u != null && f.frame().detection() != null) {
                     boolean seen = false;
@@ -271,6 +289,9 @@ final class TableBenchCommand {
                     if (seen) {
                         firstDetection.add(u);
                         undetected.remove(b.epcHex());
+                        Long from = readableFrom.remove(b.epcHex());
+                        if (from != null && clock != null)
+                            windowMs.add((clock[1] - from) / 1e6 + org.autoid.pose.core.track.BinderConfig.STATION.readLagS() * 1000);
                     } else undetected.put(b.epcHex(), u + 1);
                 }
             }
@@ -330,6 +351,7 @@ final class TableBenchCommand {
                 o.put("correct_share_once_bound", correctShare); o.put("ok_poses", okPoses); o.put("swaps", swaps); o.put("wrong_poses", wrong);
                 o.put("ambiguous_share", ambShare); o.put("bind_frames_median", b[0]); o.put("bind_frames_max", maxBind); o.put("full_frame_every", fullFrameEvery);
                 o.put("first_detection_frames_max", firstDetection.stream().mapToInt(Integer::intValue).max().orElse(-1));
+                o.put("unvouched_window_ms_mean", windowMs.stream().mapToDouble(Double::doubleValue).average().orElse(Double.NaN));
                 o.put("bind_frames_max_with_lookup", latencyWithLookup.stream().mapToInt(Integer::intValue).max().orElse(-1));
                 o.put("track_ms_median", k[0]); o.put("track_ms_p95", k[1]); o.put("latency_median_ms", l[0]); o.put("latency_p95_ms", l[1]);
                 o.put("detect_median_ms", d[0]); o.put("detect_p95_ms", d[1]); o.put("render_s", renderS); o.put("frames_rendered", rendered);
@@ -348,6 +370,11 @@ final class TableBenchCommand {
                         latency);
                 out.printf(Locale.ROOT, "            with the frames waiting for the class's ONS/PML lookup: %s%n", latencyWithLookup);
                 out.printf(Locale.ROOT, "            frames from a box's first frame in view to its marker's first detection: %s%n", firstDetection);
+                double sumW = windowMs.stream().mapToDouble(Double::doubleValue).sum();
+                out.printf(Locale.ROOT, "            a read asked for from the box's appearance to its first sighting's stamp + %.0f ms cannot vouch for it: "
+                                + "windows %s ms; at %d ms polls %.1f %% of arrivals are expected to wait a poll%n",
+                        org.autoid.pose.core.track.BinderConfig.STATION.readLagS() * 1000, windowMs.stream().map(w -> String.format(Locale.ROOT, "%.1f", w)).toList(),
+                        pollPeriod.toMillis(), windowMs.isEmpty() ? 0 : 100 * sumW / windowMs.size() / pollPeriod.toMillis());
                 out.printf(Locale.ROOT, "%-22s %10s %10s%n", "", "median ms", "p95 ms");
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "latency capture->event", l[0], l[1]);
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "  detect", d[0], d[1]);
