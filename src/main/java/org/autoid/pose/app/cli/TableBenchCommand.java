@@ -189,6 +189,8 @@ final class TableBenchCommand {
     /** The score against the truth (called on the station's event thread, in frame order). */
     private static final class Score {
         long frames, inView, inViewBound, correct, okPoses, swaps, wrong, results, ambiguous;
+        /** Frames searched only around the expected markers (the rest whole: every 15th, arrivals, changes away from the markers). */
+        long tracked;
         final Map<String, Integer> sinceArrival = new HashMap<>();
         /** Frames since the arrival that waited for the tag's ONS/PML lookup (the class's first tag only: lookups are cached per class). */
         final Map<String, Integer> lookupFrames = new HashMap<>();
@@ -240,6 +242,7 @@ final class TableBenchCommand {
             frames++;
             var tm = f.frame().timings();
             times.add(new double[] {tm.latencyMs(), tm.detectMs(), tm.trackMs()});
+            if (tm.regionsOnly()) tracked++;
             Map<String, SimulatedTableCamera.BoxTruth> truthByEpc = new HashMap<>();
             for (SimulatedTableCamera.BoxTruth b : t.boxes()) truthByEpc.put(b.epcHex(), b);
             Map<String, TagResult> byEpc = new HashMap<>();
@@ -354,6 +357,7 @@ final class TableBenchCommand {
                 o.put("unvouched_window_ms_mean", windowMs.stream().mapToDouble(Double::doubleValue).average().orElse(Double.NaN));
                 o.put("bind_frames_max_with_lookup", latencyWithLookup.stream().mapToInt(Integer::intValue).max().orElse(-1));
                 o.put("track_ms_median", k[0]); o.put("track_ms_p95", k[1]); o.put("latency_median_ms", l[0]); o.put("latency_p95_ms", l[1]);
+                o.put("tracked_fraction", frames == 0 ? 0 : (double) tracked / frames);
                 o.put("detect_median_ms", d[0]); o.put("detect_p95_ms", d[1]); o.put("render_s", renderS); o.put("frames_rendered", rendered);
                 ObjectNode m = o.putObject("not_correct_once_bound");
                 misses.forEach(m::put);
@@ -377,7 +381,8 @@ final class TableBenchCommand {
                         pollPeriod.toMillis(), windowMs.isEmpty() ? 0 : 100 * sumW / windowMs.size() / pollPeriod.toMillis());
                 out.printf(Locale.ROOT, "%-22s %10s %10s%n", "", "median ms", "p95 ms");
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "latency capture->event", l[0], l[1]);
-                out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "  detect", d[0], d[1]);
+                out.printf(Locale.ROOT, "%-22s %10.2f %10.2f   (%.0f %% of frames tracked: regions only)%n", "  detect", d[0], d[1],
+                        frames == 0 ? 0 : 100.0 * tracked / frames);
                 out.printf(Locale.ROOT, "%-22s %10.3f %10.3f%n", "  tracker+binder", k[0], k[1]);
                 out.printf(Locale.ROOT, "bindings    %s%n", boundBy);
                 whyUnbound.entrySet().stream().sorted(Map.Entry.<String, Integer>comparingByValue().reversed()).limit(5)
