@@ -110,7 +110,7 @@ final class TableBenchCommand {
             } else if (e instanceof org.autoid.pose.station.TagBindingEvent b) {
                 score.binding(b);
             } else if (e instanceof TagArrivedEvent a) {
-                score.arrived(a.tag().epcHex());
+                score.arrived(a.tag().epcHex(), a.tag().time());
             } else if (e instanceof org.autoid.pose.station.TagDepartedEvent d) {
                 score.departed(d.lastSeen().epcHex());
             } else if (e instanceof org.autoid.pose.station.CameraEvent c && c.state() == org.autoid.pose.station.CameraEvent.State.ENDED) {
@@ -213,6 +213,12 @@ final class TableBenchCommand {
          */
         final Map<String, Long> readableFrom = new HashMap<>();
         final List<Double> windowMs = new ArrayList<>();
+        /**
+         * Per arrival: the reply of the read that brought the tag and the stamp of the frame its marker was first seen in;
+         * at its first pose, reply minus stamp (ms) — under the lag (or negative) the read was asked for before the sighting.
+         */
+        final Map<String, Instant> replyOf = new HashMap<>(), firstSeenStamp = new HashMap<>();
+        final List<Double> replyAfterSightingMs = new ArrayList<>();
         final java.util.Set<String> onTable = new java.util.HashSet<>();
         /** Frames since each box was last under a hand (absent: never). */
         final Map<String, Integer> sinceHand = new HashMap<>();
@@ -232,7 +238,8 @@ final class TableBenchCommand {
             lookupFrames.remove(epc);
         }
 
-        synchronized void arrived(String epc) {
+        synchronized void arrived(String epc, Instant reply) {
+            replyOf.put(epc, reply);
             sinceArrival.put(epc, 0);
             lookupFrames.put(epc, 0);
             bound.remove(epc);
@@ -265,6 +272,8 @@ final class TableBenchCommand {
                     Integer s = sinceArrival.get(r.epcHex());
                     if (s != null) {
                         latency.add(s);
+                        Instant rep = replyOf.get(r.epcHex()), seen = firstSeenStamp.get(r.epcHex());
+                        replyAfterSightingMs.add(rep == null || seen == null ? Double.NaN : Duration.between(seen, rep).toNanos() / 1e6);
                         latencyWithLookup.add(s + lookupFrames.getOrDefault(r.epcHex(), 0));
                     }
                 }
@@ -279,7 +288,13 @@ final class TableBenchCommand {
             }
             for (SimulatedTableCamera.BoxTruth b : t.boxes()) {
                 // a box that just came onto the table: frames until a detected marker lies on its marker (4 px)
-                if (!b.present()) { onTable.remove(b.epcHex()); undetected.remove(b.epcHex()); readableFrom.remove(b.epcHex()); continue; }
+                if (!b.present()) {
+                    onTable.remove(b.epcHex());
+                    undetected.remove(b.epcHex());
+                    readableFrom.remove(b.epcHex());
+                    firstSeenStamp.remove(b.epcHex());
+                    continue;
+                }
                 if (onTable.add(b.epcHex()) && b.truth().markerInFrame() && !b.occluded()) {
                     undetected.put(b.epcHex(), 0);
                     if (clock != null) readableFrom.put(b.epcHex(), clock[0]);
@@ -292,6 +307,7 @@ final class TableBenchCommand {
                     if (seen) {
                         firstDetection.add(u);
                         undetected.remove(b.epcHex());
+                        firstSeenStamp.put(b.epcHex(), f.frame().time());
                         Long from = readableFrom.remove(b.epcHex());
                         if (from != null && clock != null)
                             windowMs.add((clock[1] - from) / 1e6 + org.autoid.pose.core.track.BinderConfig.STATION.readLagS() * 1000);
@@ -379,6 +395,8 @@ final class TableBenchCommand {
                                 + "windows %s ms; at %d ms polls %.1f %% of arrivals are expected to wait a poll%n",
                         org.autoid.pose.core.track.BinderConfig.STATION.readLagS() * 1000, windowMs.stream().map(w -> String.format(Locale.ROOT, "%.1f", w)).toList(),
                         pollPeriod.toMillis(), windowMs.isEmpty() ? 0 : 100 * sumW / windowMs.size() / pollPeriod.toMillis());
+                out.printf(Locale.ROOT, "            per arrival, the reply of the read that brought the tag after the stamp of its marker's first sighting: %s ms%n",
+                        replyAfterSightingMs.stream().map(w -> String.format(Locale.ROOT, "%.1f", w)).toList());
                 out.printf(Locale.ROOT, "%-22s %10s %10s%n", "", "median ms", "p95 ms");
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "latency capture->event", l[0], l[1]);
                 out.printf(Locale.ROOT, "%-22s %10.2f %10.2f   (%.0f %% of frames tracked: regions only)%n", "  detect", d[0], d[1],
