@@ -9,9 +9,11 @@ import org.autoid.pose.adapter.reader.TagPoller;
 import org.autoid.pose.adapter.reader.TagRead;
 import org.autoid.pose.core.autoid.Epc;
 import org.autoid.pose.core.autoid.ObjectInfo;
+import org.autoid.pose.core.track.BinderConfig;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
+import java.time.Duration;
 import java.time.Instant;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -91,6 +93,8 @@ public final class Station implements AutoCloseable {
     private volatile boolean running, stopped, readFailing;
     private Thread captureThread, detectThread, eventThread;
     private TagPoller poller;
+    /** A read asked for on sight starts past the binder's read lag after the frame that asked, so it covers that frame's tracks. */
+    private static final Duration READ_ON_SIGHT_AFTER = Duration.ofNanos(Math.round(BinderConfig.STATION.readLagS() * 1e9));
 
     public Station(StationConfig cfg) {
         this.cfg = cfg;
@@ -388,6 +392,9 @@ public final class Station implements AutoCloseable {
         Frame f = t.frame();
         long tTake = System.nanoTime();
         FrameAnalyzer.Analysis a = analyzer.analyze(f, field(), lookups, reads);
+        // issue 13: a box came into view after the last read, or a binding is held until a read: ask now, not at the next poll
+        if (a.identity() != null && a.identity().bindings().awaitsRead() && poller != null)
+            poller.readSoon(READ_ON_SIGHT_AFTER);
         FrameInfo.Timings tm = new FrameInfo.Timings(f.captureMs(), (tTake - f.captureNanos()) / 1e6, a.detectNanos() / 1e6,
                 a.poseNanos() / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6, a.regionsOnly(),
                 a.identity() == null ? 0 : a.identity().nanos() / 1e6);

@@ -151,13 +151,31 @@ class FrameAnalyzerTest {
      * tag, so not covered by it, and bound one poll later (8 frames here). Seen as it comes into view, before that
      * read, it is bound as soon as its track is born. The reader's reads are scripted: asked for every 250 ms,
      * answered 10 ms later, each holding the boxes on the table when it was asked for; the periodic whole-frame
-     * search is out of the way (every 1000 frames), so only the change detector can find the box early.
+     * search is out of the way (every 1000 frames), so only the change detector can find the box early. The first box
+     * shows just after the read that holds its tag is asked for: without the station's read on sight (an extra read
+     * when the binder awaits one) it waits a poll; with it, both boxes are bound within 3 frames.
      */
     @Test
     void aBoxPutDownBesideATrackedOneIsSeenBeforeItsReadAndBoundWithinThreeFrames() {
+        Map<String, Integer> onSight = framesToPose(true), polled = framesToPose(false);
+        List<org.autoid.pose.core.sim.TableScript.Actor> actors = demoScript().actors();
+        // frames in the field until the first pose, the frame that brought the tag being frame 1
+        assertThat(onSight.get(actors.get(0).epcHex())).as("the first box, alone: %s", onSight).isLessThanOrEqualTo(3);
+        assertThat(onSight.get(actors.get(1).epcHex())).as("the second box, beside the tracked first: %s", onSight).isLessThanOrEqualTo(3);
+        // the first box shows just after the read that holds its tag is asked for: only a read on sight covers it in time
+        assertThat(polled.get(actors.get(0).epcHex())).as("the first box without a read on sight: %s", polled).isGreaterThan(3);
+        assertThat(polled.get(actors.get(1).epcHex())).as("the second box without a read on sight: %s", polled).isLessThanOrEqualTo(3);
+    }
+
+    private static org.autoid.pose.core.sim.TableScript demoScript() {
+        return org.autoid.pose.core.sim.TableScript.demo(org.autoid.pose.core.sim.TableScript.Options.of(2, true),
+                SimulatedStation.scene(320, 240, 2).camera().heightM());
+    }
+
+    /** Frames each tag is in the field until its first pose; {@code onSight}: reads asked for as the station does when the binder awaits one. */
+    private static Map<String, Integer> framesToPose(boolean onSight) {
         SceneSpec scene = SimulatedStation.scene(320, 240, 2);
-        org.autoid.pose.core.sim.TableScript script = org.autoid.pose.core.sim.TableScript.demo(
-                org.autoid.pose.core.sim.TableScript.Options.of(2, true), scene.camera().heightM());
+        org.autoid.pose.core.sim.TableScript script = demoScript();
         List<org.autoid.pose.core.sim.TableScript.Actor> actors = script.actors();
         assertThat(actors.get(1).arriveS()).isEqualTo(2.1, org.assertj.core.data.Offset.offset(1e-9));
         FrameAnalyzer fa = new FrameAnalyzer(scene.camera(), false, PoseSolver.DEFAULT_MODULE_TOLERANCE, DetectorConfig.defaults(), 1000,
@@ -172,6 +190,8 @@ class FrameAnalyzerTest {
             var r = org.autoid.pose.adapter.camera.SimulatedTableCamera.render(scene.toBuilder().seed(i + 1).build(), script, t);
             List<TagRead> field = reads.fieldAt(t);
             FrameAnalyzer.Analysis a = fa.analyze(new Frame(r.image(), i, at(t), System.nanoTime(), 0), field, table, reads);
+            // Station + TagPoller.readSoon: 5 ms after the frame, at most one pending, none within 50 ms of the last request
+            if (onSight && a.identity().bindings().awaitsRead()) reads.askSoon(t + 0.005);
             for (TagResult res : a.results()) {
                 int n = framesInField.merge(res.epcHex(), 1, Integer::sum);
                 if (res.status() == TagResult.Status.OK) {
@@ -183,9 +203,7 @@ class FrameAnalyzerTest {
                 }
             }
         }
-        // frames in the field until the first pose, the frame that brought the tag being frame 1
-        assertThat(framesToPose.get(actors.get(0).epcHex())).as("the first box, alone").isLessThanOrEqualTo(3);
-        assertThat(framesToPose.get(actors.get(1).epcHex())).as("the second box, beside the tracked first: %s", framesToPose).isLessThanOrEqualTo(3);
+        return framesToPose;
     }
 
     private static Instant at(double s) {
@@ -200,6 +218,7 @@ class FrameAnalyzerTest {
     private static final class ScriptedReads implements FrameAnalyzer.ReadState {
         private final org.autoid.pose.core.sim.TableScript script;
         private final double first, period, replyS;
+        private final java.util.TreeSet<Double> extra = new java.util.TreeSet<>();
         private double lastRequest = Double.NaN;
 
         ScriptedReads(org.autoid.pose.core.sim.TableScript script, double first, double period, double replyS) {
@@ -209,15 +228,24 @@ class FrameAnalyzerTest {
             this.replyS = replyS;
         }
 
+        /** The station's read on sight ({@code TagPoller.readSoon}): an extra read asked for at {@code s} s, unless one is pending or one was asked for within 50 ms. */
+        void askSoon(double s) {
+            if (!extra.isEmpty() && extra.last() > s - 0.005 - replyS) return; // pending: asked for and not answered by the frame that asks
+            double last = Math.max(extra.isEmpty() ? Double.NEGATIVE_INFINITY : extra.last(),
+                    s < first ? Double.NEGATIVE_INFINITY : first + Math.floor((s - first) / period) * period);
+            extra.add(Math.max(s, last + 0.05));
+        }
+
         /** The field at {@code t}: every tag some read answered by then held (no box leaves in this script's first 4 s). */
         List<TagRead> fieldAt(double t) {
-            double k = Math.floor((t - replyS - first) / period + 1e-9);
-            lastRequest = k < 0 ? Double.NaN : first + k * period;
+            java.util.TreeSet<Double> asked = new java.util.TreeSet<>(extra.headSet(t - replyS + 1e-9, true));
+            for (double q = first; q <= t - replyS + 1e-9; q += period) asked.add(q);
+            lastRequest = asked.isEmpty() ? Double.NaN : asked.last();
             List<TagRead> out = new ArrayList<>();
             for (int b = 0; b < script.actors().size(); b++)
-                for (int q = 0; q <= k; q++)
-                    if (script.at(first + q * period).get(b).present()) {
-                        out.add(new TagRead(script.actors().get(b).epcHex(), 1, at(first + q * period + replyS)));
+                for (double q : asked)
+                    if (script.at(q).get(b).present()) {
+                        out.add(new TagRead(script.actors().get(b).epcHex(), 1, at(q + replyS)));
                         break;
                     }
             return out;

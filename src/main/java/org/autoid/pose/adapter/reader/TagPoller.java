@@ -25,6 +25,7 @@ public final class TagPoller implements AutoCloseable {
 
     public static final Duration DEFAULT_PERIOD = Duration.ofMillis(250);
     public static final int DEFAULT_MISSES = 3;
+    private static final long MIN_GAP_NANOS = 50_000_000L;
 
     /** What the poller reports; called on the poller thread. */
     public interface Listener {
@@ -65,6 +66,9 @@ public final class TagPoller implements AutoCloseable {
     private ScheduledExecutorService executor;
     private volatile Thread pollerThread;
     private boolean stopped;
+    private boolean extraPending, lastReadFailed;
+    private long lastStartNanos = System.nanoTime() - 1_000_000_000_000L; // no read yet: long ago
+    private int extraReads;
 
     public TagPoller(TagReader reader, Listener listener) {
         this(reader, DEFAULT_PERIOD, DEFAULT_MISSES, listener);
@@ -140,11 +144,58 @@ public final class TagPoller implements AutoCloseable {
     }
 
     private void cycle() {
+        cycle(true);
+    }
+
+    /**
+     * Asks for a read soon, between the polls (issue 13: the station does when a box came into view after the last
+     * read, so its tag need not wait for the next poll to be known). The read starts {@code after} from now, and no sooner
+     * than 50 ms (or a fifth of a shorter period) after the last read started, so a busy table cannot hammer the reader. Never blocks; ignored before {@link #start()}, after
+     * {@link #stop()}, while an extra read is already pending and while reads fail (an extra read cannot bring back a reader that is down). An extra read reports its
+     * sightings and arrivals like a poll but counts no misses, so departures keep the poll's timing.
+     *
+     * @return whether a read was asked for
+     */
+    public boolean readSoon(Duration after) {
+        ScheduledExecutorService ex;
+        long delay;
+        synchronized (this) {
+            ex = executor;
+            if (ex == null || stopped || extraPending || lastReadFailed) return false;
+            extraPending = true;
+            delay = Math.max(after.toNanos(), lastStartNanos + Math.min(period.toNanos() / 5, MIN_GAP_NANOS) - System.nanoTime());
+        }
+        try {
+            ex.schedule(() -> {
+                synchronized (this) {
+                    extraPending = false;
+                }
+                cycle(false);
+            }, delay, TimeUnit.NANOSECONDS);
+            return true;
+        } catch (java.util.concurrent.RejectedExecutionException e) { // stopped meanwhile
+            return false;
+        }
+    }
+
+    /** How many extra reads {@link #readSoon} has made. */
+    public synchronized int extraReads() {
+        return extraReads;
+    }
+
+    private void cycle(boolean poll) {
         if (isStopped()) return;
         Set<TagRead> seen;
+        synchronized (this) {
+            lastStartNanos = System.nanoTime();
+            if (!poll) extraReads++;
+        }
         try {
             seen = reader.read();
         } catch (ReaderException e) {
+            synchronized (this) {
+                lastReadFailed = true;
+            }
             log.debug("read failed: {}", e.getMessage());
             safely(() -> listener.onReadFailed(e));
             offlineCheck();
@@ -155,10 +206,12 @@ public final class TagPoller implements AutoCloseable {
         }
         synchronized (this) {
             lastSuccessNanos = System.nanoTime();
+            lastReadFailed = false;
         }
         Set<TagRead> read = seen;
         safely(() -> listener.onRead(read));
-        update(seen);
+        if (poll) update(seen);
+        else for (TagRead t : seen) sighted(t);
     }
 
     /** After the departure rule's time without a successful read, every tag leaves (reason: reader offline). */

@@ -31,6 +31,32 @@ public record AntennaZones(Map<Integer, Zone> zones) {
         return false;
     }
 
+    /**
+     * How far inside a zone a track must be to count as surely in it, and how far outside to count as surely out: an
+     * antenna's field has no sharp edge and a track's position is an estimate, so a box on a zone's edge may or may
+     * not be read (issue 13; a box 0.5 mm outside a zone, seen 0.5 mm inside, got a hidden box's EPC in NoSwapProperties).
+     */
+    public static final double EDGE_M = 0.005;
+
+    /** True when (x, y) lies at least {@link #EDGE_M} inside the zone of one of these antennas: a box there is read by it. */
+    public boolean surelyInAny(Collection<Integer> antennas, double x, double y) {
+        return depthInAny(antennas, x, y) >= EDGE_M;
+    }
+
+    /** True when (x, y) lies in, or within {@link #EDGE_M} of, the zone of one of these antennas: a box there may be read by it. */
+    public boolean maybeInAny(Collection<Integer> antennas, double x, double y) {
+        return depthInAny(antennas, x, y) >= -EDGE_M;
+    }
+
+    private double depthInAny(Collection<Integer> antennas, double x, double y) {
+        double d = Double.NEGATIVE_INFINITY;
+        for (int a : antennas) {
+            Zone z = zones.get(a);
+            if (z != null) d = Math.max(d, z.depth(x, y));
+        }
+        return d;
+    }
+
     /** True when (x, y) lies in some antenna's zone. */
     public boolean inAnyZone(double x, double y) {
         return inAny(zones.keySet(), x, y);

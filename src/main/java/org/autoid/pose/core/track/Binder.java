@@ -242,9 +242,14 @@ public final class Binder {
             } else out.add(new TagBinding(e.epc(), -1, null, false, candidates(e, live, contested), reasons.getOrDefault(e.epc(), "")));
         }
         Set<Long> seen = new HashSet<>();
-        for (Track tr : live.values()) if (tr.seen()) seen.add(tr.id());
+        boolean awaitsRead = !heldSince.isEmpty();
+        for (Track tr : live.values()) {
+            if (!tr.seen()) continue;
+            seen.add(tr.id());
+            if (!byTrack.containsKey(tr.id()) && !coveredByRead(tr)) awaitsRead = true;
+        }
         seenLast = seen;
-        BinderFrame bf = new BinderFrame(out, events);
+        BinderFrame bf = new BinderFrame(out, events, awaitsRead);
         events.clear();
         return bf;
     }
@@ -323,12 +328,14 @@ public final class Binder {
         for (int a : e.antennas()) if (zones.zone(a) == null) return "antenna " + a + " has no zone";
         List<Track> in = new ArrayList<>();
         for (Track tr : live.values())
-            if (tr.fits(e.box()) && !byTrack.containsKey(tr.id()) && zones.inAny(e.antennas(), tr.x(), tr.y())) in.add(tr);
+            if (tr.fits(e.box()) && !byTrack.containsKey(tr.id()) && zones.maybeInAny(e.antennas(), tr.x(), tr.y())) in.add(tr);
         String where = "antennas " + e.antennas();
         if (in.size() != 1) return String.format(Locale.ROOT, "the zones of %s hold %d unbound fitting tracks (%s)", where, in.size(), ids(in));
         Track c = in.get(0);
         if (c.state() == TrackState.TENTATIVE || !c.seen() || contested.contains(c.id()))
             return "track " + c.id() + " is " + (contested.contains(c.id()) ? "contested" : c.state() == TrackState.TENTATIVE ? "not born yet" : "not seen now");
+        if (!zones.surelyInAny(e.antennas(), c.x(), c.y()))
+            return String.format(Locale.ROOT, "track %d is on the edge of the zones of %s (within %.0f mm)", c.id(), where, AntennaZones.EDGE_M * 1000);
         ZoneMemo m = zoneMemo.get(c.id());
         if (!coveredByRead(c)) return "track " + c.id() + " appeared after the last read";
         if (m == null || m.since > e.readAt() - cfg.zoneSettleS())
@@ -349,7 +356,7 @@ public final class Binder {
      * other box (one outside every zone is read by no antenna, so its tag may be missing from the field).
      */
     private boolean whereRead(FieldTag e, Track tr) {
-        return zones.isEmpty() || zones.inAny(e.antennas(), tr.x(), tr.y());
+        return zones.isEmpty() || zones.surelyInAny(e.antennas(), tr.x(), tr.y());
     }
 
     /**

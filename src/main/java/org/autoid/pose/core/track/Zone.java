@@ -10,6 +10,9 @@ import java.util.Locale;
 public sealed interface Zone {
     boolean contains(double x, double y);
 
+    /** Metres from (x, y) to the zone's boundary: positive inside, negative outside. */
+    double depth(double x, double y);
+
     /** A point inside, for drawing a label. */
     double[] centre();
 
@@ -23,6 +26,11 @@ public sealed interface Zone {
         public boolean contains(double px, double py) {
             double dx = px - x, dy = py - y;
             return dx * dx + dy * dy <= radius * radius;
+        }
+
+        @Override
+        public double depth(double px, double py) {
+            return radius - Math.hypot(px - x, py - y);
         }
 
         @Override
@@ -56,6 +64,19 @@ public sealed interface Zone {
                 if ((a[1] > py) != (b[1] > py) && px < (b[0] - a[0]) * (py - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
             }
             return in;
+        }
+
+        @Override
+        public double depth(double px, double py) {
+            double d = Double.POSITIVE_INFINITY;
+            int n = points.size();
+            for (int i = 0, j = n - 1; i < n; j = i++) {
+                double[] a = points.get(i), b = points.get(j);
+                double ex = b[0] - a[0], ey = b[1] - a[1], len2 = ex * ex + ey * ey;
+                double u = len2 == 0 ? 0 : Math.max(0, Math.min(1, ((px - a[0]) * ex + (py - a[1]) * ey) / len2));
+                d = Math.min(d, Math.hypot(px - a[0] - u * ex, py - a[1] - u * ey));
+            }
+            return contains(px, py) ? d : -d;
         }
 
         @Override

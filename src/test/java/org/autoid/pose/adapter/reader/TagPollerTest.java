@@ -152,6 +152,50 @@ class TagPollerTest {
     }
 
     @Test
+    void aReadSoonIsAnExtraReadThatBringsArrivalsAndCountsNoMisses() throws Exception {
+        // one poll in an hour: every read after the first is an extra one
+        ScriptedReader r = new ScriptedReader().then(A).then().then().then(A, B);
+        Recorder rec = new Recorder();
+        TagPoller p = new TagPoller(r, Duration.ofHours(1), 1, rec);
+        assertThat(p.readSoon(Duration.ZERO)).as("before start").isFalse();
+        p.start();
+        assertThat(rec.next()).isEqualTo("arrival " + A);
+        assertThat(p.readSoon(Duration.ofMillis(300))).isTrue();
+        assertThat(p.readSoon(Duration.ZERO)).as("one extra read pending at a time").isFalse();
+        awaitReads(r, 2);
+        assertThat(p.readSoon(Duration.ZERO)).isTrue();
+        awaitReads(r, 3);
+        // two reads without A, one miss allowed: a poll would have let A depart, the extra reads do not
+        assertThat(p.present()).extracting(TagRead::epcHex).containsExactly(A);
+        assertThat(p.readSoon(Duration.ZERO)).isTrue();
+        assertThat(rec.next()).isEqualTo("arrival " + B);
+        assertThat(p.extraReads()).isEqualTo(3);
+        p.stop();
+        assertThat(p.readSoon(Duration.ZERO)).as("after stop").isFalse();
+        assertThat(rec.events).isEmpty();
+    }
+
+    @Test
+    void noReadSoonWhileReadsFail() throws Exception {
+        ScriptedReader r = new ScriptedReader().fails();
+        Recorder rec = new Recorder();
+        TagPoller p = new TagPoller(r, Duration.ofHours(1), 1, rec);
+        p.start();
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
+        while (rec.failures.get() == 0 && System.nanoTime() < deadline) Thread.sleep(5);
+        assertThat(rec.failures.get()).isEqualTo(1);
+        assertThat(p.readSoon(Duration.ZERO)).as("the reader is down: an extra read would not bring it back").isFalse();
+        p.stop();
+        assertThat(r.reads.get()).isEqualTo(1);
+    }
+
+    static void awaitReads(ScriptedReader r, int n) throws InterruptedException {
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
+        while (r.reads.get() < n && System.nanoTime() < deadline) Thread.sleep(5);
+        assertThat(r.reads.get()).isGreaterThanOrEqualTo(n);
+    }
+
+    @Test
     void pollsTheSimulatorAndRidesOutAReconnect() throws Exception {
         try (BriSimulator sim = new BriSimulator()) {
             boolean[] up = {false};

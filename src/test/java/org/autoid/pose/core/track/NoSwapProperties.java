@@ -59,10 +59,10 @@ class NoSwapProperties {
 
     @Property(tries = 300)
     void randomScriptsNeverSwap(@ForAll("scripts") List<Action> script, @ForAll boolean zones, @ForAll @IntRange(max = 8) int missPercent,
-                                @ForAll long seed, @ForAll boolean stationLag) {
+                                @ForAll long seed, @ForAll boolean stationLag, @ForAll boolean readOnSight) {
         // stationLag: the station's binder (reads stamped by their request, 5 ms lag); this world's reads are instants
         Referee ref = run(script, zones ? TWO_ZONES : AntennaZones.NONE, missPercent / 100.0, seed,
-                stationLag ? BinderConfig.STATION : BinderConfig.DEFAULT);
+                stationLag ? BinderConfig.STATION : BinderConfig.DEFAULT, readOnSight);
         assertThat(ref.swapLog).as("script %s", script).isEmpty();
     }
 
@@ -72,6 +72,14 @@ class NoSwapProperties {
     }
 
     static Referee run(List<Action> script, AntennaZones zones, double miss, long seed, BinderConfig bc) {
+        return run(script, zones, miss, seed, bc, false);
+    }
+
+    /**
+     * @param readOnSight the station's read on sight: when the binder awaits a read (a track appeared after the last
+     *                    read, a binding is held), the reader is read 10 ms after the frame ({@code TagPoller.readSoon})
+     */
+    static Referee run(List<Action> script, AntennaZones zones, double miss, long seed, BinderConfig bc, boolean readOnSight) {
         int n = 5;
         String[] epc = new String[n];
         for (int i = 0; i < n; i++) epc[i] = Epc.parse("urn:epc:id:gid:95100000.12345." + (i + 1)).toHex();
@@ -84,6 +92,7 @@ class NoSwapProperties {
         java.util.Arrays.fill(flipAt, -1);
         TableWorld world = new TableWorld(zones, 0.0005, seed);
         Referee ref = new Referee(TrackerConfig.DEFAULT, bc, zones);
+        ref.world = world;
         double t = 0, fps = 30;
         List<Action> all = new ArrayList<>(script);
         all.add(new Wait(3));
@@ -143,7 +152,8 @@ class NoSwapProperties {
                         List<TableWorld.Box> boxes = new ArrayList<>();
                         for (int i = 0; i < n; i++)
                             boxes.add(new TableWorld.Box(i, epc[i], BOX, present[i], side[i], x[i], y[i], 0, t < occludedUntil[i]));
-                        ref.play(world.step(t, boxes, miss));
+                        BinderFrame bf = ref.play(world.step(t, boxes, miss));
+                        if (readOnSight && bf.awaitsRead()) world.readNow(t + 0.01, boxes);
                     }
                 }
         }

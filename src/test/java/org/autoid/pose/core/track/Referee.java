@@ -15,6 +15,8 @@ final class Referee {
     final List<BindingEvent> events = new ArrayList<>();
     private final Map<String, Integer> framesSinceRead = new HashMap<>();
     private final Map<String, Boolean> everBound = new HashMap<>();
+    /** The world played, when the script runner sets it (its reads, for the read-on-sight tests). */
+    TableWorld world;
 
     Referee(TrackerConfig tc, BinderConfig bc, AntennaZones zones) {
         tracker = new Tracker(tc);

@@ -33,6 +33,7 @@ final class TableWorld {
     private final Map<String, Set<Integer>> antennas = new HashMap<>();
     private final Map<String, Double> readAt = new HashMap<>();
     private double nextPoll = 0, lastPoll = Double.NEGATIVE_INFINITY;
+    int extraReads;
 
     TableWorld(AntennaZones zones, double noiseM, long seed) {
         this.zones = zones;
@@ -43,8 +44,8 @@ final class TableWorld {
     /** Advances the reader to {@code t} and makes the frame's sightings from the boxes' truth. */
     Step step(double t, List<Box> boxes, double missProbability) {
         while (nextPoll <= t) {
-            poll(nextPoll, boxes);
-            lastPoll = nextPoll;
+            poll(nextPoll, boxes, true);
+            lastPoll = Math.max(lastPoll, nextPoll);
             nextPoll += pollS;
         }
         List<Sighting> s = new ArrayList<>();
@@ -74,7 +75,19 @@ final class TableWorld {
         return new Step(t, s, owner, field, boxes, lastPoll);
     }
 
-    private void poll(double t, List<Box> boxes) {
+    /**
+     * An extra read between the polls at {@code t} (the station's read on sight, {@code TagPoller.readSoon}): of these
+     * boxes, at least 50 ms after the last read, counting no misses. Returns whether it was made.
+     */
+    boolean readNow(double t, List<Box> boxes) {
+        if (t - lastPoll < 0.05) return false;
+        extraReads++;
+        poll(t, boxes, false);
+        lastPoll = t;
+        return true;
+    }
+
+    private void poll(double t, List<Box> boxes, boolean countMisses) {
         Map<String, Set<Integer>> seen = new LinkedHashMap<>();
         for (Box b : boxes) {
             if (!b.present()) continue;
@@ -88,7 +101,7 @@ final class TableWorld {
         }
         for (var it = arrival.entrySet().iterator(); it.hasNext(); ) {
             var e = it.next();
-            if (seen.containsKey(e.getKey())) continue;
+            if (seen.containsKey(e.getKey()) || !countMisses) continue;
             if (++e.getValue()[1] >= misses) {
                 it.remove();
                 antennas.remove(e.getKey());

@@ -81,4 +81,22 @@ class UnreadBoxTest {
         // the situation arose: box 3's binding was undone when its track re-acquired box 4's marker
         assertThat(ref.events).anyMatch(e -> e.kind() == BindingEvent.Kind.UNBOUND && e.reason().contains("arrived after track"));
     }
+
+    /**
+     * NoSwapProperties' shrunk case (3000 tries, reads on sight): box 0 is read in zone 1 while a hand hides it; box 1,
+     * 0.5 mm outside zone 1 (read by no antenna), is seen 0.5 mm inside it. Taken as inside, box 1's marker was "where
+     * box 0's tag was read" and the only track that fits: it got box 0's EPC. A track must be {@link AntennaZones#EDGE_M}
+     * inside a zone to count as read there.
+     */
+    @Test
+    void aBoxOnAZonesEdgeIsNotTakenForTheHiddenBoxItsAntennaRead() {
+        for (double hidden : new double[] {0.11, 0.6})
+            for (boolean onSight : new boolean[] {false, true})
+                for (long seed = 600; seed < 620; seed++) {
+                    List<NoSwapProperties.Action> run = List.of(new NoSwapProperties.Arrive(0, 0, 0), new NoSwapProperties.Arrive(1, -0.02, 0.11),
+                            new NoSwapProperties.Occlude(0, hidden));
+                    Referee ref = NoSwapProperties.run(run, NoSwapProperties.TWO_ZONES, 0, seed, BinderConfig.STATION, onSight);
+                    assertThat(ref.swapLog).as("hidden %.2f s, read on sight %s, seed %d", hidden, onSight, seed).isEmpty();
+                }
+    }
 }
