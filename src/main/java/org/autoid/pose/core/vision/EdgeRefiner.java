@@ -14,7 +14,7 @@ import java.util.Arrays;
  */
 public final class EdgeRefiner {
     /** Refined outer rectangle; corners in the tentative frame (axis = bar's θ). */
-    public record Result(double[] corners, double fgLevel, double bgLevel, double rmsPx, int points, double[] edgeWidthPx) {
+    public record Result(double[] corners, double fgLevel, double bgLevel, double rmsPx, int points, double[] edgeWidthPx, int washedEdge) {
         /** The widest of the four edges' mean transition widths (pixels): how far blur spreads an edge. */
         public double maxEdgeWidthPx() { return Math.max(Math.max(edgeWidthPx[0], edgeWidthPx[1]), Math.max(edgeWidthPx[2], edgeWidthPx[3])); }
     }
@@ -153,7 +153,9 @@ public final class EdgeRefiner {
                 pts += (int) line[5];
             }
         }
-        if (guards) rebuildWashedEdge(lines, washed, cx, cy);
+        int rebuilt = guards ? rebuildWashedEdge(lines, washed, cx, cy) : -1;
+        // A rebuilt edge's profiles saw glare, not blur: its width says nothing about how blurred the marker is.
+        if (rebuilt >= 0) widths[rebuilt] = (widths[0] + widths[1] + widths[2] + widths[3] - widths[rebuilt]) / 3;
         double[] corners = new double[8];
         // Corner order: marker (-3.5,-1.5), (3.5,-1.5), (3.5,1.5), (-3.5,1.5).
         for (int i = 0; i < 4; i++) {
@@ -161,7 +163,7 @@ public final class EdgeRefiner {
             if (p == null) return null;
             corners[2 * i] = p[0]; corners[2 * i + 1] = p[1];
         }
-        return new Result(corners, fgSum / levelN, bgSum / levelN, Math.sqrt(rmsSum / Math.max(1, pts)), pts, widths);
+        return new Result(corners, fgSum / levelN, bgSum / levelN, Math.sqrt(rmsSum / Math.max(1, pts)), pts, widths, rebuilt);
     }
 
     /**
@@ -170,10 +172,10 @@ public final class EdgeRefiner {
      * or 7/3 (short edges) of the clean pair's spacing. Perspective changes that ratio by a few
      * per cent at the rig's tilt, far less than the pull of the glare on the edge itself.
      */
-    private static void rebuildWashedEdge(double[][] lines, boolean[] washed, double cx, double cy) {
+    private static int rebuildWashedEdge(double[][] lines, boolean[] washed, double cx, double cy) {
         int k = -1, n = 0;
         for (int i = 0; i < 4; i++) if (washed[i]) { k = i; n++; }
-        if (n != 1) return;
+        if (n != 1) return -1;
         double[] opp = lines[(k + 2) % 4], a = lines[(k + 1) % 4], b = lines[(k + 3) % 4];
         // Spacing of the clean perpendicular pair, along the normal of one of them.
         double ax = -a[3], ay = a[2];
@@ -182,6 +184,7 @@ public final class EdgeRefiner {
         double nx = -opp[3], ny = opp[2];
         if ((cx - opp[0]) * nx + (cy - opp[1]) * ny < 0) { nx = -nx; ny = -ny; }
         lines[k] = new double[] {opp[0] + d * nx, opp[1] + d * ny, opp[2], opp[3], opp[4], opp[5]};
+        return k;
     }
 
     /**
@@ -234,13 +237,13 @@ public final class EdgeRefiner {
         // it does not, a highlight's halo (or another edge) slopes through the window and would move
         // the edge. Such a profile is marked like a clipped one.
         double far = 0;
-        if (guards) for (double d : FAR) {
+        if (guards && !interior) for (double d : FAR) {
             double v = Bilinear.sampleFlagged(g, bx + d * module * nx, by + d * module * ny);
             if (Double.isNaN(v)) { far = Double.NaN; break; }
             if (v >= Bilinear.CLIPPED) { v -= Bilinear.CLIPPED; clipped = true; }
             far += v / FAR.length;
         }
-        if (guards && !(Math.abs(far - outside) <= DISTURBED * contrast)) clipped = true;
+        if (guards && !interior && !(Math.abs(far - outside) <= DISTURBED * contrast)) clipped = true;
         double sum = 0, spread = 0;
         for (int j = 0; j < m; j++) {
             double f = Math.max(0, Math.min(1, (s[j] - outside) / (inside - outside)));
@@ -255,6 +258,24 @@ public final class EdgeRefiner {
         out[3] = 6 * spread * step;
         out[4] = clipped ? 1 : 0;
         return out;
+    }
+
+    /** Set while {@link #interiorEdge} measures: a transition inside the marker has the next one a module away, no quiet zone beyond. */
+    private boolean interior;
+    private final double[] interiorOut = new double[5];
+
+    /**
+     * A transition inside the marker (cell to cell, cell to frame) at (bx, by) along the unit normal
+     * (nx, ny), which points from the print's colour to the surround's: the edge's offset along the
+     * normal, or NaN when the profile has too little contrast or reads a clipped pixel (evidence of nothing).
+     */
+    double interiorEdge(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase) {
+        boolean was = guards;
+        guards = true; interior = true;
+        try {
+            double[] e = edgeAlong(g, bx, by, nx, ny, module, light, phase, interiorOut);
+            return e == null || e[4] != 0 ? Double.NaN : e[0];
+        } finally { guards = was; interior = false; }
     }
 
     /** Total least squares line through px/py[0..n) into {@code out}: {x0, y0, dx, dy, rms, count}; null when degenerate. */

@@ -36,6 +36,7 @@ public final class MarkerDetector {
     private final HoleFiller filler = new HoleFiller();
     private final EdgeRefiner refiner = new EdgeRefiner();
     private final SideReader reader = new SideReader();
+    private final WashedEdgeFit washedFit = new WashedEdgeFit(refiner);
     private final BlurModelReader blurReader = new BlurModelReader();
     /** A blur reading that failed in this frame: where, for which polarity, why, and whether it contradicted the cells. */
     private record BlurFailure(double cx, double cy, boolean light, String why, boolean contradicts) {}
@@ -341,6 +342,18 @@ public final class MarkerDetector {
             reader.ceilingGuard(clipInView);
             r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
             why = r == null ? SEEN + reader.lastFailure() : null;
+            // An edge glare washed out was rebuilt at 7:3; the read cells' own transitions place it (docs/vision.md).
+            if (r != null && edges.washedEdge() >= 0) {
+                double[] k2 = washedFit.fit(g, k, edges.washedEdge(), tentativeColours(r), light);
+                Homography h2 = k2 == null ? null : Homography.fit(MarkerCorners.OUTER, k2);
+                SideReader.Reading r2 = h2 == null || Math.abs(MarkerCorners.aspect(k2) / ASPECT - 1) > tol ? null
+                        : glareInView ? reader.read(g, h2, minContrast, light, lightLevel, darkLevel) : reader.read(g, h2, minContrast, light);
+                if (r2 != null && r2.side() == r.side() && r2.reversed() == r.reversed()) {
+                    k = k2;
+                    refinedAspect = MarkerCorners.aspect(k2);
+                    r = r2;
+                }
+            }
             // Glare over the cells: the blur model would fit the lamp's light as well as the print's.
             if (r == null && (glareInView || reader.lastFailureIsCeiling()) && reader.lastFailureIsGlare()) return reject(rej, bar, why);
         } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
@@ -470,6 +483,13 @@ public final class MarkerDetector {
         if (!(Math.abs(cells - qz[1]) <= 0.3 * contrast))
             return String.format(Locale.ROOT, "surround-coloured cells (%.0f) are not the quiet zone's colour (%.0f)", cells, qz[1]);
         return null;
+    }
+
+    /** The five cells in the tentative frame of the refinement (1 = the print's colour). */
+    private static int[] tentativeColours(SideReader.Reading r) {
+        int[] b = r.bits(), c = new int[5];
+        for (int i = 0; i < 5; i++) c[i] = r.reversed() ? b[4 - i] : b[i];
+        return c;
     }
 
     /** How a rejection starts when the outline was a marker's but its cells could not be read. */
