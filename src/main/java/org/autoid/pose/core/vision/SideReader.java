@@ -161,6 +161,8 @@ public final class SideReader {
             double v = at(g, h, 3.0 * end, 0), bg = at(g, h, 4.0 * end, 0);
             // The dark side clipped at 255 (the quiet zone of a light marker, the band of a dark one) is glare.
             if (clippedHigh(g, h, (light ? 4.0 : 3.0) * end, 0)) continue;
+            // So is the dark side lifted well above the print's dark (shading multiplies it by 1.5 at most): a lamp beside that end.
+            if (endLifted(light ? bg : v)) continue;
             if (Double.isNaN(v) || Double.isNaN(bg) || sign * (v - bg) < minContrast) { failure = "frame band broken at the " + (end < 0 ? "start" : "stop") + " end"; return null; }
             judged++;
         }
@@ -438,6 +440,16 @@ public final class SideReader {
             if (lt > 0 && dk / lt > printRatio + GLARE_RATIO) lifted++;
         }
         return eitherSide ? lifted > 0 : lifted == 2;
+    }
+
+    /** How far above the print's dark (fraction of its contrast) the dark side of a frame band end may read before it counts as lamp-lit. */
+    static final double END_LIFT = 0.35;
+
+    /** Whether a dark-side sample at a frame band end reads lifted by glare (only with the print's levels known: glare in view). */
+    private boolean endLifted(double dark) {
+        if (Double.isNaN(printRatio) || !(printLight > 0)) return false;
+        double printDark = printRatio * printLight;
+        return dark > printDark + END_LIFT * (printLight - printDark);
     }
 
     private boolean clippedHigh(GrayU8 g, Homography h, double mx, double my) {
