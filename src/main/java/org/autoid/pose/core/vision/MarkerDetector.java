@@ -49,7 +49,12 @@ public final class MarkerDetector {
      */
     private record Proposal(int x0, int y0, int x1, int y1, boolean light) {}
     private final List<Proposal> proposals = new ArrayList<>();
-    private static final int MAX_PROPOSALS = 24, HYPOTHESES = 4;
+    /**
+     * Rectangles read per proposal (best per unit edge length first). A large highlight at a corner
+     * or a long edge makes the projections' strongest pairs the frame band's end or a cell group;
+     * the marker's own rectangle came 5th–8th in 16 of the 26 `highlight` misses at 640×480 (4: 5.4 % missed, 8: 0.6 %).
+     */
+    private static final int MAX_PROPOSALS = 24, HYPOTHESES = 8;
     /**
      * Set while the new paths run (glare threshold ladder, second candidate path): their markers
      * must also show a clear quiet zone on three sides and a module of at least {@link #NEW_PATH_MIN_MODULE_PX}.
