@@ -52,7 +52,7 @@ public final class MarkerDetector {
     /**
      * Rectangles read per proposal (best per unit edge length first). A large highlight at a corner
      * or a long edge makes the projections' strongest pairs the frame band's end or a cell group;
-     * the marker's own rectangle came 5th–8th in 16 of the 26 `highlight` misses at 640×480 (4: 5.4 % missed, 8: 0.6 %).
+     * the marker's own rectangle then ranks lower (`highlight` at 640×480: 18 of 500 missed with 4, 3 with 8).
      */
     private static final int MAX_PROPOSALS = 24, HYPOTHESES = 8;
     /**
