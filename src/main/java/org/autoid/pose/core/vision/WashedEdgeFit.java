@@ -20,6 +20,7 @@ final class WashedEdgeFit {
     /** Measured transitions: image point (u, v), the marker coordinate it must have. */
     private final double[] pu = new double[64], pv = new double[64], want = new double[64];
     private final boolean[] use = new boolean[64];
+    private final double[] residual = new double[64], sorted = new double[64];
     private final double[] p = new double[2], q = new double[2], work = new double[8];
     private static final double[] ACROSS = {-0.25, 0, 0.25};
     /** Most the fit may move the edge from its 7:3 place (modules): obliquity moves it by up to about 0.3. */
@@ -54,7 +55,7 @@ final class WashedEdgeFit {
             if (h == null) return null;
             int n = measure(g, h, alongX, colour, light, module);
             if (n < 3) return null;
-            double s = solve(k, corners, a, b, ax, ay, bx, by, n, alongX, shift);
+            double s = solve(k, a, b, ax, ay, bx, by, n, alongX, shift);
             if (Double.isNaN(s) || Math.abs(s) > MAX_SHIFT * module) return null;
             shift = s;
             slide(k, corners, a, b, ax, ay, bx, by, shift);
@@ -104,11 +105,11 @@ final class WashedEdgeFit {
     }
 
     /** The common slide (pixels) that best puts the measured transitions at their marker coordinates; NaN if none. */
-    private double solve(double[] k, double[] corners, int a, int b, double ax, double ay, double bx, double by, int n, boolean alongX, double s) {
+    private double solve(double[] k, int a, int b, double ax, double ay, double bx, double by, int n, boolean alongX, double s) {
         java.util.Arrays.fill(use, 0, n, true);
         for (int pass = 0; pass < 2; pass++) {
             for (int it = 0; it < 4; it++) {
-                double r0 = 0, jj = 0, jr = 0;
+                double jj = 0, jr = 0;
                 slide(k, work, a, b, ax, ay, bx, by, s);
                 Homography inv0 = Homography.fit(work, MarkerCorners.OUTER);
                 slide(k, work, a, b, ax, ay, bx, by, s + 0.05);
@@ -118,7 +119,7 @@ final class WashedEdgeFit {
                     if (!use[i]) continue;
                     double e0 = coordinate(inv0, i, alongX) - want[i], e1 = coordinate(inv1, i, alongX) - want[i];
                     double d = (e1 - e0) / 0.05;
-                    jj += d * d; jr += d * e0; r0 += e0 * e0;
+                    jj += d * d; jr += d * e0;
                 }
                 if (!(jj > 0)) return Double.NaN;
                 double step = -jr / jj;
@@ -130,10 +131,10 @@ final class WashedEdgeFit {
             slide(k, work, a, b, ax, ay, bx, by, s);
             Homography inv = Homography.fit(work, MarkerCorners.OUTER);
             if (inv == null) return Double.NaN;
-            double[] r = new double[n];
+            double[] r = residual;
             for (int i = 0; i < n; i++) r[i] = Math.abs(coordinate(inv, i, alongX) - want[i]);
-            double[] sorted = java.util.Arrays.copyOf(r, n);
-            java.util.Arrays.sort(sorted);
+            System.arraycopy(r, 0, sorted, 0, n);
+            java.util.Arrays.sort(sorted, 0, n);
             double cut = Math.max(0.05, 3 * sorted[n / 2]);
             int kept = 0;
             for (int i = 0; i < n; i++) { use[i] = r[i] <= cut; if (use[i]) kept++; }
