@@ -65,6 +65,8 @@ public final class EdgeRefiner {
     private final double[][] lines = new double[4][6];
     /** Per edge: most of its profiles saw glare (issue 12); cleared each call. */
     private final boolean[] washed = new boolean[4];
+    /** Per edge: no profile had contrast left (glare saturated the print and its surround alike); cleared each call. */
+    private final boolean[] lost = new boolean[4];
     private final double[] point = new double[2];
     private static final int[][] CORNER_EDGES = {{3, 2}, {1, 2}, {1, 0}, {3, 0}};
 
@@ -87,6 +89,7 @@ public final class EdgeRefiner {
         double module = bar.length() / 7;
         // Edge k: centre offset along its normal, normal (nx, ny), tangent (tx, ty), half extent.
         java.util.Arrays.fill(washed, false);
+        java.util.Arrays.fill(lost, false);
         double fgSum = 0, bgSum = 0, rmsSum = 0;
         double[] widths = new double[4];
         int levelN = 0, pts = 0;
@@ -102,7 +105,7 @@ public final class EdgeRefiner {
                 }
                 double tx = -ny, ty = nx;
                 double ox, oy;
-                if (pass == 1) {
+                if (pass == 1 && !lost[k]) {
                     // Second pass: centre the profiles on the first pass's line.
                     double[] l = lines[k];
                     double t = (cx - l[0]) * l[2] + (cy - l[1]) * l[3];
@@ -145,7 +148,15 @@ public final class EdgeRefiner {
                         widthSum += cLevels[3 * i + 2];
                         got++;
                     }
-                if (got < 3) return null;
+                if (got < 3) {
+                    // With glare in view one edge may be saturated through and through (print and
+                    // surround both at 255): it is washed out, and rebuilt from the other three below.
+                    if (!guards) return null;
+                    lost[k] = true;
+                    washed[k] = true;
+                    continue;
+                }
+                lost[k] = false;
                 widths[k] = widthSum / got;
                 double[] line = fitLine(got, lines[k]);
                 if (line == null) return null;
@@ -154,6 +165,7 @@ public final class EdgeRefiner {
             }
         }
         int rebuilt = guards ? rebuildWashedEdge(lines, washed, cx, cy) : -1;
+        for (int k = 0; k < 4; k++) if (lost[k] && rebuilt != k) return null;
         // A rebuilt edge's profiles saw glare, not blur: its width says nothing about how blurred the marker is.
         if (rebuilt >= 0) widths[rebuilt] = (widths[0] + widths[1] + widths[2] + widths[3] - widths[rebuilt]) / 3;
         double[] corners = new double[8];
