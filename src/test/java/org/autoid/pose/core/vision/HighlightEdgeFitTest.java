@@ -80,10 +80,11 @@ class HighlightEdgeFitTest {
      * The {@code highlight} scenes (seed 2002, as {@code pose accuracy} draws them) that main
      * missed — highlights beyond an end lifting the quiet zone there ("frame band broken"), large
      * highlights at a corner or long edge behind which the marker's own rectangle was not among
-     * the second path's first four — are now read, and read right.
+     * the second path's first four, an end saturated through (no edge profile with contrast) —
+     * are now read, and read right.
      */
     @ParameterizedTest(name = "{0}x{1} scenes {2}")
-    @CsvSource({"320,240,'196 317 343 466'", "640,480,'16 21 29 36 49 68 177 230 236 243 287 311 317 343 360 381 412 445 446 479 490'"})
+    @CsvSource({"320,240,'196 284 317 343 466'", "640,480,'16 21 29 36 49 68 177 211 230 236 243 251 287 311 317 343 360 381 412 445 446 479 490'"})
     void highlightScenesMainMissedAreReadRight(int w, int h, String scenes) {
         List<SceneSpec> specs = SceneSuites.suite(SceneSuites.HIGHLIGHT, 500, 2002, w, h);
         PoseFinder finder = new PoseFinder(new PoseSolver(new ExactCamera(specs.get(0).camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE));
