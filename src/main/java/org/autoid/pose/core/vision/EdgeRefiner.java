@@ -13,7 +13,11 @@ import java.util.Arrays;
  * perspective the diagonals' intersection is exactly the image of the marker centre.
  */
 public final class EdgeRefiner {
-    /** Refined outer rectangle; corners in the tentative frame (axis = bar's θ). */
+    /**
+     * Refined outer rectangle; corners in the tentative frame (axis = bar's θ). {@code washedEdge}: the
+     * edge glare washed out and that was rebuilt from the other three (0: y = +1.5, 1: x = +3.5,
+     * 2: y = −1.5, 3: x = −3.5), or −1.
+     */
     public record Result(double[] corners, double fgLevel, double bgLevel, double rmsPx, int points, double[] edgeWidthPx, int washedEdge) {
         /** The widest of the four edges' mean transition widths (pixels): how far blur spreads an edge. */
         public double maxEdgeWidthPx() { return Math.max(Math.max(edgeWidthPx[0], edgeWidthPx[1]), Math.max(edgeWidthPx[2], edgeWidthPx[3])); }
@@ -72,7 +76,8 @@ public final class EdgeRefiner {
 
     /**
      * @param light true when the marker is lighter than its surround
-     * @return null when fewer than three good points remain on any edge
+     * @return null when fewer than three good points remain on any edge (with glare guards: on any
+     *         edge but one washed-out edge, which is then rebuilt)
      */
     public Result refine(GrayU8 g, FilledBar bar, boolean light) { return refine(g, bar, light, false); }
 
