@@ -42,6 +42,7 @@ public final class MarkerDetector {
     private final List<BlurFailure> blurFailures = new ArrayList<>();
     private final LocalThreshold local = new LocalThreshold();
     private final RectangleProposer proposer = new RectangleProposer();
+    private final ThreeEdges threeEdges = new ThreeEdges();
     /**
      * A marker-sized collection the paper's pipeline could not make a marker of (full-resolution
      * bounding box, inclusive): where the second candidate path looks.
@@ -333,18 +334,25 @@ public final class MarkerDetector {
         double contrast = Math.abs(edges.fgLevel() - edges.bgLevel()), minContrast = Math.max(10, 0.2 * contrast);
         SideReader.Reading r = null;
         String why;
+        // The print's own light and dark, as its edges measured them: the reader's guard against glare.
+        double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
         if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
             Homography h = Homography.fit(MarkerCorners.OUTER, k);
             if (h == null) return reject(rej, bar, "degenerate corners");
-            // The print's own light and dark, as its edges measured them: the reader's guard against glare.
-            double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
             reader.ceilingGuard(clipInView);
             r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
             why = r == null ? SEEN + reader.lastFailure() : null;
             // Glare over the cells: the blur model would fit the lamp's light as well as the print's.
             if (r == null && (glareInView || reader.lastFailureIsCeiling()) && reader.lastFailureIsGlare()) return reject(rej, bar, why);
         } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
-        if (!blurred(edges, bar)) {
+        // Issue 12: glare pulled one edge, three are clean: the rectangle from those (ThreeEdges).
+        boolean fromThree = false;
+        if (r == null && glareInView) {
+            reader.ceilingGuard(clipInView);
+            ThreeEdges.Completed c = threeEdges.read(g, k, reader, minContrast, light, lightLevel, darkLevel, tol);
+            if (c != null) { k = c.corners(); r = c.reading(); refinedAspect = MarkerCorners.aspect(k); fromThree = true; }
+        }
+        if (fromThree || !blurred(edges, bar)) {
             if (r == null) return reject(rej, bar, why);
         } else {
             // Blur beyond about a module mixes the cells and bends the edge fit; near two modules the
@@ -371,7 +379,7 @@ public final class MarkerDetector {
             }
         }
         double[] corners = r.reversed() ? new double[] {k[4], k[5], k[6], k[7], k[0], k[1], k[2], k[3]} : k;
-        if (second || newPath) {
+        if (second || newPath || fromThree) {
             String why2 = newPathCheck(g, corners, r.bits(), light, edges);
             if (why2 != null) return reject(rej, bar, why2);
         }

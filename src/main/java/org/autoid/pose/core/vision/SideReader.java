@@ -51,6 +51,7 @@ public final class SideReader {
         this.clipHigh = lightLevel < 250; this.clipLow = darkLevel > 5;
         this.printRatio = lightLevel > 0 ? Math.max(0, darkLevel) / lightLevel : Double.NaN;
         this.printLight = lightLevel;
+        this.printDark = darkLevel;
         failure = null;
         int[] fgCell = new int[5];
         double worst = 1;
@@ -161,6 +162,7 @@ public final class SideReader {
             double v = at(g, h, 3.0 * end, 0), bg = at(g, h, 4.0 * end, 0);
             // The dark side clipped at 255 (the quiet zone of a light marker, the band of a dark one) is glare.
             if (clippedHigh(g, h, (light ? 4.0 : 3.0) * end, 0)) continue;
+            if (haloAtEnd(g, h, end, light)) continue;
             if (Double.isNaN(v) || Double.isNaN(bg) || sign * (v - bg) < minContrast) { failure = "frame band broken at the " + (end < 0 ? "start" : "stop") + " end"; return null; }
             judged++;
         }
@@ -439,6 +441,24 @@ public final class SideReader {
         }
         return eitherSide ? lifted > 0 : lifted == 2;
     }
+
+    /**
+     * Issue 12 (n12r): a highlight's halo beyond an end of the marker, unclipped. It lifts the dark
+     * side there (the quiet zone of a light marker, the band of a dark one) toward the light, so
+     * the band's contrast is gone, but the light side still reads the print's light (a light
+     * marker's band), or more (a dark marker's quiet zone, lit above the print's light by the lamp):
+     * the end is left unjudged like a clipped one, and the other end must pass. A band merely
+     * misplaced by a module reads the quiet zone's plain colour there, and stays judged.
+     */
+    private boolean haloAtEnd(GrayU8 g, Homography h, int end, boolean light) {
+        if (Double.isNaN(printRatio) || Double.isNaN(printDark)) return false;
+        double band = at(g, h, 3.0 * end, 0), zone = at(g, h, 4.0 * end, 0);
+        double lt = light ? band : zone, dk = light ? zone : band, contrast = printLight - printDark;
+        if (!(lt > 0) || !(dk / lt > printRatio + GLARE_RATIO) || !(contrast > 0)) return false;
+        return light ? lt >= printDark + HALO_LIGHT * contrast : lt >= printLight + HALO_LIFT * contrast;
+    }
+    private double printDark = Double.NaN;
+    static final double HALO_LIGHT = 0.75, HALO_LIFT = 0.15;
 
     private boolean clippedHigh(GrayU8 g, Homography h, double mx, double my) {
         h.map(mx, my, tmp);
