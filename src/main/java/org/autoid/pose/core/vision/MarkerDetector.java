@@ -49,7 +49,7 @@ public final class MarkerDetector {
      */
     private record Proposal(int x0, int y0, int x1, int y1, boolean light) {}
     private final List<Proposal> proposals = new ArrayList<>();
-    private static final int MAX_PROPOSALS = 24, HYPOTHESES = 4;
+    private static final int MAX_PROPOSALS = 24, HYPOTHESES = 8;
     /**
      * Set while the new paths run (glare threshold ladder, second candidate path): their markers
      * must also show a clear quiet zone on three sides and a module of at least {@link #NEW_PATH_MIN_MODULE_PX}.

@@ -74,7 +74,7 @@ public final class SideReader {
                     double v = clipHigh || clipLow || ceilingGuard ? atFlagged(g, h, x + dx, dy) : at(g, h, x + dx, dy);
                     if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
                     boolean clippedNow = v >= Bilinear.CLIPPED;
-                    if (clippedNow) { v -= Bilinear.CLIPPED; if (clipHigh || clipLow) clippedSamples++; }
+                    if (clippedNow) { v -= Bilinear.CLIPPED; if ((clipHigh || clipLow) && nearClipping(v)) clippedSamples++; }
                     if (clippedNow && v > 127) cellClipped++;
                     lo = Math.min(lo, v); hi = Math.max(hi, v);
                     cellSamples[ns++] = clippedNow && v > 127 ? 255 : v;
@@ -458,6 +458,15 @@ public final class SideReader {
         return light ? lt >= printDark + HALO_LIGHT * contrast : lt >= printLight + HALO_LIFT * contrast;
     }
     private double printDark = Double.NaN;
+
+    /**
+     * Issue 12 (n12r): a sample counts as clipped for the first glare guard only where it reads
+     * near clipping itself. Noise and JPEG put single pixels at 255 on an overexposed light print
+     * (real-light: white 230 under a gradient); one such pixel among the four a sample blends,
+     * with the sample at 225–240, is no saturated cell.
+     */
+    private static boolean nearClipping(double v) { return v >= NEAR_CLIP_HIGH || v <= 255 - NEAR_CLIP_HIGH; }
+    static final double NEAR_CLIP_HIGH = 245;
     static final double HALO_LIGHT = 0.75, HALO_LIFT = 0.15;
 
     private boolean clippedHigh(GrayU8 g, Homography h, double mx, double my) {
