@@ -346,8 +346,10 @@ public final class MarkerDetector {
             if (r == null && (glareInView || reader.lastFailureIsCeiling()) && reader.lastFailureIsGlare()) return reject(rej, bar, why);
         } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
         // Issue 12: glare pulled one edge, three are clean: the rectangle from those (ThreeEdges).
+        // Without light at clipping (a soft halo) only where the outline passed and the cells failed:
+        // a side face's foreshortened marker fails the aspect and never pays for it.
         boolean fromThree = false;
-        if (r == null && glareInView) {
+        if (r == null && (glareInView || why.startsWith(SEEN))) {
             reader.ceilingGuard(clipInView);
             ThreeEdges.Completed c = threeEdges.read(g, k, reader, minContrast, light, lightLevel, darkLevel, tol);
             if (c != null) { k = c.corners(); r = c.reading(); refinedAspect = MarkerCorners.aspect(k); fromThree = true; }
@@ -504,7 +506,8 @@ public final class MarkerDetector {
         int ix = Math.min(a.x1(), b.x1()) - Math.max(a.x0(), b.x0()) + 1, iy = Math.min(a.y1(), b.y1()) - Math.max(a.y0(), b.y0()) + 1;
         if (ix <= 0 || iy <= 0) return false;
         double inter = (double) ix * iy, aa = (double) (a.x1() - a.x0() + 1) * (a.y1() - a.y0() + 1), bb = (double) (b.x1() - b.x0() + 1) * (b.y1() - b.y0() + 1);
-        return inter >= 0.6 * Math.min(aa, bb);
+        // Alike in size too (issue 12, n12r): a marker's own collection inside a large merged one is proposed on its own.
+        return inter >= 0.6 * Math.max(aa, bb);
     }
 
     /** Margin around a proposal's box: the marker may reach beyond a collection that glare broke. */
