@@ -23,6 +23,8 @@ final class ThreeEdges {
     record Completed(double[] corners, SideReader.Reading reading, int rebuiltEdge) {}
 
     private final double[] k2 = new double[8];
+    /** Least cell margin (SideReader's worst |mean|, 0–1) of a reading through a guessed rectangle. */
+    static final double MIN_MARGIN = 0.4;
 
     /**
      * Tries the four rebuilt rectangles of corners {@code k} (MarkerCorners order); null when none
@@ -39,7 +41,10 @@ final class ThreeEdges {
             Homography h = Homography.fit(MarkerCorners.OUTER, k2);
             if (h == null) continue;
             SideReader.Reading r = reader.read(g, h, minContrast, light, lightLevel, darkLevel);
-            if (r != null) return new Completed(k2.clone(), r, e);
+            // Four guesses are four chances to misread a marginal cell (a shadow edge across it): a
+            // guessed rectangle must read every cell clearly (measured: real-light readings ≥ 0.48,
+            // the one wrong side of gradient-shadow at 640×480 read at 0.24).
+            if (r != null && r.margin() >= MIN_MARGIN) return new Completed(k2.clone(), r, e);
         }
         return null;
     }
