@@ -1,0 +1,110 @@
+package org.autoid.pose.core.vision;
+
+import org.autoid.pose.adapter.image.RenderedScenes;
+import org.autoid.pose.core.geometry.ExactCamera;
+import org.autoid.pose.core.geometry.PoseSolver;
+import org.autoid.pose.core.pose.FramePose;
+import org.autoid.pose.core.pose.FrameStatus;
+import org.autoid.pose.core.pose.PoseFinder;
+import org.autoid.pose.core.sim.RenderedScene;
+import org.autoid.pose.core.sim.SceneSpec;
+import org.autoid.pose.core.sim.SceneSuites;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+/**
+ * Real light (issue 12, n12r): the {@code real-light} combination — gradient, vignetting, a
+ * highlight beside the marker, a second marked box, noise, JPEG 80, a hand off the marker — and
+ * {@code gradient-shadow}, as {@code pose accuracy} draws them (seed 2002, JPEG from the image
+ * adapter), through the detector and the pose finder with the PML module check. The scenes listed
+ * are those the detector of main 8308184 did not read; each must now be read with its true side
+ * (docs/accuracy.md, "Real light: three edges, halos, proposals").
+ */
+class RealLightDetectionTest {
+
+    /**
+     * At 320×240: highlights whose halo pulled one edge of the rectangle (cells read a module off,
+     * a frame band end under the halo), single clipped pixels from noise on an overexposed print
+     * taken for glare, a soft halo without clipping, the marker's own collection inside a merged one.
+     * At 640×480 also the marker's rectangle that came fifth of the second path's proposals behind
+     * its cell pairs.
+     */
+    @ParameterizedTest(name = "{0} {1}x{2}")
+    @CsvSource({
+            "real-light,320,240,'54 74 94 98 105 120 127 130 160 170 188 222 232 245 296 297 299 300 338 345 383 396 420 468 476 483 488'",
+            "real-light,640,480,'5 15 21 39 43 59 82 84 93 94 98 105 115 118 120 125 132 134 167 176 178 179 184 188 192 201 204 215'",
+            "gradient-shadow,320,240,'483'"})
+    void scenesMissedBeforeAreReadWithTheirTrueSide(String suite, int w, int h, String scenes) {
+        // 320×240 is the suites' own size: drawn as `pose accuracy` draws them without --size.
+        List<SceneSpec> specs = w == 320 && h == 240 ? SceneSuites.suite(suite, 500, 2002) : SceneSuites.suite(suite, 500, 2002, w, h);
+        PoseFinder finder = new PoseFinder(new PoseSolver(new ExactCamera(specs.get(0).camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE));
+        MarkerDetector det = new MarkerDetector();
+        List<String> missed = new ArrayList<>(), wrong = new ArrayList<>();
+        String[] list = scenes.split(" ");
+        for (String n : list) {
+            SceneSpec s = specs.get(Integer.parseInt(n));
+            RenderedScene scene = RenderedScenes.renderWithJpeg(s);
+            FramePose fp = finder.find(det.detect(scene.image()), s.box());
+            if (fp.status() != FrameStatus.OK) missed.add("#" + n + " " + fp.status().word + ": " + fp.message());
+            else if (fp.estimate().pose().sideUp().number != scene.truth().sideUp())
+                wrong.add("#" + n + " read side " + fp.estimate().pose().sideUp().number + ", truth " + scene.truth().sideUp());
+        }
+        System.out.printf(Locale.ROOT, "[%s %dx%d, scenes main missed] %d of %d read, %d wrong sides%n",
+                suite, w, h, list.length - missed.size() - wrong.size(), list.length, wrong.size());
+        assertThat(wrong).as("wrong sides").isEmpty();
+        assertThat(missed).as("scenes not read").isEmpty();
+    }
+
+    /** Out of sample (seed 7): the combination read ≥ 146 of 150 (main 8308184: 143, this branch 148), never a wrong side. */
+    @Test
+    void theCombinationIsReadOutOfSample() {
+        List<SceneSpec> specs = SceneSuites.suite(SceneSuites.REAL_LIGHT, 150, 7);
+        PoseFinder finder = new PoseFinder(new PoseSolver(new ExactCamera(specs.get(0).camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE));
+        MarkerDetector det = new MarkerDetector();
+        int read = 0, wrong = 0;
+        for (SceneSpec s : specs) {
+            RenderedScene scene = RenderedScenes.renderWithJpeg(s);
+            FramePose fp = finder.find(det.detect(scene.image()), s.box());
+            if (fp.status() != FrameStatus.OK) continue;
+            if (fp.estimate().pose().sideUp().number == scene.truth().sideUp()) read++;
+            else wrong++;
+        }
+        System.out.printf(Locale.ROOT, "[real-light seed 7, 320x240] %d of %d read, %d wrong sides%n", read, specs.size(), wrong);
+        assertThat(wrong).as("wrong sides").isZero();
+        assertThat(read).as("read of %d", specs.size()).isGreaterThanOrEqualTo(146);
+    }
+
+    /** The rectangle from three edges puts a pulled edge back where 7:3 of its opposite puts it, for each of the four. */
+    @Test
+    void aPulledEdgeIsPutBackFromTheOtherThree() {
+        // A 7:3 rectangle turned by 30° (MarkerCorners order), 5 px modules.
+        double c = Math.cos(Math.toRadians(30)), s = Math.sin(Math.toRadians(30)), m = 5;
+        double[] k = new double[8];
+        for (int i = 0; i < 4; i++) {
+            double x = MarkerCorners.OUTER[2 * i] * m, y = MarkerCorners.OUTER[2 * i + 1] * m;
+            k[2 * i] = 100 + c * x - s * y;
+            k[2 * i + 1] = 80 + s * x + c * y;
+        }
+        int[][] moved = {{0, 1}, {1, 2}, {3, 2}, {0, 3}};
+        for (int e = 0; e < 4; e++) {
+            double[] pulled = k.clone();
+            // Pull edge e outward by 4 px (a halo beyond it) along the edges beside it.
+            for (int corner : moved[e]) {
+                int from = e == 0 ? (corner == 0 ? 3 : 2) : e == 2 ? (corner == 3 ? 0 : 1) : e == 1 ? (corner == 1 ? 0 : 3) : (corner == 0 ? 1 : 2);
+                double dx = k[2 * corner] - k[2 * from], dy = k[2 * corner + 1] - k[2 * from + 1], n = Math.hypot(dx, dy);
+                pulled[2 * corner] += 4 * dx / n;
+                pulled[2 * corner + 1] += 4 * dy / n;
+            }
+            double[] back = ThreeEdges.rebuilt(pulled, e, new double[8]);
+            for (int i = 0; i < 8; i++) assertThat(back[i]).as("edge %d, coordinate %d", e, i).isCloseTo(k[i], within(1e-9));
+        }
+    }
+}
