@@ -25,6 +25,8 @@ final class ThreeEdges {
     private final double[] k2 = new double[8];
     /** Least cell margin (SideReader's worst |mean|, 0–1) of a reading through a guessed rectangle. */
     static final double MIN_MARGIN = 0.4;
+    /** How much the rebuilt edge's length may differ from its opposite's: perspective at the rigs' tilts changes it by a few per cent. */
+    static final double PARALLEL = 0.1;
 
     /**
      * Tries the four rebuilt rectangles of corners {@code k} (MarkerCorners order); null when none
@@ -38,6 +40,13 @@ final class ThreeEdges {
             double module = MarkerCorners.modulePx(k);
             if (moved(k, k2) < 0.1 * module) continue;
             if (Math.abs(MarkerCorners.aspect(k2) / (7.0 / 3.0) - 1) > aspectTol) continue;
+            // The edges beside the rebuilt one must be near parallel: the rebuilt edge as long as its
+            // opposite within PARALLEL. A halo that bent them (fitted over their whole length) makes
+            // the kept edge's length, and so the 7:3 guess, wrong (seed 7: one wrong side, 0.79).
+            double rebuiltLen = e % 2 == 0 ? MarkerCorners.dist(k2, 0, 1) : MarkerCorners.dist(k2, 1, 2);
+            double oppositeLen = e % 2 == 0 ? MarkerCorners.dist(k2, 3, 2) : MarkerCorners.dist(k2, 0, 3);
+            if (e == 2 || e == 3) { double t = rebuiltLen; rebuiltLen = oppositeLen; oppositeLen = t; }
+            if (Math.abs(rebuiltLen / oppositeLen - 1) > PARALLEL) continue;
             Homography h = Homography.fit(MarkerCorners.OUTER, k2);
             if (h == null) continue;
             SideReader.Reading r = reader.read(g, h, minContrast, light, lightLevel, darkLevel);
