@@ -63,6 +63,22 @@ class RealLightDetectionTest {
         assertThat(missed).as("scenes not read").isEmpty();
     }
 
+    /**
+     * Scenes where a rectangle guessed from three edges once read a wrong side on this branch: a soft
+     * halo's guess through a shadow edge across a cell (gradient-shadow, seed 2002, 640×480; now
+     * refused by the margin rule) and a clipped highlight at the start end that bent both long edges
+     * (real-light, seed 7, 320×240; now refused by the parallel-edges rule). Read right or not at all.
+     */
+    @ParameterizedTest(name = "{0} seed {1} {2}x{3} #{4}")
+    @CsvSource({"gradient-shadow,2002,640,480,493", "real-light,7,320,240,230"})
+    void guessedRectanglesNeverReadAWrongSide(String suite, long seed, int w, int h, int n) {
+        List<SceneSpec> specs = w == 320 && h == 240 ? SceneSuites.suite(suite, n + 1, seed) : SceneSuites.suite(suite, n + 1, seed, w, h);
+        SceneSpec s = specs.get(n);
+        RenderedScene scene = RenderedScenes.renderWithJpeg(s);
+        FramePose fp = new PoseFinder(new PoseSolver(new ExactCamera(s.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE)).find(new MarkerDetector().detect(scene.image()), s.box());
+        if (fp.status() == FrameStatus.OK) assertThat(fp.estimate().pose().sideUp().number).as("side read").isEqualTo(scene.truth().sideUp());
+    }
+
     /** Out of sample (seed 7): the combination read ≥ 146 of 150 (main 8308184: 143, this branch 148), never a wrong side. */
     @Test
     void theCombinationIsReadOutOfSample() {
