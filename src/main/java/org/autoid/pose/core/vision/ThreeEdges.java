@@ -9,7 +9,9 @@ import org.autoid.pose.core.vision.image.GrayU8;
  * a module off: "cell i not uniform", "frame band broken at the end"), though the other three
  * edges are clean. Where the first reading failed with glare in view, each edge in turn is put
  * where the marker's 7:3 shape puts it from the opposite edge and the two beside it, and the cells
- * are read again through that rectangle; the first rectangle that reads is kept. The reading runs
+ * are read again through that rectangle; the first rectangle that reads with every cell clearly
+ * (margin ≥ {@link #MIN_MARGIN}), its rebuilt edge as long as the opposite one (within
+ * {@link #PARALLEL}), is kept. The reading runs
  * every guard of the first one (the light ceiling, the glare refusals), and the caller adds the new
  * paths' checks (quiet zone clear on two sides, solid frame band), so a rectangle guessed wrong
  * costs a failed reading, not a wrong side.
