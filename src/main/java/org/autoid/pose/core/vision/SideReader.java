@@ -51,6 +51,7 @@ public final class SideReader {
         this.clipHigh = lightLevel < 250; this.clipLow = darkLevel > 5;
         this.printRatio = lightLevel > 0 ? Math.max(0, darkLevel) / lightLevel : Double.NaN;
         this.printLight = lightLevel;
+        this.printDark = darkLevel;
         failure = null;
         int[] fgCell = new int[5];
         double worst = 1;
@@ -73,7 +74,7 @@ public final class SideReader {
                     double v = clipHigh || clipLow || ceilingGuard ? atFlagged(g, h, x + dx, dy) : at(g, h, x + dx, dy);
                     if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
                     boolean clippedNow = v >= Bilinear.CLIPPED;
-                    if (clippedNow) { v -= Bilinear.CLIPPED; if (clipHigh || clipLow) clippedSamples++; }
+                    if (clippedNow) { v -= Bilinear.CLIPPED; if ((clipHigh || clipLow) && nearClipping(v)) clippedSamples++; }
                     if (clippedNow && v > 127) cellClipped++;
                     lo = Math.min(lo, v); hi = Math.max(hi, v);
                     cellSamples[ns++] = clippedNow && v > 127 ? 255 : v;
@@ -161,8 +162,9 @@ public final class SideReader {
             double v = at(g, h, 3.0 * end, 0), bg = at(g, h, 4.0 * end, 0);
             // The dark side clipped at 255 (the quiet zone of a light marker, the band of a dark one) is glare.
             if (clippedHigh(g, h, (light ? 4.0 : 3.0) * end, 0)) continue;
-            // So is the dark side lifted well above the print's dark (shading multiplies it by 1.5 at most): a lamp beside that end.
-            if (endLifted(light ? bg : v)) continue;
+            // So is the dark side lifted well above the print's dark (shading multiplies it by 1.5 at most): a lamp beside that end
+            // (n12h), or an unclipped halo beyond it that leaves the light side at the print's light or above (n12r).
+            if (endLifted(light ? bg : v) || haloAtEnd(g, h, end, light)) continue;
             if (Double.isNaN(v) || Double.isNaN(bg) || sign * (v - bg) < minContrast) { failure = "frame band broken at the " + (end < 0 ? "start" : "stop") + " end"; return null; }
             judged++;
         }
@@ -451,6 +453,33 @@ public final class SideReader {
         double printDark = printRatio * printLight;
         return dark > printDark + END_LIFT * (printLight - printDark);
     }
+
+    /**
+     * Issue 12 (n12r): a highlight's halo beyond an end of the marker, unclipped. It lifts the dark
+     * side there (the quiet zone of a light marker, the band of a dark one) toward the light, so
+     * the band's contrast is gone, but the light side still reads the print's light (a light
+     * marker's band), or more (a dark marker's quiet zone, lit above the print's light by the lamp):
+     * the end is left unjudged like a clipped one, and the other end must pass. A band merely
+     * misplaced by a module reads the quiet zone's plain colour there, and stays judged.
+     */
+    private boolean haloAtEnd(GrayU8 g, Homography h, int end, boolean light) {
+        if (Double.isNaN(printRatio) || Double.isNaN(printDark)) return false;
+        double band = at(g, h, 3.0 * end, 0), zone = at(g, h, 4.0 * end, 0);
+        double lt = light ? band : zone, dk = light ? zone : band, contrast = printLight - printDark;
+        if (!(lt > 0) || !(dk / lt > printRatio + GLARE_RATIO) || !(contrast > 0)) return false;
+        return light ? lt >= printDark + HALO_LIGHT * contrast : lt >= printLight + HALO_LIFT * contrast;
+    }
+    private double printDark = Double.NaN;
+
+    /**
+     * Issue 12 (n12r): a sample counts as clipped for the first glare guard only where it reads
+     * near clipping itself. Noise and JPEG put single pixels at 255 on an overexposed light print
+     * (real-light: white 230 under a gradient); one such pixel among the four a sample blends,
+     * with the sample at 225–240, is no saturated cell.
+     */
+    private static boolean nearClipping(double v) { return v >= NEAR_CLIP_HIGH || v <= 255 - NEAR_CLIP_HIGH; }
+    static final double NEAR_CLIP_HIGH = 245;
+    static final double HALO_LIGHT = 0.75, HALO_LIFT = 0.15;
 
     private boolean clippedHigh(GrayU8 g, Homography h, double mx, double my) {
         h.map(mx, my, tmp);
