@@ -3,7 +3,9 @@ package org.autoid.pose.core.vision.region;
 import org.autoid.pose.core.vision.DetectionResult;
 import org.autoid.pose.core.vision.DetectorConfig;
 import org.autoid.pose.core.vision.MarkerDetector;
+import org.autoid.pose.core.vision.MarkerFollower;
 import org.autoid.pose.core.vision.MarkerObservation;
+import org.autoid.pose.core.vision.ThresholdSelector;
 import org.autoid.pose.core.vision.image.RgbU8;
 
 import java.util.ArrayList;
@@ -32,6 +34,14 @@ public final class RegionSearch {
     private int sinceFull = Integer.MAX_VALUE / 2;
     private boolean wholeNext;
     private boolean lastWasRegions;
+    // Issue 16, tracked frames: each expected marker is first followed from its last corners (MarkerFollower); the region's
+    // full search runs only where the follower cannot vouch for it.
+    private final MarkerFollower follower = new MarkerFollower();
+    private boolean follow = true;
+    private List<MarkerObservation> lastMarkers = List.of(), prevMarkers = List.of();
+    private ThresholdSelector.Choice lastThreshold;
+    private int followed;
+    private static final Comparator<MarkerObservation> BEST_FIRST = Comparator.comparingDouble(MarkerObservation::quality).reversed();
 
     public RegionSearch(DetectorConfig cfg, MarkerPredictor predictor, int fullFrameEvery) {
         if (fullFrameEvery < 1) throw new IllegalArgumentException("full-frame interval must be at least 1 frame, not " + fullFrameEvery);
@@ -56,6 +66,12 @@ public final class RegionSearch {
      */
     public void searchWholeFrameNext() { wholeNext = true; }
 
+    /** Whether tracked frames first follow each expected marker from its last corners ({@link MarkerFollower}; default on). */
+    public RegionSearch following(boolean on) { follow = on; return this; }
+
+    /** How many markers of the last {@link #detect} the follower gave (0 on a whole frame). */
+    public int lastFollowed() { return followed; }
+
     public DetectionResult detect(RgbU8 frame) {
         List<SearchHint> hints = predictor.predict();
         DetectionResult r = null;
@@ -67,6 +83,9 @@ public final class RegionSearch {
             sinceFull = 0;
         } else sinceFull++;
         predictor.observe(r);
+        prevMarkers = lastMarkers;
+        lastMarkers = r.markers();
+        lastThreshold = r.threshold();
         return r;
     }
 
@@ -78,9 +97,18 @@ public final class RegionSearch {
         DetectionResult first = null;
         int candidates = 0;
         boolean usedLocal = false;
+        followed = 0;
         for (SearchHint h : hints) {
             int[] sq = square(h, frame.width, frame.height);
             int x0 = sq[0], y0 = sq[1], side = sq[2];
+            long t = System.nanoTime();
+            MarkerObservation f = follow ? follow(frame, h, x0, y0, side) : null;
+            nanos[3] += System.nanoTime() - t;
+            if (f != null) {
+                followed++;
+                if (!duplicate(found, f)) found.add(f);
+                continue;
+            }
             RgbU8 view = new RgbU8(frame.data, side, side, frame.stride, frame.index(x0, y0));
             DetectionResult d = region.detect(view);
             if (!d.found()) return null;
@@ -95,8 +123,40 @@ public final class RegionSearch {
             }
             for (DetectionResult.Rejection x : d.rejections()) rej.add(new DetectionResult.Rejection(x.u() + x0, x.v() + y0, x.reason()));
         }
-        found.sort(Comparator.comparingDouble(MarkerObservation::quality).reversed());
-        return new DetectionResult(found, first.threshold(), usedLocal, candidates, rej, nanos);
+        if (found.size() > 1) found.sort(BEST_FIRST);
+        return new DetectionResult(found, first != null ? first.threshold() : lastThreshold, usedLocal, candidates, rej, nanos);
+    }
+
+    /**
+     * The last frame's marker this hint expects (the nearest within its radius), followed into this frame: first where
+     * its motion over the last two frames puts it (or where the hint moved it, for a predictor that predicts), then where
+     * it was. Null when there is none or the follower cannot vouch for it.
+     */
+    private MarkerObservation follow(RgbU8 frame, SearchHint h, int x0, int y0, int side) {
+        MarkerObservation m = nearest(lastMarkers, h.u(), h.v(), h.radiusPx(), null);
+        if (m == null) return null;
+        double du = h.u() - m.u(), dv = h.v() - m.v();
+        if (Math.abs(du) + Math.abs(dv) < 0.05 * m.modulePx()) {
+            // The hint is where the marker was (LastDetections): constant velocity from the frame before.
+            MarkerObservation p = nearest(prevMarkers, m.u(), m.v(), 2 * m.modulePx(), m);
+            if (p != null) { du = m.u() - p.u(); dv = m.v() - p.v(); }
+        }
+        MarkerObservation f = follower.follow(frame, m, du, dv, x0, y0, x0 + side, y0 + side);
+        if (f == null && (du != 0 || dv != 0)) f = follower.follow(frame, m, 0, 0, x0, y0, x0 + side, y0 + side);
+        return f;
+    }
+
+    /** The marker of {@code ms} nearest (u, v) within r; with {@code like}, only one with its side and bits. */
+    private static MarkerObservation nearest(List<MarkerObservation> ms, double u, double v, double r, MarkerObservation like) {
+        MarkerObservation best = null;
+        double bestD = r * r;
+        for (int i = 0; i < ms.size(); i++) {
+            MarkerObservation m = ms.get(i);
+            if (like != null && (m.side() != like.side() || m.polarity() != like.polarity())) continue;
+            double du = m.u() - u, dv = m.v() - v, d = du * du + dv * dv;
+            if (d < bestD) { bestD = d; best = m; }
+        }
+        return best;
     }
 
     /** Overlapping regions find the same marker twice: the same side within a module of the same centre. */

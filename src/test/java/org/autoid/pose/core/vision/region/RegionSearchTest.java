@@ -40,7 +40,8 @@ class RegionSearchTest {
     @Test
     void regionsFindWhatTheWholeFrameFindsAndTheWholeFrameComesOnSchedule() {
         List<RgbU8> frames = sliding(Side.values()[2], 35);
-        RegionSearch search = new RegionSearch(DetectorConfig.defaults(), 5);
+        // The region's own search (the follower's agreement with it: trackedFramesFollowTheMarkerAndAgreeWithTheFullSearch).
+        RegionSearch search = new RegionSearch(DetectorConfig.defaults(), 5).following(false);
         MarkerDetector whole = new MarkerDetector();
         List<Boolean> regions = new ArrayList<>();
         for (RgbU8 f : frames) {
@@ -59,6 +60,43 @@ class RegionSearchTest {
         }
         // Whole frame at 0, 5, 10; regions in between.
         assertThat(regions).containsExactly(false, true, true, true, true, false, true, true, true, true, false, true);
+    }
+
+    @Test
+    void trackedFramesFollowTheMarkerAndAgreeWithTheFullSearch() {
+        // Issue 16: on tracked frames the marker is followed from its last corners (MarkerFollower), not searched for.
+        // Against the renderer's truth the followed marker is as good as the full search's, to a tenth of a pixel
+        // (one pass of profiles instead of two; at this module 0.06 mm).
+        for (double yaw : new double[] {0, 35, 100, 250}) {
+            Side side = Side.values()[(int) (yaw / 50) % 6];
+            SplittableRandom rng = new SplittableRandom(16);
+            double[] xy = SceneSuites.placeMarkerInFrame(CAM, SceneSuites.paperBox(), side, yaw, rng);
+            RegionSearch search = new RegionSearch(DetectorConfig.defaults(), 15), full = new RegionSearch(DetectorConfig.defaults(), 15).following(false);
+            int followed = 0;
+            double worstA = 0, worstB = 0;
+            for (int i = 0; i < 12; i++) {
+                var scene = SceneRenderer.render(SceneSpec.builder().camera(CAM).box(SceneSuites.paperBox()).resting(side, xy[0] + 0.003 * i, xy[1], yaw)
+                        .noiseSigma(2).blurSigma(0.5).seed(i + 1).build());
+                DetectionResult r = search.detect(scene.image()), w = full.detect(scene.image());
+                assertThat(search.lastWasRegions()).isEqualTo(i > 0);
+                assertThat(full.lastFollowed()).isZero();
+                followed += search.lastFollowed();
+                MarkerObservation a = r.markers().get(0), b = w.markers().get(0);
+                assertThat(a.side()).isEqualTo(b.side()).isEqualTo(scene.truth().sideUp());
+                assertThat(a.bits()).isEqualTo(b.bits());
+                double ea = Math.hypot(a.u() - scene.truth().centre().u(), a.v() - scene.truth().centre().v());
+                double eb = Math.hypot(b.u() - scene.truth().centre().u(), b.v() - scene.truth().centre().v());
+                worstA = Math.max(worstA, ea);
+                worstB = Math.max(worstB, eb);
+                double[] ka = a.corners(), kb = b.corners();
+                for (int j = 0; j < 8; j++) assertThat(ka[j]).isCloseTo(kb[j], within(0.4));
+            }
+            System.out.printf(java.util.Locale.ROOT, "yaw %.0f: centre error followed %.3f px, full search %.3f px%n", yaw, worstA, worstB);
+            assertThat(worstA).as("yaw %.0f", yaw).isLessThan(worstB + 0.1);
+            // The first tracked frame has no motion to predict from (the box moved 5 px, beyond the follower's gate), and a
+            // marker whose profiles would leave its region (at the image's edge) is searched for as before.
+            assertThat(followed).as("yaw %.0f: tracked frames followed", yaw).isGreaterThanOrEqualTo(12 - 3);
+        }
     }
 
     @Test
