@@ -10,9 +10,16 @@ public final class Homography {
     private Homography(double[] h) { this.h = h; }
 
     /** From four source points (x, y pairs) to four destination points; null if degenerate. */
-    public static Homography fit(double[] src, double[] dst) {
+    public static Homography fit(double[] src, double[] dst) { return fit(src, dst, new double[WORK]); }
+
+    /** Length of the work space {@link #fit(double[], double[], double[])} needs. */
+    public static final int WORK = 72;
+
+    /** As {@link #fit(double[], double[])}, in the caller's {@code work} ({@link #WORK} doubles, overwritten): a frame's fit allocates only its result. */
+    public static Homography fit(double[] src, double[] dst, double[] work) {
         // One flat 8×9 augmented matrix, row r at 9r: fewer objects than an array of rows.
-        double[] a = new double[72];
+        double[] a = work;
+        java.util.Arrays.fill(a, 0, WORK, 0);
         for (int i = 0; i < 4; i++) {
             double x = src[2 * i], y = src[2 * i + 1], u = dst[2 * i], v = dst[2 * i + 1];
             int r0 = 18 * i, r1 = r0 + 9;

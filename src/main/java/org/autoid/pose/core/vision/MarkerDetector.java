@@ -64,6 +64,7 @@ public final class MarkerDetector {
     // Work space of the gray and threshold kernels, kept so a frame allocates only its result.
     private final int[] histScratch = new int[GrayConverter.SCRATCH];
     private final double[] thresholdWork = new double[ThresholdSelector.WORK];
+    private final double[] homographyWork = new double[Homography.WORK];
     private GrayU8 gray;
     /** The coarse images of the levels searched (index 0: the coarsest), kept from frame to frame. */
     private final GrayU8[] coarse = new GrayU8[2];
@@ -75,11 +76,16 @@ public final class MarkerDetector {
     /**
      * From 1280 px wide the coarsest image is about this wide: 1280×720 is searched at step 6,
      * 1920×1080 at 9, so the paper rig's 5 mm module is ≈ 2.9 coarse pixels (found from 2.2 up).
-     * Narrower frames start at step 2 (640×480: module ≈ 4.3 coarse pixels). Step 3 at 640×480
-     * saved ≈ 0.04 ms but moved the 640×480 accuracy figures (a few for the worse, from the
-     * coarser starting bar), so 640×480 keeps step 2 and its figures to the bit (docs/performance.md).
+     * Narrower frames: see {@link #STEP_VGA}.
      */
     private static final int COARSE_WIDTH = 213, COARSE_MIN_WIDTH_STEPPED = 1280;
+    /**
+     * Issue 16 (n16): frames from 640 to 1279 px wide are searched first at step 4 (640×480: a 160×120 image, the paper
+     * rig's module ≈ 2.2 coarse pixels), then at step 2 exactly as before, then at full resolution; frames from 320 px
+     * (320×240) at step 2 (a plain scan), then at full resolution as before. Below 1280 px a coarse candidate's bar is
+     * measured again in its full-resolution window ({@link WindowBar}) before the edge fit. docs/performance.md.
+     */
+    static final int STEP_VGA = 4, COARSE_MIN_WIDTH_QVGA = 320;
     /**
      * How far beyond the marker's rectangle (modules) the full-resolution readers look, at most:
      * the edge fit ±0.6 module around each edge and its glare guard 1 module out, the cell reader's
@@ -88,10 +94,21 @@ public final class MarkerDetector {
      * {@code CoarseWindowTest} fails when a reading differs from one on the whole frame's gray.
      */
     static final double WINDOW_MODULES = 1.5;
+    /** Issue 16 (n16): a coarse candidate's bar measured again in its full-resolution window, so the edge fit starts as at full resolution. */
+    private final WindowBar windowBars = new WindowBar();
+    /** The global threshold of the scan under way (the window's bar is labelled with it). */
+    private int scanThreshold;
 
     public MarkerDetector() { this(DetectorConfig.defaults()); }
 
-    public MarkerDetector(DetectorConfig cfg) { this.cfg = cfg; }
+    public MarkerDetector(DetectorConfig cfg) {
+        this.cfg = cfg;
+        this.polarityOrder = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
+    }
+
+    /** The polarities scanned, in order (not modified), and the ranking of a frame's markers: made once, not per frame. */
+    private final Polarity[] polarityOrder;
+    private static final Comparator<MarkerObservation> BEST_FIRST = Comparator.comparingDouble(MarkerObservation::quality).reversed();
 
     public DetectorConfig config() { return cfg; }
 
@@ -106,11 +123,13 @@ public final class MarkerDetector {
         proposals.clear();
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
         long[] coarseNanos = null;
-        if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
+        int first = firstCoarseStep(frame.width, frame.height);
+        if (first > 0) {
             // Coarsest first (step ≈ width / 213 from 1280 px); nothing there, or glare in view → step 2; then full resolution.
-            int first = firstCoarseStep(frame.width, frame.height);
+            // Below 640 px step 2 is a plain scan only (issue 16), glare and the rest left to full resolution as before.
+            boolean large = frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4;
             for (int level = 0, step = first; level < 2; level++, step = 2) {
-                DetectionResult r = detectCoarse(frame, level, step, step == 2);
+                DetectionResult r = detectCoarse(frame, level, step, step == 2 && large);
                 coarseNanos = add(coarseNanos, r.stageNanos());
                 if (r.found()) return level == 0 ? r : withNanos(r, coarseNanos);
                 proposals.clear(); // the next level finds them again, in its own pixels
@@ -126,7 +145,9 @@ public final class MarkerDetector {
 
     /** The step of the coarsest level searched in a frame of this size (frames of 640×480 and more). */
     static int firstCoarseStep(int width, int height) {
-        return width < COARSE_MIN_WIDTH_STEPPED ? 2 : Math.max(2, Math.min(width / COARSE_WIDTH, height / 120));
+        if (width >= COARSE_MIN_WIDTH && height >= COARSE_MIN_WIDTH * 3 / 4)
+            return width < COARSE_MIN_WIDTH_STEPPED ? STEP_VGA : Math.max(2, Math.min(width / COARSE_WIDTH, height / 120));
+        return width >= COARSE_MIN_WIDTH_QVGA && height >= COARSE_MIN_WIDTH_QVGA * 3 / 4 ? 2 : 0;
     }
 
     private static long[] add(long[] sum, long[] n) {
@@ -158,8 +179,9 @@ public final class MarkerDetector {
             this.coarse[level] = coarse = new GrayU8(frame.width / step, frame.height / step);
         GrayConverter.convertDecimated(frame, step, coarse, hist, histScratch);
         nanos[0] += System.nanoTime() - t;
-        // Light at clipping, counted in coarse pixels: coarser than step 2 one pixel is as many frame pixels as three at step 2.
-        glareInView = glare(coarse, step <= 2 ? 3 : 1);
+        // Light at clipping, counted in coarse pixels: on a plain-scan level one pixel is enough (at steps 4–9 one is as many
+        // frame pixels as three at step 2; at 320×240 step 2 hands any glare to full resolution, which counts every pixel).
+        glareInView = glare(coarse, full ? 3 : 1);
         // Glare in view: the threshold ladder and the second path may be needed, and they run at step 2.
         // A plain scan here could find only an unglared marker beside it and end the search (measured:
         // real-light at 640×480 read 33 % instead of 85 % that way), so the frame goes to step 2 as before.
@@ -170,7 +192,7 @@ public final class MarkerDetector {
         List<Rejection> rej = new ArrayList<>();
         List<MarkerObservation> found = new ArrayList<>();
         int[] candidates = {0};
-        Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
+        Polarity[] order = polarityOrder;
         fineFrame = frame;
         coarseStep = step;
         try {
@@ -199,7 +221,7 @@ public final class MarkerDetector {
             secondPath(gray, choice.method(), found, rej);
             nanos[3] += System.nanoTime() - t;
         }
-        found.sort(Comparator.comparingDouble(MarkerObservation::quality).reversed());
+        if (found.size() > 1) found.sort(BEST_FIRST);
         return new DetectionResult(found, choice, false, candidates[0], seenFirst(rej), nanos);
     }
 
@@ -223,7 +245,7 @@ public final class MarkerDetector {
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;
         glareInView = glare(g, 3);
-        Polarity[] order = cfg.polarity() == Polarity.AUTO ? new Polarity[] {Polarity.LIGHT, Polarity.DARK} : new Polarity[] {cfg.polarity()};
+        Polarity[] order = polarityOrder;
         int[] candidates = {0};
         List<MarkerObservation> found = new ArrayList<>();
         for (Polarity p : order) {
@@ -251,13 +273,14 @@ public final class MarkerDetector {
             secondPath(g, choice.method(), found, rej);
             nanos[3] += System.nanoTime() - t;
         }
-        found.sort(Comparator.comparingDouble(MarkerObservation::quality).reversed());
+        if (found.size() > 1) found.sort(BEST_FIRST);
         return new DetectionResult(found, choice, usedLocal, candidates[0], seenFirst(rej), nanos);
     }
 
     private void scan(GrayU8 g, Polarity p, int threshold, LocalThreshold lt, ThresholdSelector.Method method,
                       List<MarkerObservation> found, List<Rejection> rej, int[] candidates, long[] nanos) {
         boolean light = p == Polarity.LIGHT;
+        scanThreshold = threshold;
         long t = System.nanoTime();
         labeler.label(g, light, threshold, lt, pcs);
         long t2 = System.nanoTime();
@@ -317,8 +340,12 @@ public final class MarkerDetector {
             // of every point within WINDOW_MODULES (+ the coarse bar's uncertainty) of the bar's rectangle.
             double grow = WINDOW_MODULES * bar.length() / 7 + 2 * s + 2, cs = Math.abs(Math.cos(bar.theta())), sn = Math.abs(Math.sin(bar.theta()));
             double hx = cs * bar.length() / 2 + sn * bar.width() / 2 + grow, hy = sn * bar.length() / 2 + cs * bar.width() / 2 + grow;
-            GrayConverter.convertRegion(fineFrame, gray, Math.max(0, (int) (bar.cx() - hx)), Math.max(0, (int) (bar.cy() - hy)),
-                    Math.min(gray.width, (int) (bar.cx() + hx) + 1), Math.min(gray.height, (int) (bar.cy() + hy) + 1));
+            int wx0 = Math.max(0, (int) (bar.cx() - hx)), wy0 = Math.max(0, (int) (bar.cy() - hy));
+            int wx1 = Math.min(gray.width, (int) (bar.cx() + hx) + 1), wy1 = Math.min(gray.height, (int) (bar.cy() + hy) + 1);
+            GrayConverter.convertRegion(fineFrame, gray, wx0, wy0, wx1, wy1);
+            // Below 1280 px the first level's bar is a couple of coarse pixels a module: measured again at full resolution.
+            FilledBar own = gray.width < COARSE_MIN_WIDTH_STEPPED ? windowBars.bar(gray, wx0, wy0, wx1, wy1, bar, light, scanThreshold, cfg.aspectTolerance()) : null;
+            if (own != null) bar = own;
         }
         return read(g, bar, light, method, rej, false);
     }
@@ -334,7 +361,7 @@ public final class MarkerDetector {
         SideReader.Reading r = null;
         String why;
         if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
-            Homography h = Homography.fit(MarkerCorners.OUTER, k);
+            Homography h = Homography.fit(MarkerCorners.OUTER, k, homographyWork);
             if (h == null) return reject(rej, bar, "degenerate corners");
             // The print's own light and dark, as its edges measured them: the reader's guard against glare.
             double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
@@ -566,11 +593,13 @@ public final class MarkerDetector {
      */
     static double axisAngle(double[] k, double[] c) {
         double dx = (k[2] - k[0]) + (k[4] - k[6]), dy = (k[3] - k[1]) + (k[5] - k[7]);
-        double[] l1 = cross(k[0], k[1], 1, k[2], k[3], 1), l2 = cross(k[6], k[7], 1, k[4], k[5], 1);
-        double[] vp = cross(l1[0], l1[1], l1[2], l2[0], l2[1], l2[2]);
+        // The long edges' lines (homogeneous: cross products of their corners) and their vanishing point, in locals (no arrays a frame).
+        double a0 = k[1] - k[3], a1 = k[2] - k[0], a2 = k[0] * k[3] - k[1] * k[2];
+        double b0 = k[7] - k[5], b1 = k[4] - k[6], b2 = k[6] * k[5] - k[7] * k[4];
+        double v0 = a1 * b2 - a2 * b1, v1 = a2 * b0 - a0 * b2, v2 = a0 * b1 - a1 * b0;
         double scale = Math.hypot(dx, dy);
-        if (Math.abs(vp[2]) > 1e-12) {
-            double vx = vp[0] / vp[2] - c[0], vy = vp[1] / vp[2] - c[1];
+        if (Math.abs(v2) > 1e-12) {
+            double vx = v0 / v2 - c[0], vy = v1 / v2 - c[1];
             double far = Math.hypot(vx, vy);
             if (far < 1e6 * scale && far > scale) {
                 double sign = Math.signum(vx * dx + vy * dy);
@@ -581,7 +610,4 @@ public final class MarkerDetector {
         return deg < 0 ? deg + 360 : deg >= 360 ? deg - 360 : deg;
     }
 
-    private static double[] cross(double a0, double a1, double a2, double b0, double b1, double b2) {
-        return new double[] {a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0};
-    }
 }

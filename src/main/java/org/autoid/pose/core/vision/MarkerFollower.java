@@ -55,7 +55,7 @@ public final class MarkerFollower {
     private final double[] inLevels = new double[256], outLevels = new double[256], lv = new double[256];
     private final double[][] lines = new double[4][6];
     private final double[] point = new double[2], map = new double[2];
-    private final double[] edgeOut = new double[4];
+    private final double[] edgeOut = new double[4], homographyWork = new double[Homography.WORK];
     private int levelN;
     private double widthMax;
     private String failure;
@@ -139,7 +139,7 @@ public final class MarkerFollower {
         if (centre == null) return fail("diagonals do not cross");
         double predU = last.u() + du, predV = last.v() + dv;
         if (Math.hypot(centre[0] - predU, centre[1] - predV) > GATE_MODULES * module) return fail("moved beyond the gate");
-        Homography h = Homography.fit(MarkerCorners.OUTER, c);
+        Homography h = Homography.fit(MarkerCorners.OUTER, c, homographyWork);
         if (h == null) return fail("degenerate corners");
         double margin = readCells(frame, h, last.bits(), light, (fg + bg) / 2, contrast, bx0, by0, bx1, by1);
         if (Double.isNaN(margin)) return null;

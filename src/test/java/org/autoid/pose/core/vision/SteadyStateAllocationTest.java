@@ -24,8 +24,12 @@ import static org.assertj.core.api.Assertions.assertThat;
  * grows with the frame.
  */
 class SteadyStateAllocationTest {
-    /** Results of one frame with one marker and a rejected candidate or two (measured ≈ 2.5–3 KB). */
-    static final long BOUND_BYTES_PER_FRAME = 4096;
+    /**
+     * Results of one frame with one marker and a rejected candidate or two: measured 1.56–1.72 KB since the
+     * detector's homography, polarity order, ranking and vanishing point stopped allocating (issue 16, n16; 2.3–2.5 KB
+     * before, under a 4 KB bound).
+     */
+    static final long BOUND_BYTES_PER_FRAME = 2560;
 
     @ParameterizedTest(name = "{0}x{1}")
     @CsvSource({"320,240", "640,480", "1280,720"})
