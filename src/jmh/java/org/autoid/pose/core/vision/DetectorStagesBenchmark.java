@@ -68,11 +68,13 @@ public class DetectorStagesBenchmark {
         double[] xy = SceneSuites.placeMarkerInFrame(cam, s.box(), side, s.pose().yawDeg(), new SplittableRandom(7));
         frame = SceneRenderer.render(s.toBuilder().camera(cam).resting(side, xy[0], xy[1], s.pose().yawDeg()).build()).image();
         gray = new GrayU8(w, ht);
-        step = MarkerDetector.firstCoarseStep(w, ht);
+        step = Math.max(1, MarkerDetector.firstCoarseStep(w, ht));
         coarse = new GrayU8(w / step, ht / step);
         // Tracked frames only: the whole frame once, then the region around the last marker every call.
         tracked = new RegionSearch(DetectorConfig.defaults(), Integer.MAX_VALUE);
         tracked.detect(frame);
+        trackedSearch = new RegionSearch(DetectorConfig.defaults(), Integer.MAX_VALUE).following(false);
+        trackedSearch.detect(frame);
         GrayConverter.convert(frame, gray, hist);
         threshold = ThresholdSelector.select(hist, work).value();
         DetectionResult r = detector.detect(frame);
@@ -112,6 +114,11 @@ public class DetectorStagesBenchmark {
 
     @Benchmark public DetectionResult wholeDetection() { return detector.detect(frame); }
 
-    /** A tracked frame of the live station: only the square around the last marker (docs/performance.md). */
+    /** A tracked frame of the live station: the last marker followed (MarkerFollower; docs/performance.md). */
     @Benchmark public DetectionResult trackedFrame() { return tracked.detect(frame); }
+
+    /** A tracked frame without the follower: the square around the last marker searched (issue 16's first pass). */
+    @Benchmark public DetectionResult trackedFrameSearch() { return trackedSearch.detect(frame); }
+
+    private RegionSearch trackedSearch;
 }
