@@ -38,7 +38,7 @@ import java.util.concurrent.TimeUnit;
 @Fork(1)
 public class DetectorStagesBenchmark {
     @Param({"640x480"}) public String size;
-    /** The detector's first coarse level at this size (2 at 640×480, 6 at 1280×720). */
+    /** The detector's first coarse level at this size (4 at 640×480 since n16, 2 at 320×240, 6 at 1280×720). */
     private int step;
     private RegionSearch tracked;
 
