@@ -32,15 +32,24 @@ public record AntennaZones(Map<Integer, Zone> zones) {
     }
 
     /**
-     * How far inside a zone a track must be to count as surely in it, and how far outside to count as surely out: an
-     * antenna's field has no sharp edge and a track's position is an estimate, so a box on a zone's edge may or may
-     * not be read (issue 13; a box 0.5 mm outside a zone, seen 0.5 mm inside, got a hidden box's EPC in NoSwapProperties).
+     * How far a track must be from the edge of every zone taken together to count as surely read, and how far outside
+     * a zone to count as surely not in it: an antenna's field has no sharp edge and a track's position is an estimate,
+     * so a box on the table's covered area's edge may or may not be read (issue 13; a box 0.5 mm outside a zone, seen
+     * 0.5 mm inside, got a hidden box's EPC in NoSwapProperties). Where two zones meet, a box is read by one or both.
      */
     public static final double EDGE_M = 0.005;
 
-    /** True when (x, y) lies at least {@link #EDGE_M} inside the zone of one of these antennas: a box there is read by it. */
-    public boolean surelyInAny(Collection<Integer> antennas, double x, double y) {
-        return depthInAny(antennas, x, y) >= EDGE_M;
+    /**
+     * True when every point within {@link #EDGE_M} of (x, y) lies in some zone (the centre and eight points on that
+     * circle): a box there is read by some antenna, so a read that does not hold its tag says it has none in range.
+     */
+    public boolean surelyRead(double x, double y) {
+        if (!inAnyZone(x, y)) return false;
+        for (int k = 0; k < 8; k++) {
+            double a = k * Math.PI / 4;
+            if (!inAnyZone(x + EDGE_M * Math.cos(a), y + EDGE_M * Math.sin(a))) return false;
+        }
+        return true;
     }
 
     /** True when (x, y) lies in, or within {@link #EDGE_M} of, the zone of one of these antennas: a box there may be read by it. */

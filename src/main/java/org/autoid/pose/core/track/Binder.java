@@ -334,8 +334,8 @@ public final class Binder {
         Track c = in.get(0);
         if (c.state() == TrackState.TENTATIVE || !c.seen() || contested.contains(c.id()))
             return "track " + c.id() + " is " + (contested.contains(c.id()) ? "contested" : c.state() == TrackState.TENTATIVE ? "not born yet" : "not seen now");
-        if (!zones.surelyInAny(e.antennas(), c.x(), c.y()))
-            return String.format(Locale.ROOT, "track %d is on the edge of the zones of %s (within %.0f mm)", c.id(), where, AntennaZones.EDGE_M * 1000);
+        if (!whereRead(e, c))
+            return String.format(Locale.ROOT, "track %d is on the edge of the zones (within %.0f mm): it may not be read at all", c.id(), AntennaZones.EDGE_M * 1000);
         ZoneMemo m = zoneMemo.get(c.id());
         if (!coveredByRead(c)) return "track " + c.id() + " appeared after the last read";
         if (m == null || m.since > e.readAt() - cfg.zoneSettleS())
@@ -353,10 +353,11 @@ public final class Binder {
 
     /**
      * With zones, a tag can only be where an antenna that read it covers: a track elsewhere is some
-     * other box (one outside every zone is read by no antenna, so its tag may be missing from the field).
+     * other box (one outside every zone is read by no antenna, so its tag may be missing from the field; so may one
+     * within {@link AntennaZones#EDGE_M} of the covered area's edge).
      */
     private boolean whereRead(FieldTag e, Track tr) {
-        return zones.isEmpty() || zones.surelyInAny(e.antennas(), tr.x(), tr.y());
+        return zones.isEmpty() || zones.inAny(e.antennas(), tr.x(), tr.y()) && zones.surelyRead(tr.x(), tr.y());
     }
 
     /**

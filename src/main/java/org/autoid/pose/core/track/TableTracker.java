@@ -132,7 +132,7 @@ public final class TableTracker {
             for (Track k : tf.tracks()) if (k.seen() && sightings.get(k.sighting()).marker() == m) tr = k;
             boolean young = tr == null || tr.state() == TrackState.TENTATIVE;
             boolean free = tr == null || bf.byTrack(tr.id()) == null;
-            boolean inZone = zones().isEmpty() || tr == null || zones().surelyInAny(f.antennas(), tr.x(), tr.y());
+            boolean inZone = zones().isEmpty() || tr == null || zones().inAny(f.antennas(), tr.x(), tr.y()) && zones().surelyRead(tr.x(), tr.y());
             // as the binder's rules: a marker first seen after the last read may be a box put down unread (UnreadBoxTest)
             boolean covered = tr == null || tr.firstSeenAt() <= lastReadAt - readLagS;
             if (young && free && inZone && covered) {
