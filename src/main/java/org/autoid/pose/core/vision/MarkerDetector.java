@@ -83,16 +83,14 @@ public final class MarkerDetector {
     /**
      * From 1280 px wide the coarsest image is about this wide: 1280×720 is searched at step 6,
      * 1920×1080 at 9, so the paper rig's 5 mm module is ≈ 2.9 coarse pixels (found from 2.2 up).
-     * Narrower frames: see {@link #STEP_VGA}.
+     * Narrower frames start at step 2 (640×480: module ≈ 4.3 coarse pixels). Step 3 at 640×480
+     * saved ≈ 0.04 ms but moved the 640×480 accuracy figures (a few for the worse, from the
+     * coarser starting bar), so 640×480 keeps step 2 and its figures to the bit; step 4 (n16, with
+     * the bar measured again at full resolution) read one wrong side in 500 highlight-cells scenes
+     * and saved nothing beyond the spread, and a step-2 first level at 320×240 saved nothing either
+     * (docs/performance.md, "Third pass").
      */
     private static final int COARSE_WIDTH = 213, COARSE_MIN_WIDTH_STEPPED = 1280;
-    /**
-     * Issue 16 (n16): frames from 640 to 1279 px wide are searched first at step 4 (640×480: a 160×120 image, the paper
-     * rig's module ≈ 2.2 coarse pixels), then at step 2 exactly as before, then at full resolution; frames from 320 px
-     * (320×240) at step 2 (a plain scan), then at full resolution as before. Below 1280 px a coarse candidate's bar is
-     * measured again in its full-resolution window ({@link WindowBar}) before the edge fit. docs/performance.md.
-     */
-    static final int STEP_VGA = 4, COARSE_MIN_WIDTH_QVGA = 320;
     /**
      * How far beyond the marker's rectangle (modules) the full-resolution readers look, at most:
      * the edge fit ±0.6 module around each edge and its glare guard 1 module out, the cell reader's
@@ -101,10 +99,6 @@ public final class MarkerDetector {
      * {@code CoarseWindowTest} fails when a reading differs from one on the whole frame's gray.
      */
     static final double WINDOW_MODULES = 1.5;
-    /** Issue 16 (n16): a coarse candidate's bar measured again in its full-resolution window, so the edge fit starts as at full resolution. */
-    private final WindowBar windowBars = new WindowBar();
-    /** The global threshold of the scan under way (the window's bar is labelled with it). */
-    private int scanThreshold;
 
     public MarkerDetector() { this(DetectorConfig.defaults()); }
 
@@ -130,13 +124,11 @@ public final class MarkerDetector {
         proposals.clear();
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
         long[] coarseNanos = null;
-        int first = firstCoarseStep(frame.width, frame.height);
-        if (first > 0) {
+        if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
             // Coarsest first (step ≈ width / 213 from 1280 px); nothing there, or glare in view → step 2; then full resolution.
-            // Below 640 px step 2 is a plain scan only (issue 16), glare and the rest left to full resolution as before.
-            boolean large = frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4;
+            int first = firstCoarseStep(frame.width, frame.height);
             for (int level = 0, step = first; level < 2; level++, step = 2) {
-                DetectionResult r = detectCoarse(frame, level, step, step == 2 && large);
+                DetectionResult r = detectCoarse(frame, level, step, step == 2);
                 coarseNanos = add(coarseNanos, r.stageNanos());
                 if (r.found()) return level == 0 ? r : withNanos(r, coarseNanos);
                 proposals.clear(); // the next level finds them again, in its own pixels
@@ -152,9 +144,7 @@ public final class MarkerDetector {
 
     /** The step of the coarsest level searched in a frame of this size (frames of 640×480 and more). */
     static int firstCoarseStep(int width, int height) {
-        if (width >= COARSE_MIN_WIDTH && height >= COARSE_MIN_WIDTH * 3 / 4)
-            return width < COARSE_MIN_WIDTH_STEPPED ? STEP_VGA : Math.max(2, Math.min(width / COARSE_WIDTH, height / 120));
-        return width >= COARSE_MIN_WIDTH_QVGA && height >= COARSE_MIN_WIDTH_QVGA * 3 / 4 ? 2 : 0;
+        return width < COARSE_MIN_WIDTH_STEPPED ? 2 : Math.max(2, Math.min(width / COARSE_WIDTH, height / 120));
     }
 
     private static long[] add(long[] sum, long[] n) {
@@ -186,9 +176,8 @@ public final class MarkerDetector {
             this.coarse[level] = coarse = new GrayU8(frame.width / step, frame.height / step);
         GrayConverter.convertDecimated(frame, step, coarse, hist, histScratch);
         nanos[0] += System.nanoTime() - t;
-        // Light at clipping, counted in coarse pixels: on a plain-scan level one pixel is enough (at steps 4–9 one is as many
-        // frame pixels as three at step 2; at 320×240 step 2 hands any glare to full resolution, which counts every pixel).
-        glareInView = glare(coarse, full ? 3 : 1);
+        // Light at clipping, counted in coarse pixels: coarser than step 2 one pixel is as many frame pixels as three at step 2.
+        glareInView = glare(coarse, step <= 2 ? 3 : 1);
         // Glare in view: the threshold ladder and the second path may be needed, and they run at step 2.
         // A plain scan here could find only an unglared marker beside it and end the search (measured:
         // real-light at 640×480 read 33 % instead of 85 % that way), so the frame goes to step 2 as before.
@@ -287,7 +276,6 @@ public final class MarkerDetector {
     private void scan(GrayU8 g, Polarity p, int threshold, LocalThreshold lt, ThresholdSelector.Method method,
                       List<MarkerObservation> found, List<Rejection> rej, int[] candidates, long[] nanos) {
         boolean light = p == Polarity.LIGHT;
-        scanThreshold = threshold;
         long t = System.nanoTime();
         labeler.label(g, light, threshold, lt, pcs);
         long t2 = System.nanoTime();
@@ -350,9 +338,6 @@ public final class MarkerDetector {
             int wx0 = Math.max(0, (int) (bar.cx() - hx)), wy0 = Math.max(0, (int) (bar.cy() - hy));
             int wx1 = Math.min(gray.width, (int) (bar.cx() + hx) + 1), wy1 = Math.min(gray.height, (int) (bar.cy() + hy) + 1);
             GrayConverter.convertRegion(fineFrame, gray, wx0, wy0, wx1, wy1);
-            // Below 1280 px the first level's bar is a couple of coarse pixels a module: measured again at full resolution.
-            FilledBar own = gray.width < COARSE_MIN_WIDTH_STEPPED ? windowBars.bar(gray, wx0, wy0, wx1, wy1, bar, light, scanThreshold, cfg.aspectTolerance()) : null;
-            if (own != null) bar = own;
         }
         return read(g, bar, light, method, rej, false);
     }
