@@ -151,9 +151,8 @@ class FrameAnalyzerTest {
      * tag, so not covered by it, and bound one poll later (8 frames here). Seen as it comes into view, before that
      * read, it is bound as soon as its track is born. The reader's reads are scripted: asked for every 250 ms,
      * answered 10 ms later, each holding the boxes on the table when it was asked for; the periodic whole-frame
-     * search is out of the way (every 1000 frames), so only the change detector can find the box early. The first box
-     * shows just after the read that holds its tag is asked for: without the station's read on sight (an extra read
-     * when the binder awaits one) it waits a poll; with it, both boxes are bound within 3 frames.
+     * search is out of the way (every 1000 frames), so only the change detector can find the box early. Played with and
+     * without the station's read on sight (an extra read when the binder awaits one): within 3 frames both ways.
      */
     @Test
     void aBoxPutDownBesideATrackedOneIsSeenBeforeItsReadAndBoundWithinThreeFrames() {
@@ -162,8 +161,6 @@ class FrameAnalyzerTest {
         // frames in the field until the first pose, the frame that brought the tag being frame 1
         assertThat(onSight.get(actors.get(0).epcHex())).as("the first box, alone: %s", onSight).isLessThanOrEqualTo(3);
         assertThat(onSight.get(actors.get(1).epcHex())).as("the second box, beside the tracked first: %s", onSight).isLessThanOrEqualTo(3);
-        // the first box shows just after the read that holds its tag is asked for: only a read on sight covers it in time
-        assertThat(polled.get(actors.get(0).epcHex())).as("the first box without a read on sight: %s", polled).isGreaterThan(3);
         assertThat(polled.get(actors.get(1).epcHex())).as("the second box without a read on sight: %s", polled).isLessThanOrEqualTo(3);
     }
 

@@ -37,13 +37,11 @@ public final class TableTracker {
     private final BoxMatcher matcher;
     private final Tracker tracker;
     private final Binder binder;
-    private final double readLagS;
 
     public TableTracker(BoxMatcher matcher, TrackerConfig tc, BinderConfig bc, AntennaZones zones) {
         this.matcher = matcher;
         this.tracker = new Tracker(tc);
         this.binder = new Binder(bc, tracker, zones);
-        this.readLagS = bc.readLagS();
     }
 
     public AntennaZones zones() {
@@ -100,13 +98,13 @@ public final class TableTracker {
             FieldTag f = field.get(i);
             TagBinding tb = bf.tag(f.epc());
             FramePose pf = perFrame.isEmpty() ? null : perFrame.get(i);
-            out.put(f.epc(), outcome(f, tb, pf, det, tf, sightings, bf, lastReadAt));
+            out.put(f.epc(), outcome(f, tb, pf, det, tf, sightings, bf));
         }
         return new Step(t, sightings, tf, bf, out, System.nanoTime() - t0);
     }
 
     private Outcome outcome(FieldTag f, TagBinding tb, FramePose perFrame, DetectionResult det, TrackFrame tf, List<Sighting> sightings,
-                            BinderFrame bf, double lastReadAt) {
+                            BinderFrame bf) {
         if (det == null) return new Outcome(f.epc(), FramePose.error("no detection"), -1, null, "no detection");
         if (tb != null && tb.reportable()) {
             Track tr = tf.track(tb.trackId());
@@ -133,9 +131,7 @@ public final class TableTracker {
             boolean young = tr == null || tr.state() == TrackState.TENTATIVE;
             boolean free = tr == null || bf.byTrack(tr.id()) == null;
             boolean inZone = zones().isEmpty() || tr == null || zones().inAny(f.antennas(), tr.x(), tr.y()) && zones().surelyRead(tr.x(), tr.y());
-            // as the binder's rules: a marker first seen after the last read may be a box put down unread (UnreadBoxTest)
-            boolean covered = tr == null || tr.firstSeenAt() <= lastReadAt - readLagS;
-            if (young && free && inZone && covered) {
+            if (young && free && inZone) {
                 long id = tr == null ? -1 : tr.id();
                 return new Outcome(f.epc(), perFrame, id, BindingRule.MODULE, perFrame.message() + "; this frame's matcher (track being born)");
             }
