@@ -23,7 +23,7 @@ public final class EdgeRefiner {
         public double maxEdgeWidthPx() { return Math.max(Math.max(edgeWidthPx[0], edgeWidthPx[1]), Math.max(edgeWidthPx[2], edgeWidthPx[3])); }
     }
 
-    private final double[] px = new double[256], py = new double[256], res = new double[256], edge = new double[5];
+    private final double[] px = new double[256], py = new double[256], edge = new double[5];
     /** Profiles that read a clipped pixel (255 or 0): kept aside, used only if an edge has too few others. */
     private final double[] cpx = new double[256], cpy = new double[256], cLevels = new double[3 * 256];
     private boolean guards;
@@ -64,8 +64,7 @@ public final class EdgeRefiner {
     }
     private double[] profile = new double[64];
     // Reused between calls so a refinement allocates only its result.
-    private final double[] sorted = new double[256];
-    private final boolean[] keep = new boolean[256];
+    private final RobustLine robustLine = new RobustLine(256);
     private final double[][] lines = new double[4][6];
     /** Per edge: most of its profiles saw glare (issue 12); cleared each call. */
     private final boolean[] washed = new boolean[4];
@@ -295,42 +294,9 @@ public final class EdgeRefiner {
         } finally { guards = was; interior = false; }
     }
 
-    /** Total least squares line through px/py[0..n) into {@code out}: {x0, y0, dx, dy, rms, count}; null when degenerate. */
+    /** The robust TLS line through px/py[0..n) into {@code out}: {x0, y0, dx, dy, rms, count}; null when degenerate. */
     private double[] fitLine(int n, double[] out) {
-        Arrays.fill(keep, 0, n, true);
-        double[] l = tls(n, out);
-        if (l == null) return null;
-        for (int i = 0; i < n; i++) res[i] = Math.abs((px[i] - l[0]) * -l[3] + (py[i] - l[1]) * l[2]);
-        System.arraycopy(res, 0, sorted, 0, n);
-        Arrays.sort(sorted, 0, n);
-        double cut = Math.max(0.3, 3 * sorted[n / 2]);
-        int kept = 0;
-        for (int i = 0; i < n; i++) { keep[i] = res[i] <= cut; if (keep[i]) kept++; }
-        if (kept >= 3 && kept < n) l = tls(n, out);
-        return l;
-    }
-
-    /** TLS over the points with {@code keep[i]}. */
-    private double[] tls(int n, double[] out) {
-        double mx = 0, my = 0;
-        int c = 0;
-        for (int i = 0; i < n; i++) if (keep[i]) { mx += px[i]; my += py[i]; c++; }
-        if (c < 2) return null;
-        mx /= c; my /= c;
-        double sxx = 0, sxy = 0, syy = 0;
-        for (int i = 0; i < n; i++) if (keep[i]) {
-            double dx = px[i] - mx, dy = py[i] - my;
-            sxx += dx * dx; sxy += dx * dy; syy += dy * dy;
-        }
-        double ang = 0.5 * Math.atan2(2 * sxy, sxx - syy);
-        double dx = Math.cos(ang), dy = Math.sin(ang);
-        double ss = 0;
-        for (int i = 0; i < n; i++) if (keep[i]) {
-            double r = (px[i] - mx) * -dy + (py[i] - my) * dx;
-            ss += r * r;
-        }
-        out[0] = mx; out[1] = my; out[2] = dx; out[3] = dy; out[4] = Math.sqrt(ss / c); out[5] = c;
-        return out;
+        return robustLine.fit(px, py, n, out);
     }
 
     static double[] intersect(double[] a, double[] b) { return intersect(a, b, new double[2]); }

@@ -50,8 +50,8 @@ public final class MarkerFollower {
     private static final int WR = 19595, WG = 38470, WB = 7471;
 
     private final double[] profile = new double[256];
-    private final double[] px = new double[64], py = new double[64], res = new double[64], sorted = new double[64];
-    private final boolean[] keep = new boolean[64];
+    private final double[] px = new double[64], py = new double[64];
+    private final RobustLine robustLine = new RobustLine(64);
     private final double[] inLevels = new double[256], outLevels = new double[256], lv = new double[256];
     private final double[][] lines = new double[4][6];
     private final double[] point = new double[2], map = new double[2];
@@ -286,42 +286,9 @@ public final class MarkerFollower {
         return levelN % 2 == 1 ? lv[levelN / 2] : 0.5 * (lv[levelN / 2 - 1] + lv[levelN / 2]);
     }
 
-    /** Total least squares line through px/py[0..n) with one round of outlier rejection (as {@link EdgeRefiner}): {x0, y0, dx, dy, rms, count}. */
+    /** The edge fit's robust TLS line ({@link RobustLine}) through px/py[0..n): {x0, y0, dx, dy, rms, count}; null below 3 points. */
     private double[] fitLine(int n, double[] out) {
-        if (n < 3) return null;
-        Arrays.fill(keep, 0, n, true);
-        double[] l = tls(n, out);
-        if (l == null) return null;
-        for (int i = 0; i < n; i++) res[i] = Math.abs((px[i] - l[0]) * -l[3] + (py[i] - l[1]) * l[2]);
-        System.arraycopy(res, 0, sorted, 0, n);
-        Arrays.sort(sorted, 0, n);
-        double cut = Math.max(0.3, 3 * sorted[n / 2]);
-        int kept = 0;
-        for (int i = 0; i < n; i++) { keep[i] = res[i] <= cut; if (keep[i]) kept++; }
-        if (kept >= 3 && kept < n) l = tls(n, out);
-        return l;
-    }
-
-    private double[] tls(int n, double[] out) {
-        double mx = 0, my = 0;
-        int c = 0;
-        for (int i = 0; i < n; i++) if (keep[i]) { mx += px[i]; my += py[i]; c++; }
-        if (c < 2) return null;
-        mx /= c; my /= c;
-        double sxx = 0, sxy = 0, syy = 0;
-        for (int i = 0; i < n; i++) if (keep[i]) {
-            double dx = px[i] - mx, dy = py[i] - my;
-            sxx += dx * dx; sxy += dx * dy; syy += dy * dy;
-        }
-        double ang = 0.5 * Math.atan2(2 * sxy, sxx - syy);
-        double dx = Math.cos(ang), dy = Math.sin(ang);
-        double ss = 0;
-        for (int i = 0; i < n; i++) if (keep[i]) {
-            double r = (px[i] - mx) * -dy + (py[i] - my) * dx;
-            ss += r * r;
-        }
-        out[0] = mx; out[1] = my; out[2] = dx; out[3] = dy; out[4] = Math.sqrt(ss / c); out[5] = c;
-        return out;
+        return n < 3 ? null : robustLine.fit(px, py, n, out);
     }
 
     private MarkerObservation fail(String fmt, Object... args) {
