@@ -244,7 +244,7 @@ public final class FrameAnalyzer {
             double t = Math.max(lastT, seconds(frame.time()));
             lastT = t;
             Instant lr = reads.lastReadAt();
-            step = identity.step(t, det, tags, lookups.knownBoxes(), lr == null ? Double.POSITIVE_INFINITY : seconds(lr));
+            step = identity.step(t, det, tags, lookups.knownBoxes(), lr == null ? Double.POSITIVE_INFINITY : seconds(lr), frame.still());
             lastStep = step;
             for (int k = 0; k < boxes.size(); k++) {
                 int i = resolvedIdx.get(k);

@@ -164,6 +164,47 @@ class FrameAnalyzerTest {
         assertThat(polled.get(actors.get(1).epcHex())).as("the second box without a read on sight: %s", polled).isLessThanOrEqualTo(3);
     }
 
+    /**
+     * The per-frame matcher's pose for a track being born (docs/station.md "Stills and live feeds"): box A's tag is
+     * read while A is out of view; box C of the same class is put down just after that read, its tag read by the
+     * next poll. In a live feed C's marker is the one marker fitting A's box, and the young track is not covered by
+     * any read yet: no frame may give A the pose of C (before this rule, the first three did). The same frames as stills (a folder of pictures) keep
+     * today's behaviour, the pose from the frame alone — which is what shows that the live rule is what holds.
+     */
+    @Test
+    void aBoxPutDownUnreadNeverCarriesTheReadBoxsPoseInALiveFeed() {
+        String a = Epc.parse("urn:epc:id:gid:95100000.12345.7").toHex();
+        String c = Epc.parse("urn:epc:id:gid:95100000.12345.8").toHex();
+        RenderedScene scene = SceneRenderer.render(SCENE); // box C, in view from the first frame (0.17 s)
+        List<String> live = outcomesOfA(scene, a, c, false), stills = outcomesOfA(scene, a, c, true);
+        assertThat(live).as("box A's results in the live feed").hasSize(30).containsOnly("AMBIGUOUS");
+        assertThat(stills.get(0)).as("box A's first result as a still: %s", stills).isEqualTo("OK");
+    }
+
+    /** A's status per frame. In a live feed C's too must never be ok: once its tag is read (0.41 s) nothing tells whether A or C was put down. */
+    private static List<String> outcomesOfA(RenderedScene scene, String a, String c, boolean still) {
+        FrameAnalyzer fa = new FrameAnalyzer(SCENE.camera(), false, PoseSolver.DEFAULT_MODULE_TOLERANCE, DetectorConfig.defaults(), 15,
+                org.autoid.pose.core.track.AntennaZones.NONE);
+        Table table = new Table(Map.of(a, new LookupState.Found(sampleBox()), c, new LookupState.Found(sampleBox())));
+        List<String> ofA = new ArrayList<>();
+        for (int i = 0; i < 30; i++) {
+            double t = 0.17 + i / 30.0;
+            double request = 0.15 + Math.floor((t - 0.16) / 0.25) * 0.25; // polled every 250 ms, answered 10 ms later
+            List<TagRead> field = new ArrayList<>(List.of(new TagRead(a, 1, at(0.16))));
+            if (t >= 0.41) field.add(new TagRead(c, 1, at(0.41)));
+            FrameAnalyzer.ReadState reads = new FrameAnalyzer.ReadState() {
+                @Override public Instant arrivedAt(TagRead tag) { return tag.time(); }
+                @Override public java.util.Set<Integer> antennas(TagRead tag) { return java.util.Set.of(1); }
+                @Override public Instant readAt(TagRead tag) { return at(request); }
+                @Override public Instant lastReadAt() { return at(request); }
+            };
+            FrameAnalyzer.Analysis an = fa.analyze(new Frame(scene.image(), i, at(t), System.nanoTime(), 0, null, still), field, table, reads);
+            ofA.add(an.results().get(0).status().name());
+            if (!still && field.size() > 1) assertThat(an.results().get(1).status()).as("C at frame %d", i).isEqualTo(TagResult.Status.AMBIGUOUS);
+        }
+        return ofA;
+    }
+
     private static org.autoid.pose.core.sim.TableScript demoScript() {
         return org.autoid.pose.core.sim.TableScript.demo(org.autoid.pose.core.sim.TableScript.Options.of(2, true),
                 SimulatedStation.scene(320, 240, 2).camera().heightM());

@@ -25,18 +25,21 @@ public final class FolderFrameSource implements FrameSource {
     private final IntFunction<RgbU8> loader; // may throw UncheckedIOException
     private final List<String> names;
     private final boolean loop;
+    /** Image files are stills; images handed in from memory (a benchmark's pre-rendered feed) are frames of a live feed. */
+    private final boolean stills;
     private final Pacer pacer;
     private int index;
     private long seq;
     private volatile boolean closed;
 
-    private FolderFrameSource(String description, List<String> names, IntFunction<RgbU8> loader, double fps, boolean loop) {
+    private FolderFrameSource(String description, List<String> names, IntFunction<RgbU8> loader, double fps, boolean loop, boolean stills) {
         if (names.isEmpty()) throw new IllegalArgumentException(description + ": no frames");
         this.description = description;
         this.names = names;
         this.count = names.size();
         this.loader = loader;
         this.loop = loop;
+        this.stills = stills;
         this.pacer = new Pacer(fps);
     }
 
@@ -51,7 +54,7 @@ public final class FolderFrameSource implements FrameSource {
             } catch (IOException e) {
                 throw new java.io.UncheckedIOException(e);
             }
-        }, fps, loop);
+        }, fps, loop, true);
     }
 
     /** Images already in memory (e.g. pre-rendered for a benchmark); they are handed out as they are. */
@@ -59,7 +62,7 @@ public final class FolderFrameSource implements FrameSource {
         List<RgbU8> copy = List.copyOf(images);
         List<String> names = new ArrayList<>();
         for (int i = 0; i < copy.size(); i++) names.add(null);
-        return new FolderFrameSource(copy.size() + " images in memory", names, copy::get, fps, loop);
+        return new FolderFrameSource(copy.size() + " images in memory", names, copy::get, fps, loop, false);
     }
 
     static List<Path> list(Path p) throws IOException {
@@ -96,7 +99,7 @@ public final class FolderFrameSource implements FrameSource {
                     "frame " + s + (names.get(i) != null ? " (" + names.get(i) + ")" : "") + ": " + c.getMessage(), c);
         }
         long t1 = System.nanoTime();
-        return new Frame(img, s, Instant.now(), t1, (t1 - t0) / 1e6, names.get(i));
+        return new Frame(img, s, Instant.now(), t1, (t1 - t0) / 1e6, names.get(i), stills);
     }
 
     @Override

@@ -17,15 +17,23 @@ import java.util.Objects;
  * @param captureNanos {@link System#nanoTime()} at capture, for latencies
  * @param captureMs    how long the source took to produce it (decode, render, driver call)
  * @param name         what the frame is called where it came from (a file name), or null
+ * @param still        a still picture (an image file), not a frame of a live feed: the next frame may show
+ *                     another scene, and the reader did not watch the picture being taken, so a box in it
+ *                     gets its pose from the frame alone (docs/station.md "Stills and live feeds")
  */
-public record Frame(RgbU8 image, long seq, Instant time, long captureNanos, double captureMs, String name) {
+public record Frame(RgbU8 image, long seq, Instant time, long captureNanos, double captureMs, String name, boolean still) {
     public Frame {
         Objects.requireNonNull(image, "image");
         Objects.requireNonNull(time, "time");
     }
 
-    /** A frame without a name. */
+    /** A frame of a live feed, named where it came from. */
+    public Frame(RgbU8 image, long seq, Instant time, long captureNanos, double captureMs, String name) {
+        this(image, seq, time, captureNanos, captureMs, name, false);
+    }
+
+    /** A frame of a live feed, without a name. */
     public Frame(RgbU8 image, long seq, Instant time, long captureNanos, double captureMs) {
-        this(image, seq, time, captureNanos, captureMs, null);
+        this(image, seq, time, captureNanos, captureMs, null, false);
     }
 }

@@ -364,7 +364,7 @@ public final class Binder {
      * A read has been made since the track appeared (and, with zones, since it entered the zones it
      * is in): had its box a tag in range, the field would hold it.
      */
-    private boolean coveredByRead(Track tr) {
+    boolean coveredByRead(Track tr) {
         if (tr.firstSeenAt() > lastReadAt - cfg.readLagS()) return false;
         if (zones.isEmpty()) return true;
         ZoneMemo m = zoneMemo.get(tr.id());

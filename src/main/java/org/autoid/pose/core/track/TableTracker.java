@@ -23,8 +23,10 @@ import java.util.Set;
  * known box class ({@link Sighting}s), the {@link Tracker}, the {@link Binder}, and per EPC in the
  * field its outcome — a pose from the marker of the track it is bound to, or why not. While a
  * marker's track is still being born, today's per-frame matcher ({@link BoxMatcher}: the marker
- * fits this EPC's box and no other box in the field) gives the pose with {@code bound_by module},
- * so a still frame gives its pose at once. Pure; one instance per station (it keeps the tracks).
+ * fits this EPC's box and no other box in the field) gives the pose with {@code bound_by module}: in a
+ * still picture at once (every still is a new scene, its tracks always being born), in a live feed once a read
+ * has been made since the track appeared (else a box put down unread would carry the pose of a box of its class
+ * that was read but not seen yet; docs/station.md "Stills and live feeds"). Pure; one instance per station (it keeps the tracks).
  */
 public final class TableTracker {
     /** One EPC's outcome: {@code pose} (status ok, no-marker or ambiguous), the track, the rule, why. */
@@ -63,8 +65,10 @@ public final class TableTracker {
      * @param classes    every box class known to the station (those of the field first), to track markers of boxes
      *                   whose tag is not (or no longer) in the field
      * @param lastReadAt when the reader last answered a read (the frames' clock)
+     * @param still      the frame is a still picture, not a frame of a live feed ({@code Frame.still})
      */
-    public Step step(double t, DetectionResult det, List<FieldTag> field, Collection<BoxDimensions> classes, double lastReadAt) {
+    public Step step(double t, DetectionResult det, List<FieldTag> field, Collection<BoxDimensions> classes, double lastReadAt,
+                     boolean still) {
         long t0 = System.nanoTime();
         PoseSolver solver = matcher.finder().solver();
         Set<BoxDimensions> all = new LinkedHashSet<>();
@@ -98,13 +102,13 @@ public final class TableTracker {
             FieldTag f = field.get(i);
             TagBinding tb = bf.tag(f.epc());
             FramePose pf = perFrame.isEmpty() ? null : perFrame.get(i);
-            out.put(f.epc(), outcome(f, tb, pf, det, tf, sightings, bf));
+            out.put(f.epc(), outcome(f, tb, pf, det, tf, sightings, bf, still));
         }
         return new Step(t, sightings, tf, bf, out, System.nanoTime() - t0);
     }
 
     private Outcome outcome(FieldTag f, TagBinding tb, FramePose perFrame, DetectionResult det, TrackFrame tf, List<Sighting> sightings,
-                            BinderFrame bf) {
+                            BinderFrame bf, boolean still) {
         if (det == null) return new Outcome(f.epc(), FramePose.error("no detection"), -1, null, "no detection");
         if (tb != null && tb.reportable()) {
             Track tr = tf.track(tb.trackId());
@@ -131,7 +135,9 @@ public final class TableTracker {
             boolean young = tr == null || tr.state() == TrackState.TENTATIVE;
             boolean free = tr == null || bf.byTrack(tr.id()) == null;
             boolean inZone = zones().isEmpty() || tr == null || zones().inAny(f.antennas(), tr.x(), tr.y()) && zones().surelyRead(tr.x(), tr.y());
-            if (young && free && inZone) {
+            // live: only once a read since the track appeared shows no other tag of its class (it would be in the field)
+            boolean read = still || tr != null && binder.coveredByRead(tr);
+            if (young && free && inZone && read) {
                 long id = tr == null ? -1 : tr.id();
                 return new Outcome(f.epc(), perFrame, id, BindingRule.MODULE, perFrame.message() + "; this frame's matcher (track being born)");
             }
