@@ -9,6 +9,9 @@ public final class Homography {
 
     private Homography(double[] h) { this.h = h; }
 
+    /** A homography to be filled by {@link #refit} (the identity until then): one per caller that fits every frame. */
+    Homography() { this(new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}); }
+
     /** From four source points (x, y pairs) to four destination points; null if degenerate. */
     public static Homography fit(double[] src, double[] dst) { return fit(src, dst, new double[WORK]); }
 
@@ -17,6 +20,14 @@ public final class Homography {
 
     /** As {@link #fit(double[], double[])}, in the caller's {@code work} ({@link #WORK} doubles, overwritten): a frame's fit allocates only its result. */
     public static Homography fit(double[] src, double[] dst, double[] work) {
+        if (!eliminate(src, dst, work)) return null;
+        double[] h = new double[9];
+        solution(work, h);
+        return new Homography(h);
+    }
+
+    /** The elimination in {@code work} (the solution is then read by {@link #solution}); false when degenerate. */
+    private static boolean eliminate(double[] src, double[] dst, double[] work) {
         // One flat 8×9 augmented matrix, row r at 9r: fewer objects than an array of rows.
         double[] a = work;
         java.util.Arrays.fill(a, 0, WORK, 0);
@@ -30,7 +41,7 @@ public final class Homography {
         for (int col = 0; col < 8; col++) {
             int piv = col;
             for (int r = col + 1; r < 8; r++) if (Math.abs(a[9 * r + col]) > Math.abs(a[9 * piv + col])) piv = r;
-            if (Math.abs(a[9 * piv + col]) < 1e-12) return null;
+            if (Math.abs(a[9 * piv + col]) < 1e-12) return false;
             if (piv != col) for (int k = 0; k < 9; k++) { double t = a[9 * col + k]; a[9 * col + k] = a[9 * piv + k]; a[9 * piv + k] = t; }
             double p = a[9 * col + col];
             for (int r = 0; r < 8; r++) {
@@ -40,10 +51,19 @@ public final class Homography {
                 for (int k = col; k < 9; k++) a[9 * r + k] -= f * a[9 * col + k];
             }
         }
-        double[] h = new double[9];
+        return true;
+    }
+
+    /** As {@link #fit(double[], double[], double[])}, into this object (no allocation, issue 16); false (this unchanged or partly) if degenerate. */
+    boolean refit(double[] src, double[] dst, double[] work) {
+        if (!eliminate(src, dst, work)) return false;
+        solution(work, h);
+        return true;
+    }
+
+    private static void solution(double[] a, double[] h) {
         for (int i = 0; i < 8; i++) h[i] = a[9 * i + 8] / a[9 * i + i];
         h[8] = 1;
-        return new Homography(h);
     }
 
     /** Maps (x, y) into {@code out[0..1]}. */

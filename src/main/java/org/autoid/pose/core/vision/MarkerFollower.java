@@ -56,12 +56,26 @@ public final class MarkerFollower {
     private final double[][] lines = new double[4][6];
     private final double[] point = new double[2], map = new double[2];
     private final double[] edgeOut = new double[4], homographyWork = new double[Homography.WORK];
+    // Issue 16: the prediction, the corners, the bits, the diagonals and the cells' homography live here from frame to frame.
+    private final double[] predicted = new double[8], corners = new double[8];
+    private final double[] diagonal1 = new double[4], diagonal2 = new double[4], centrePoint = new double[2];
+    private final int[] bits = new int[5];
+    private final Homography homography = new Homography();
     private int levelN;
     private double widthMax;
-    private String failure;
+    /** The last failure: a format, its numbers, and a profile's own reason; formatted only when asked for. */
+    private String failFmt, failText, profileFailure;
+    private final double[] failArg = new double[4];
+    private int failArgs;
 
-    /** Why the last {@link #follow} returned null. */
-    public String lastFailure() { return failure; }
+    /** Why the last {@link #follow} returned null (formatted here, not on the tracked path: a failure allocates nothing). */
+    public String lastFailure() {
+        if (failFmt == null) return null;
+        Object[] args = new Object[failArgs + (failText != null ? 1 : 0)];
+        for (int i = 0; i < failArgs; i++) args[i] = failArg[i];
+        if (failText != null) args[failArgs] = failText;
+        return args.length == 0 ? failFmt : String.format(Locale.ROOT, failFmt, args);
+    }
 
     /**
      * Follows {@code last} (a marker of the last frame, in frame pixels) into {@code frame}, expected
@@ -71,12 +85,28 @@ public final class MarkerFollower {
      * @return the marker in this frame, with {@code last}'s side, bits and polarity; null when doubtful
      */
     public MarkerObservation follow(RgbU8 frame, MarkerObservation last, double du, double dv, int x0, int y0, int x1, int y1) {
-        failure = null;
+        return follow(frame, last, du, dv, 0, x0, y0, x1, y1);
+    }
+
+    /**
+     * As {@link #follow(RgbU8, MarkerObservation, double, double, int, int, int, int)}, the marker also
+     * expected turned by {@code turnRad} about its last centre (radians from +u toward +v: clockwise on
+     * screen, the opposite sense of {@link MarkerObservation#angleImgDeg}), then displaced: the caller's
+     * prediction of how it turns between frames. Allocates only the marker it returns.
+     */
+    public MarkerObservation follow(RgbU8 frame, MarkerObservation last, double du, double dv, double turnRad, int x0, int y0, int x1, int y1) {
+        failFmt = null;
         double module = last.modulePx();
         if (!(module >= MIN_MODULE_PX)) return fail("module %.1f px too small to follow", module);
         boolean light = last.polarity() == Polarity.LIGHT;
-        double[] k = last.corners();
-        for (int i = 0; i < 8; i += 2) { k[i] += du; k[i + 1] += dv; }
+        double[] k = predicted;
+        double lu = last.u(), lv = last.v(), cos = Math.cos(turnRad), sin = Math.sin(turnRad);
+        for (int i = 0; i < 8; i += 2) {
+            double ru = last.corner(i) - lu, rv = last.corner(i + 1) - lv;
+            k[i] = turnRad == 0 ? last.corner(i) + du : lu + cos * ru - sin * rv + du;
+            k[i + 1] = turnRad == 0 ? last.corner(i + 1) + dv : lv + sin * ru + cos * rv + dv;
+        }
+        for (int i = 0; i < 5; i++) bits[i] = last.bit(i);
         double cx = (k[0] + k[2] + k[4] + k[6]) / 4, cy = (k[1] + k[3] + k[5] + k[7]) / 4;
         // Bounds for the bilinear's four pixels: sample centres at least half a pixel inside the region.
         double bx0 = x0 + 0.5, by0 = y0 + 0.5, bx1 = x1 - 0.501, by1 = y1 - 0.501;
@@ -103,8 +133,8 @@ public final class MarkerFollower {
                 double qx = ax + t * tx, qy = ay + t * ty;
                 double sx = qx - (reach + 1.5) * nx, sy = qy - (reach + 1.5) * ny, ex = qx + (reach + 1.5) * nx, ey = qy + (reach + 1.5) * ny;
                 if (Math.min(sx, ex) < bx0 || Math.max(sx, ex) > bx1 || Math.min(sy, ey) < by0 || Math.max(sy, ey) > by1)
-                    return fail("edge %d reaches beyond the region", e);
-                if (!edgeAlong(frame, qx, qy, nx, ny, module, reach, light)) return fail("edge %d: %s", e, failure);
+                    return fail("edge %.0f reaches beyond the region", e);
+                if (!edgeAlong(frame, qx, qy, nx, ny, module, reach, light)) return failWith("edge %.0f: %s", e);
                 px[got] = qx + edgeOut[0] * nx; py[got] = qy + edgeOut[0] * ny;
                 inLevels[levelN] = edgeOut[1]; outLevels[levelN] = edgeOut[2]; levelN++;
                 widthSum += edgeOut[3];
@@ -112,9 +142,9 @@ public final class MarkerFollower {
             }
             widthMax = Math.max(widthMax, widthSum / got);
             double[] line = fitLine(got, lines[e]);
-            if (line == null) return fail("edge %d: no line", e);
-            if (line[5] < 0.75 * got) return fail("edge %d: %d of %d points off its line", e, got - (int) line[5], got);
-            if (line[4] > MAX_RMS_PX) return fail("edge %d: line residual %.2f px", e, line[4]);
+            if (line == null) return fail("edge %.0f: no line", e);
+            if (line[5] < 0.75 * got) return fail("edge %.0f: %.0f of %.0f points off its line", e, got - (int) line[5], got);
+            if (line[4] > MAX_RMS_PX) return fail("edge %.0f: line residual %.2f px", e, line[4]);
             rmsSum += line[4] * line[4] * line[5];
             pts += (int) line[5];
         }
@@ -125,34 +155,42 @@ public final class MarkerFollower {
             if (Math.abs(inLevels[i] - fg) > 0.25 * contrast || Math.abs(outLevels[i] - bg) > 0.2 * contrast)
                 return fail("an edge profile's levels (%.0f / %.0f) stand out from the marker's (%.0f / %.0f)", inLevels[i], outLevels[i], fg, bg);
         if (widthMax >= BLURRED_EDGE_PX && widthMax >= BLURRED_EDGE_MODULES * module) return fail("edges %.1f px wide: blurred", widthMax);
-        double[] c = new double[8];
+        double[] c = corners;
         for (int i = 0; i < 4; i++) {
             // Corner i: edges i-1 and i.
             double[] p = EdgeRefiner.intersect(lines[(i + 3) % 4], lines[i], point);
             if (p == null) return fail("parallel edges");
             c[2 * i] = p[0]; c[2 * i + 1] = p[1];
         }
-        double aspect = MarkerCorners.aspect(c), lastAspect = MarkerCorners.aspect(last.corners()), newModule = MarkerCorners.modulePx(c);
+        // The prediction turned and moved the last corners rigidly: its aspect is the last frame's.
+        double aspect = MarkerCorners.aspect(c), lastAspect = MarkerCorners.aspect(k), newModule = MarkerCorners.modulePx(c);
         if (Math.abs(aspect / lastAspect - 1) > ASPECT_CHANGE || Math.abs(aspect / ASPECT - 1) > 0.22) return fail("aspect %.2f (last %.2f)", aspect, lastAspect);
         if (Math.abs(newModule / module - 1) > MODULE_CHANGE) return fail("module %.2f px (last %.2f)", newModule, module);
-        double[] centre = MarkerDetector.diagonalCentre(c);
+        double[] centre = diagonalCentre(c);
         if (centre == null) return fail("diagonals do not cross");
-        double predU = last.u() + du, predV = last.v() + dv;
+        double predU = lu + du, predV = lv + dv;
         if (Math.hypot(centre[0] - predU, centre[1] - predV) > GATE_MODULES * module) return fail("moved beyond the gate");
-        Homography h = Homography.fit(MarkerCorners.OUTER, c, homographyWork);
-        if (h == null) return fail("degenerate corners");
-        double margin = readCells(frame, h, last.bits(), light, (fg + bg) / 2, contrast, bx0, by0, bx1, by1);
+        if (!homography.refit(MarkerCorners.OUTER, c, homographyWork)) return fail("degenerate corners");
+        double margin = readCells(frame, homography, bits, light, (fg + bg) / 2, contrast, bx0, by0, bx1, by1);
         if (Double.isNaN(margin)) return null;
         double rms = Math.sqrt(rmsSum / Math.max(1, pts));
         double shape = Math.max(0, 1 - Math.abs(aspect / ASPECT - 1) / 0.22);
+        // The one allocation of a followed marker: the result (its constructor copies the corners and bits).
         return new MarkerObservation(last.side(), centre[0], centre[1], MarkerDetector.axisAngle(c, centre), c, newModule,
-                margin * shape * Math.exp(-rms), last.polarity(), last.threshold(), last.bits(), rms);
+                margin * shape * Math.exp(-rms), last.polarity(), last.threshold(), bits, rms);
+    }
+
+    /** {@link MarkerDetector#diagonalCentre} in this follower's scratch: the diagonals 0–2 and 1–3 crossed, the same arithmetic. */
+    private double[] diagonalCentre(double[] k) {
+        diagonal1[0] = k[0]; diagonal1[1] = k[1]; diagonal1[2] = k[4] - k[0]; diagonal1[3] = k[5] - k[1];
+        diagonal2[0] = k[2]; diagonal2[1] = k[3]; diagonal2[2] = k[6] - k[2]; diagonal2[3] = k[7] - k[3];
+        return EdgeRefiner.intersect(diagonal1, diagonal2, centrePoint);
     }
 
     /**
      * The five cells (3×3 samples at ±0.25 module each, as {@link SideReader}) and both ends of the
      * frame band: every sample clearly on one side of the mid level, the cells' bits the track's.
-     * Returns the worst cell's mean margin, or NaN with the reason in {@link #failure}.
+     * Returns the worst cell's mean margin, or NaN with the reason kept for {@link #lastFailure}.
      */
     private double readCells(RgbU8 f, Homography h, int[] bits, boolean light, double mid, double contrast,
                              double bx0, double by0, double bx1, double by1) {
@@ -163,10 +201,10 @@ public final class MarkerFollower {
             for (int a = -1; a <= 1; a++)
                 for (int b = -1; b <= 1; b++) {
                     h.map(-2 + i + 0.25 * a, 0.25 * b, map);
-                    if (map[0] < bx0 || map[0] > bx1 || map[1] < by0 || map[1] > by1) { failure = "cell outside the region"; return Double.NaN; }
+                    if (map[0] < bx0 || map[0] > bx1 || map[1] < by0 || map[1] > by1) { fail("cell outside the region"); return Double.NaN; }
                     double s = sign * (gray(f, map[0], map[1]) - mid) / half;
                     if (markerColour ? s < CELL_MARGIN : s > -CELL_MARGIN) {
-                        failure = String.format(Locale.ROOT, "cell %d does not read the track's bit %d clearly (%.2f)", i, bits[i], s);
+                        fail("cell %.0f does not read the track's bit %.0f clearly (%.2f)", i, bits[i], s);
                         return Double.NaN;
                     }
                     sum += s;
@@ -175,8 +213,8 @@ public final class MarkerFollower {
         }
         for (int end = -1; end <= 1; end += 2) {
             h.map(3.0 * end, 0, map);
-            if (map[0] < bx0 || map[0] > bx1 || map[1] < by0 || map[1] > by1) { failure = "frame band outside the region"; return Double.NaN; }
-            if (sign * (gray(f, map[0], map[1]) - mid) / half < CELL_MARGIN) { failure = "frame band broken at an end"; return Double.NaN; }
+            if (map[0] < bx0 || map[0] > bx1 || map[1] < by0 || map[1] > by1) { fail("frame band outside the region"); return Double.NaN; }
+            if (sign * (gray(f, map[0], map[1]) - mid) / half < CELL_MARGIN) { fail("frame band broken at an end"); return Double.NaN; }
         }
         return worst;
     }
@@ -204,7 +242,7 @@ public final class MarkerFollower {
         int dir = major > 0 ? 1 : -1;
         int r0 = (int) Math.floor(qa - reach * Math.abs(major) - 0.5) + 1, r1 = (int) Math.floor(qa + reach * Math.abs(major) - 0.5);
         int m = r1 - r0 + 1;
-        if (m < 4 || m > s.length) { failure = "profile length"; return false; }
+        if (m < 4 || m > s.length) { profileFailure = "profile length"; return false; }
         int first = dir > 0 ? r0 : r1;
         double d0 = (first + 0.5 - qa) / major, slope = minor / major;
         int along = rows ? stride : 3, across = rows ? 3 : stride;
@@ -219,7 +257,7 @@ public final class MarkerFollower {
             max = Math.max(max, Math.max(g0, g1));
             s[j] = sign * (g0 + (g1 - g0) * t);
         }
-        if (max >= GLARE_LEVEL) { failure = "light at clipping"; return false; }
+        if (max >= GLARE_LEVEL) { profileFailure = "light at clipping"; return false; }
         double phase = (d0 + reach) / step;
         // Steepest fall over about a pixel, within the gate.
         int w = 1;
@@ -232,7 +270,7 @@ public final class MarkerFollower {
             double fall = s[j - w] - s[j + w];
             if (fall > bestFall) { bestFall = fall; best = j; }
         }
-        if (best < 0) { failure = "no edge"; return false; }
+        if (best < 0) { profileFailure = "no edge"; return false; }
         // Placed twice: from the steepest sample, then from the first placement, so the window is centred on the edge.
         double e = -reach + (best + phase) * step, win = 0.6 * module;
         for (int pass = 0; pass < 2; pass++) {
@@ -245,9 +283,9 @@ public final class MarkerFollower {
                 double d = -reach + (j + phase) * step - e;
                 if (d < -0.36 * module && d >= -0.9 * module) { inside += s[j]; ni++; } else if (d > 0.36 * module && d <= 0.9 * module) { outside += s[j]; no++; }
             }
-            if (ni == 0 || no == 0) { failure = "profile too short"; return false; }
+            if (ni == 0 || no == 0) { profileFailure = "profile too short"; return false; }
             inside /= ni; outside /= no;
-            if (inside - outside < 12) { failure = "no contrast"; return false; }
+            if (inside - outside < 12) { profileFailure = "no contrast"; return false; }
             double sum = 0, spread = 0;
             for (int j = ja; j <= jb; j++) {
                 double v = Math.max(0, Math.min(1, (s[j] - outside) / (inside - outside)));
@@ -256,7 +294,7 @@ public final class MarkerFollower {
             }
             // Sample j stands for [d_j − step/2, d_j + step/2): the inside fraction of the window places the edge.
             e = -reach + (ja + phase) * step - 0.5 * step + sum * step;
-            if (!(Math.abs(e) <= gate + 0.25 * module)) { failure = "edge beyond the gate"; return false; }
+            if (!(Math.abs(e) <= gate + 0.25 * module)) { profileFailure = "edge beyond the gate"; return false; }
             edgeOut[0] = e;
             edgeOut[1] = sign * inside;
             edgeOut[2] = sign * outside;
@@ -291,8 +329,30 @@ public final class MarkerFollower {
         return n < 3 ? null : robustLine.fit(px, py, n, out);
     }
 
-    private MarkerObservation fail(String fmt, Object... args) {
-        failure = args.length == 0 ? fmt : String.format(Locale.ROOT, fmt, args);
+    /** Keeps the reason's format and numbers; {@link #lastFailure} formats them (no varargs, no boxing here). */
+    private MarkerObservation fail(String fmt) { return fail(fmt, 0, 0, 0, 0, 0); }
+
+    private MarkerObservation fail(String fmt, double a) { return fail(fmt, 1, a, 0, 0, 0); }
+
+    private MarkerObservation fail(String fmt, double a, double b) { return fail(fmt, 2, a, b, 0, 0); }
+
+    private MarkerObservation fail(String fmt, double a, double b, double c) { return fail(fmt, 3, a, b, c, 0); }
+
+    private MarkerObservation fail(String fmt, double a, double b, double c, double d) { return fail(fmt, 4, a, b, c, d); }
+
+    private MarkerObservation fail(String fmt, int n, double a, double b, double c, double d) {
+        failFmt = fmt;
+        failText = null;
+        failArgs = n;
+        failArg[0] = a; failArg[1] = b; failArg[2] = c; failArg[3] = d;
+        return null;
+    }
+
+    /** A reason with {@link #edgeAlong}'s own (a constant string) at its end. */
+    private MarkerObservation failWith(String fmt, double a) {
+        String text = profileFailure;
+        fail(fmt, a);
+        failText = text;
         return null;
     }
 }

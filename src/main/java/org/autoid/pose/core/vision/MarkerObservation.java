@@ -31,6 +31,12 @@ public record MarkerObservation(int side, double u, double v, double angleImgDeg
     @Override public double[] corners() { return corners.clone(); }
     @Override public int[] bits() { return bits.clone(); }
 
+    /** Corner coordinate {@code i} (0..7: u0, v0, u1, v1, …) without the copy {@link #corners()} makes: for per-frame loops (issue 16). */
+    public double corner(int i) { return corners[i]; }
+
+    /** Cell {@code i}'s bit (0..4, reading order) without the copy {@link #bits()} makes. */
+    public int bit(int i) { return bits[i]; }
+
     /** Marker point (modules, reading frame) → image, through the corners' homography. */
     public double[] toImage(double mx, double my) {
         Homography h = Homography.fit(MarkerCorners.OUTER, corners);

@@ -22,10 +22,11 @@ public final class LastDetections implements MarkerPredictor {
     @Override
     public void observe(DetectionResult result) {
         hints.clear();
-        for (MarkerObservation m : result.markers()) {
-            double[] k = m.corners();
+        List<MarkerObservation> ms = result.markers();
+        for (int j = 0, n = ms.size(); j < n; j++) {
+            MarkerObservation m = ms.get(j);
             double half = 0;
-            for (int i = 0; i < 4; i++) half = Math.max(half, Math.hypot(k[2 * i] - m.u(), k[2 * i + 1] - m.v()));
+            for (int i = 0; i < 4; i++) half = Math.max(half, Math.hypot(m.corner(2 * i) - m.u(), m.corner(2 * i + 1) - m.v()));
             hints.add(new SearchHint(m.u(), m.v(), half + MARGIN_MODULES * m.modulePx() + MARGIN_PX));
         }
     }

@@ -9,6 +9,7 @@ import org.autoid.pose.core.vision.ThresholdSelector;
 import org.autoid.pose.core.vision.image.RgbU8;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
 
@@ -41,6 +42,11 @@ public final class RegionSearch {
     private List<MarkerObservation> lastMarkers = List.of(), prevMarkers = List.of();
     private ThresholdSelector.Choice lastThreshold;
     private int followed;
+    // A tracked frame's work space: the markers and rejections before the result copies them, its stage times, the square searched.
+    private final List<MarkerObservation> found = new ArrayList<>();
+    private final List<DetectionResult.Rejection> rejections = new ArrayList<>();
+    private final long[] nanos = new long[DetectionResult.STAGES.length];
+    private final int[] sq = new int[3];
     private static final Comparator<MarkerObservation> BEST_FIRST = Comparator.comparingDouble(MarkerObservation::quality).reversed();
 
     public RegionSearch(DetectorConfig cfg, MarkerPredictor predictor, int fullFrameEvery) {
@@ -94,15 +100,21 @@ public final class RegionSearch {
 
     /** Every hint's region; null as soon as one holds no marker (lost: the caller searches the whole frame). */
     private DetectionResult searchRegions(RgbU8 frame, List<SearchHint> hints) {
-        List<MarkerObservation> found = new ArrayList<>();
-        List<DetectionResult.Rejection> rej = new ArrayList<>();
-        long[] nanos = new long[DetectionResult.STAGES.length];
+        // Issue 16: a tracked frame builds only its result; the lists, the stage times and the square are this search's own,
+        // reused (the result copies what it keeps), and no iterator or comparator is made.
+        List<MarkerObservation> found = this.found;
+        List<DetectionResult.Rejection> rej = this.rejections;
+        long[] nanos = this.nanos;
+        found.clear();
+        rej.clear();
+        Arrays.fill(nanos, 0);
         DetectionResult first = null;
         int candidates = 0;
         boolean usedLocal = false;
         followed = 0;
-        for (SearchHint h : hints) {
-            int[] sq = square(h, frame.width, frame.height);
+        for (int hi = 0, hn = hints.size(); hi < hn; hi++) {
+            SearchHint h = hints.get(hi);
+            square(h, frame.width, frame.height, sq);
             int x0 = sq[0], y0 = sq[1], side = sq[2];
             long t = System.nanoTime();
             MarkerObservation f = follow ? follow(frame, h, x0, y0, side) : null;
@@ -138,15 +150,32 @@ public final class RegionSearch {
     private MarkerObservation follow(RgbU8 frame, SearchHint h, int x0, int y0, int side) {
         MarkerObservation m = nearest(lastMarkers, h.u(), h.v(), h.radiusPx(), null);
         if (m == null) return null;
-        double du = h.u() - m.u(), dv = h.v() - m.v();
+        double du = h.u() - m.u(), dv = h.v() - m.v(), turn = 0;
         if (Math.abs(du) + Math.abs(dv) < 0.05 * m.modulePx()) {
-            // The hint is where the marker was (LastDetections): constant velocity from the frame before.
+            // The hint is where the marker was (LastDetections): constant velocity and turn from the frame before.
             MarkerObservation p = nearest(prevMarkers, m.u(), m.v(), 2 * m.modulePx(), m);
-            if (p != null) { du = m.u() - p.u(); dv = m.v() - p.v(); }
+            if (p != null) {
+                du = m.u() - p.u();
+                dv = m.v() - p.v();
+                turn = turn(p, m);
+            }
         }
-        MarkerObservation f = follower.follow(frame, m, du, dv, x0, y0, x0 + side, y0 + side);
-        if (f == null && (du != 0 || dv != 0)) f = follower.follow(frame, m, 0, 0, x0, y0, x0 + side, y0 + side);
+        MarkerObservation f = follower.follow(frame, m, du, dv, turn, x0, y0, x0 + side, y0 + side);
+        if (f == null && (du != 0 || dv != 0 || turn != 0)) f = follower.follow(frame, m, 0, 0, 0, x0, y0, x0 + side, y0 + side);
         return f;
+    }
+
+    /** Most a marker is expected to turn between two frames; a larger turn is not extrapolated (the follower's last-position try decides). */
+    private static final double MAX_TURN_DEG = 20;
+
+    /**
+     * How far the marker turned from {@code p} to {@code m}, as the follower's turn (radians, clockwise on screen:
+     * {@link MarkerObservation#angleImgDeg} is counter-clockwise); 0 beyond {@link #MAX_TURN_DEG}.
+     */
+    static double turn(MarkerObservation p, MarkerObservation m) {
+        double d = m.angleImgDeg() - p.angleImgDeg();
+        d -= 360 * Math.floor((d + 180) / 360);
+        return Math.abs(d) > MAX_TURN_DEG ? 0 : -Math.toRadians(d);
     }
 
     /** The marker of {@code ms} nearest (u, v) within r; with {@code like}, only one with its side and bits. */
@@ -164,7 +193,10 @@ public final class RegionSearch {
 
     /** Overlapping regions find the same marker twice: the same side within a module of the same centre. */
     private static boolean duplicate(List<MarkerObservation> found, MarkerObservation m) {
-        for (MarkerObservation f : found) if (f.side() == m.side() && Math.hypot(f.u() - m.u(), f.v() - m.v()) < m.modulePx()) return true;
+        for (int i = 0, n = found.size(); i < n; i++) {
+            MarkerObservation f = found.get(i);
+            if (f.side() == m.side() && Math.hypot(f.u() - m.u(), f.v() - m.v()) < m.modulePx()) return true;
+        }
         return false;
     }
 
@@ -179,9 +211,15 @@ public final class RegionSearch {
      * The square of the frame searched for a hint, {x0, y0, side}: the hint's circle, its side rounded
      * up to {@link #QUANTUM}, inside the frame. Nothing outside it is read on a tracked frame.
      */
-    static int[] square(SearchHint h, int width, int height) {
+    static int[] square(SearchHint h, int width, int height) { return square(h, width, height, new int[3]); }
+
+    /** {@link #square(SearchHint, int, int)} into {@code out}. */
+    private static int[] square(SearchHint h, int width, int height, int[] out) {
         int side = Math.min(Math.min(width, height), roundUp((int) Math.ceil(2 * h.radiusPx())));
-        return new int[] {clamp((int) Math.round(h.u() - side / 2.0), width - side), clamp((int) Math.round(h.v() - side / 2.0), height - side), side};
+        out[0] = clamp((int) Math.round(h.u() - side / 2.0), width - side);
+        out[1] = clamp((int) Math.round(h.v() - side / 2.0), height - side);
+        out[2] = side;
+        return out;
     }
 
     private static int roundUp(int n) { return (n + QUANTUM - 1) / QUANTUM * QUANTUM; }
