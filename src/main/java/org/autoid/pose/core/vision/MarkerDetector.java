@@ -169,7 +169,7 @@ public final class MarkerDetector {
      * runs them as before.
      */
     private DetectionResult detectCoarse(RgbU8 frame, int level, int step, boolean full) {
-        long[] nanos = {0, 0, 0, 0};
+        long[] nanos = levelNanos(0);
         long t = System.nanoTime();
         GrayU8 coarse = this.coarse[level];
         if (coarse == null || coarse.width != frame.width / step || coarse.height != frame.height / step)
@@ -185,9 +185,10 @@ public final class MarkerDetector {
         t = System.nanoTime();
         ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
         nanos[1] += System.nanoTime() - t;
-        List<Rejection> rej = new ArrayList<>();
-        List<MarkerObservation> found = new ArrayList<>();
-        int[] candidates = {0};
+        List<Rejection> rej = cleared(levelRejections);
+        List<MarkerObservation> found = cleared(levelFound);
+        int[] candidates = levelCandidates;
+        candidates[0] = 0;
         Polarity[] order = polarityOrder;
         fineFrame = frame;
         coarseStep = step;
@@ -231,8 +232,8 @@ public final class MarkerDetector {
     }
 
     private DetectionResult detectGray(GrayU8 g, long grayNanos) {
-        long[] nanos = {grayNanos, 0, 0, 0};
-        List<Rejection> rej = new ArrayList<>();
+        long[] nanos = levelNanos(grayNanos);
+        List<Rejection> rej = cleared(levelRejections);
         if (g.width < 16 || g.height < 8) {
             rej.add(new Rejection(0, 0, "frame " + g.width + "x" + g.height + " is too small to hold a marker"));
             return new DetectionResult(List.of(), new ThresholdSelector.Choice(0, ThresholdSelector.Method.OTSU, -1, -1), false, 0, rej, nanos);
@@ -242,8 +243,9 @@ public final class MarkerDetector {
         nanos[1] += System.nanoTime() - t;
         glareInView = glare(g, 3);
         Polarity[] order = polarityOrder;
-        int[] candidates = {0};
-        List<MarkerObservation> found = new ArrayList<>();
+        int[] candidates = levelCandidates;
+        candidates[0] = 0;
+        List<MarkerObservation> found = cleared(levelFound);
         for (Polarity p : order) {
             scan(g, p, choice.value(), null, choice.method(), found, rej, candidates, nanos);
             if (!found.isEmpty()) break;
@@ -355,7 +357,7 @@ public final class MarkerDetector {
         // The print's own light and dark, as its edges measured them: the reader's guard against glare.
         double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
         if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
-            Homography h = Homography.fit(MarkerCorners.OUTER, k, homographyWork);
+            Homography h = homography.refit(MarkerCorners.OUTER, k, homographyWork) ? homography : null;
             if (h == null) return reject(rej, bar, "degenerate corners");
             reader.ceilingGuard(clipInView);
             r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
@@ -410,12 +412,12 @@ public final class MarkerDetector {
                 } else if (r == null) return reject(rej, bar, String.format(Locale.ROOT, "%s; blur model's corners have aspect %.2f, not 7:3", why, a2));
             }
         }
-        double[] corners = r.reversed() ? new double[] {k[4], k[5], k[6], k[7], k[0], k[1], k[2], k[3]} : k;
+        double[] corners = r.reversed() ? reversed(k) : k;
         if (second || newPath || fromThree) {
             String why2 = newPathCheck(g, corners, r.bits(), light, edges);
             if (why2 != null) return reject(rej, bar, why2);
         }
-        double[] centre = diagonalCentre(corners);
+        double[] centre = centreOf(corners);
         if (centre == null) return reject(rej, bar, "diagonals do not cross");
         double angle = axisAngle(corners, centre);
         double module = MarkerCorners.modulePx(k);
@@ -523,8 +525,8 @@ public final class MarkerDetector {
     static final String SEEN = "marker seen, cells unreadable: ";
 
     /** Rejections whose outline was a marker's first: they say most about a frame with no marker. */
-    private static List<Rejection> seenFirst(List<Rejection> rej) {
-        List<Rejection> out = new ArrayList<>(rej.size());
+    private List<Rejection> seenFirst(List<Rejection> rej) {
+        List<Rejection> out = cleared(rankedRejections);
         for (Rejection r : rej) if (r.reason().startsWith(SEEN)) out.add(r);
         for (Rejection r : rej) if (!r.reason().startsWith(SEEN)) out.add(r);
         return out;
@@ -600,6 +602,39 @@ public final class MarkerDetector {
     }
 
 
+
+    // Issue 16, result construction: a level's lists, candidate count and stage times, the cells' homography, the reversed
+    // corners and the centre are the detector's own, reused from level to level and frame to frame (the DetectionResult and
+    // the MarkerObservation copy what they keep), so a frame allocates its result, not its bookkeeping.
+    private final List<Rejection> levelRejections = new ArrayList<>(), rankedRejections = new ArrayList<>();
+    private final List<MarkerObservation> levelFound = new ArrayList<>();
+    private final int[] levelCandidates = new int[1];
+    private final long[] levelNanos = new long[DetectionResult.STAGES.length];
+    private final Homography homography = new Homography();
+    private final double[] reversedCorners = new double[8], diagonal1 = new double[4], diagonal2 = new double[4], centre = new double[2];
+
+    private static <T> List<T> cleared(List<T> l) { l.clear(); return l; }
+
+    /** This level's stage times, zero but the gray stage's. */
+    private long[] levelNanos(long grayNanos) {
+        java.util.Arrays.fill(levelNanos, 0);
+        levelNanos[0] = grayNanos;
+        return levelNanos;
+    }
+
+    /** The corners in the other reading direction (the marker read reversed). */
+    private double[] reversed(double[] k) {
+        double[] c = reversedCorners;
+        c[0] = k[4]; c[1] = k[5]; c[2] = k[6]; c[3] = k[7]; c[4] = k[0]; c[5] = k[1]; c[6] = k[2]; c[7] = k[3];
+        return c;
+    }
+
+    /** {@link #diagonalCentre} in the detector's scratch. */
+    private double[] centreOf(double[] k) {
+        diagonal1[0] = k[0]; diagonal1[1] = k[1]; diagonal1[2] = k[4] - k[0]; diagonal1[3] = k[5] - k[1];
+        diagonal2[0] = k[2]; diagonal2[1] = k[3]; diagonal2[2] = k[6] - k[2]; diagonal2[3] = k[7] - k[3];
+        return EdgeRefiner.intersect(diagonal1, diagonal2, centre);
+    }
 
     /** Intersection of the diagonals 0–2 and 1–3: the image of the marker centre under perspective. */
     static double[] diagonalCentre(double[] k) {
