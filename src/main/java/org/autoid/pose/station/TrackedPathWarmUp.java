@@ -45,7 +45,7 @@ final class TrackedPathWarmUp {
         t.start();
     }
 
-    /** Follows the rendered marker through {@code frames} frames; returns how many of them were tracked. */
+    /** Follows the rendered marker through {@code frames} frames; returns on how many the follower gave the marker. */
     static int run(DetectorConfig cfg, int frames) {
         // One frame SLIDE px wider than the view; views of it at growing offsets move the marker a pixel a frame.
         SimulatedCamera.Placement p = SimulatedStation.defaultAnimation(AntennaField.DEFAULT).apply(0);
@@ -53,14 +53,14 @@ final class TrackedPathWarmUp {
                 .resting(p.side(), p.x(), p.y(), p.yawDeg()).seed(16).build()).image();
         RegionSearch search = new RegionSearch(cfg, Integer.MAX_VALUE);
         ChangeDetector change = new ChangeDetector();
-        int tracked = 0;
+        int followed = 0;
         for (int i = 0; i < frames; i++) {
             int phase = i % (2 * SLIDE), x = phase < SLIDE ? phase : 2 * SLIDE - phase;
             RgbU8 view = new RgbU8(wide.data, WIDTH, HEIGHT, wide.stride, wide.index(x, 0));
             if (change.changedOutside(view, search.expected())) search.searchWholeFrameNext();
             search.detect(view);
-            if (search.lastWasRegions()) tracked++;
+            if (search.lastWasRegions() && search.lastFollowed() > 0) followed++;
         }
-        return tracked;
+        return followed;
     }
 }
