@@ -38,6 +38,8 @@ public final class ChangeDetector {
     private byte[] grid = new byte[0];
     private int width = -1, height = -1, step, cols, rows;
     private int changed;
+    /** Kept so the JIT keeps the rows' first reads. */
+    private int touched;
     private int minX, minY, maxX, maxY;
 
     public ChangeDetector(int threshold, int minCells, double grow) {
@@ -73,6 +75,11 @@ public final class ChangeDetector {
         maxX = maxY = Integer.MIN_VALUE;
         byte[] d = frame.data, g = grid;
         int half = step / 2, th = threshold;
+        // Issue 16: one read of each sampled row first, so the rows' page walks and first cache misses overlap instead of
+        // queueing a row at a time behind the row loop (the frame is cold: 43 against 47-57 us a 640x480 grid, same values).
+        int touch = 0;
+        for (int j = 0; j < rows; j++) touch += d[frame.offset + (j * step + half) * frame.stride + 3 * half];
+        touched = touch;
         for (int j = 0, k = 0; j < rows; j++) {
             int y = j * step + half;
             int si = frame.offset + y * frame.stride + 3 * half;
