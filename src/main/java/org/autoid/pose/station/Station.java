@@ -123,7 +123,6 @@ public final class Station implements AutoCloseable {
     public synchronized void start() {
         if (running || stopped) throw new IllegalStateException("station already started or stopped");
         running = true;
-        TrackedPathWarmUp.startOnce(cfg.detector()); // issue 16: the tracked frame's code compiled before the first box
         eventThread = thread("station-events", this::deliverLoop);
         cfg.reader().addConnectionListener(s -> {
             readerStatus = s;

@@ -21,6 +21,7 @@ import org.autoid.pose.station.SimulatedStation;
 import org.autoid.pose.station.Station;
 import org.autoid.pose.station.StationBuilder;
 import org.autoid.pose.station.TagResult;
+import org.autoid.pose.station.TrackedPathWarmUp;
 
 import java.io.PrintWriter;
 import java.time.Duration;
@@ -95,6 +96,8 @@ final class StationBenchCommand {
                     if (!f.results().isEmpty() && f.results().get(0).status() == TagResult.Status.OK) ok.incrementAndGet();
                 }
             });
+            // steady state, as a station running for minutes has it: the tracked path compiled (C2) before the clock starts
+            TrackedPathWarmUp.run(st.config().detector(), TrackedPathWarmUp.FRAMES);
             st.start();
             Thread.sleep(2000); // warm-up: JIT, reader connection, lookup
             s0 = st.stats();
@@ -124,15 +127,15 @@ final class StationBenchCommand {
             o.put("detect_median_ms", dt[0]); o.put("detect_p95_ms", dt[1]); o.put("pose_median_ms", ps[0]); o.put("pose_p95_ms", ps[1]);
             o.put("ok_fraction", all.get() == 0 ? 0 : (double) ok.get() / all.get()); o.put("cpu_cores_used", cores);
             o.put("render_ms_per_frame", renderMs);
-            o.put("full_frame_every", fullFrameEvery); o.put("tracked_fraction", trackedFraction);
+            o.put("full_frame_every", fullFrameEvery); o.put("jit_warmup_frames", TrackedPathWarmUp.FRAMES); o.put("tracked_fraction", trackedFraction);
             o.put("detect_tracked_median_ms", dTracked[0]); o.put("detect_tracked_p95_ms", dTracked[1]);
             o.put("detect_full_median_ms", dWhole[0]); o.put("detect_full_p95_ms", dWhole[1]);
             for (int i = 0; i < DetectionResult.STAGES.length; i++)
                 o.put("detect_tracked_" + DetectionResult.STAGES[i] + "_median_ms", ErrorTable.stats(column(samples, 4 + i, 1))[0]);
             out.println(new ObjectMapper().writeValueAsString(o));
         } else {
-            out.printf(Locale.ROOT, "station bench: %dx%d simulated frames at %.0f fps requested, %.1f s measured (after 2 s warm-up), %d processors%n",
-                    w, h, rate, secs, Runtime.getRuntime().availableProcessors());
+            out.printf(Locale.ROOT, "station bench: %dx%d simulated frames at %.0f fps requested, %.1f s measured (after the tracked path followed %d times and 2 s), %d processors%n",
+                    w, h, rate, secs, TrackedPathWarmUp.FRAMES, Runtime.getRuntime().availableProcessors());
             out.printf(Locale.ROOT, "frames/s    captured %.1f  processed %.1f  dropped %d  (poses ok %.1f %%)%n", capturedFps, processedFps,
                     dropped, all.get() == 0 ? 0.0 : 100.0 * ok.get() / all.get());
             out.printf(Locale.ROOT, "%-22s %10s %10s%n", "", "median ms", "p95 ms");
