@@ -285,7 +285,15 @@ public final class MarkerDetector {
         for (int c = 0; c < pcs.count(); c++) {
             int a = pcs.area(c);
             if (a < minArea || a > maxArea) continue;
-            if (pcs.minX(c) <= 0 || pcs.minY(c) <= 0 || pcs.maxX(c) >= g.width - 1 || pcs.maxY(c) >= g.height - 1) continue;
+            if (pcs.minX(c) <= 0 || pcs.minY(c) <= 0 || pcs.maxX(c) >= g.width - 1 || pcs.maxY(c) >= g.height - 1) {
+                // Glare that reaches the frame's border can carry a whole marker with it into one
+                // collection: the second path looks for the marker inside (issue 12, p12).
+                if (glareInView) {
+                    int holes = filler.fill(pcs, c).holes();
+                    if (holes >= 1 && holes <= 24) propose(g, c, light);
+                }
+                continue;
+            }
             // A marker already found (in an earlier pass) is not examined again.
             if (!found.isEmpty()) {
                 double sc = coarseStep;
