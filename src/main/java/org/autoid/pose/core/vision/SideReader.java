@@ -86,7 +86,8 @@ public final class SideReader {
             // Clipped pixels in a cell are no reading of the print when glare is the cause: a clipped
             // cell that also falls off within itself (a lamp's spot on a dark cell), or whose
             // surround is lifted toward the light on a side.
-            if (clippedSamples > 0 && ((hi - lo > 0.25 * contrast && (!ceilingGuard || !shadeBeside(x))) || underGlare(g, h, x, light, true))) {
+            boolean overexposed = ceilingGuard && litBesideShadow(x);
+            if (clippedSamples > 0 && !overexposed && ((hi - lo > 0.25 * contrast && (!ceilingGuard || !shadeBeside(x))) || underGlare(g, h, x, light, true))) {
                 failure = "cell " + i + " saturated by glare";
                 return null;
             }
@@ -101,12 +102,12 @@ public final class SideReader {
             // is the dark print beside it lifted as no shading can lift it?
             if (ceilingGuard && (fgCell[i] == 1) == light) {
                 double ceiling = lightCeiling(x), median = median9(cellSamples);
-                if (median > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE) {
+                if (median > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE && !overexposed) {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f where the print's light beside it is at most %.0f)", i, median, ceiling);
                     return null;
                 }
                 // A lamp's spot on a dark cell: it rises above the print's light at its peak and falls off within the cell.
-                if (cellClipped > 0 && hi > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE && hi - lo > BUMP_SPREAD * contrast) {
+                if (cellClipped > 0 && hi > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE && hi - lo > BUMP_SPREAD * contrast && !overexposed) {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (a spot: %.0f to %.0f where the print's light beside it is at most %.0f)", i, lo, hi, ceiling);
                     return null;
                 }
@@ -123,7 +124,7 @@ public final class SideReader {
                     return null;
                 }
                 // Beside a frame band clipped on one side, a light reading that falls off within the cell is a spot's flank.
-                if (bandClippedOneSide(x) && hi - lo > FLANK_SPREAD * contrast && darkSidesAlike(x)) {
+                if (bandClippedOneSide(x) && hi - lo > FLANK_SPREAD * contrast && darkSidesAlike(x) && !overexposed) {
                     failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f to %.0f within the cell beside a clipped frame band)", i, lo, hi);
                     return null;
                 }
@@ -137,7 +138,7 @@ public final class SideReader {
             cellMean[i] = level + sign * mean * contrast / 2;
             darkRef[i] = light ? bg : fg;
             lightBeside[i] = clipHigh || clipLow ? lightBeside(g, h, x, light) : 255;
-            clippedCell[i] = clippedSamples > 0;
+            clippedCell[i] = clippedSamples > 0 && !overexposed;
         }
         // A cell clipped at 255 where another cell of the same marker shows the print's light
         // unclipped, and the dark print beside both says the light on them is alike (so neither a
@@ -324,7 +325,67 @@ public final class SideReader {
                 darkRow[r][j] = Double.isNaN(v) ? 0 : v >= Bilinear.CLIPPED ? (v - Bilinear.CLIPPED > 127 ? 255 : v - Bilinear.CLIPPED) : v;
             }
         darkFlat = darkRowsFlat();
+        shadow.find(darkRow, darkN);
     }
+
+    private final ShadowStep shadow = new ShadowStep();
+    private final double[] shadedLight = new double[17];
+
+    /**
+     * Issue 12 (p12): whether cell column x lies on the lit side of a shadow edge the dark print
+     * shows ({@link ShadowStep}), with the light the shaded print shows beside it, times the dark
+     * print's step, reaching clipping: then a clipped light cell there is the print overexposed,
+     * and the glare rules that compare it with the shaded references do not apply.
+     */
+    private boolean litBesideShadow(double x) {
+        int idx = (int) Math.round((x - darkX0) / 0.5);
+        double best = 0;
+        for (int r = 0; r < 2; r++) {
+            if (!shadow.stepped(r) || !shadow.litAt(r, idx)) continue;
+            int n = 0;
+            for (int j = 0; j < rowN; j++) {
+                double v = lightRow[r][j];
+                int dj = (int) Math.round((rowX0 + 0.5 * j - darkX0) / 0.5);
+                if (!Double.isNaN(v) && shadow.nearShade(r, dj)) shadedLight[n++] = v;
+            }
+            if (n == 0) continue;
+            double least = Double.POSITIVE_INFINITY;
+            for (int j = 0; j < n; j++) least = Math.min(least, shadedLight[j]);
+            double lit = least * shadow.ratio(r);
+            // Shading scales the light print by the dark print's step: where it is unclipped on the lit side it must show it.
+            if (!litAgrees(lightRow[r], r, lit)) continue;
+            best = Math.max(best, lit);
+        }
+        if (shadow.litRow() >= 0) {
+            double least = Double.POSITIVE_INFINITY;
+            for (int j = 0; j < rowN; j++) if (!Double.isNaN(lightRow[1 - shadow.litRow()][j])) least = Math.min(least, lightRow[1 - shadow.litRow()][j]);
+            double lit = least * shadow.rowsRatio();
+            // The lit row's light print mostly lit as the step predicts (the edge may cross it near an end).
+            int litRefs = 0;
+            for (int j = 0; j < rowN; j++) {
+                double v = lightRow[shadow.litRow()][j];
+                if (Double.isNaN(v) || v >= Math.min(ShadowStep.CLIPPING_EXPLAINED, LIT_AGREES * lit)) litRefs++;
+            }
+            if (least < 255 && 2 * litRefs >= rowN) best = Math.max(best, lit);
+        }
+        return best >= ShadowStep.CLIPPING_EXPLAINED;
+    }
+    /**
+     * Whether the light references of row r are lit where the dark print's lit run reaches the
+     * row's end: clipped, or at least {@link #LIT_AGREES} of the light the step predicts there
+     * (capped at {@link ShadowStep#CLIPPING_EXPLAINED}). Shading scales the light print with the
+     * dark; a lamp's spot lifting the dark print near a row's end leaves the light print there
+     * at its plain level. At the row's end only: an oblique edge crosses the light references,
+     * half a module nearer the axis, elsewhere than the dark ones.
+     */
+    private boolean litAgrees(double[] lights, int r, double lit) {
+        double least = Math.min(ShadowStep.CLIPPING_EXPLAINED, LIT_AGREES * lit);
+        if (shadow.litLeft(r) && !Double.isNaN(lights[0]) && lights[0] < least) return false;
+        if (shadow.litRight(r) && !Double.isNaN(lights[rowN - 1]) && lights[rowN - 1] < least) return false;
+        return true;
+    }
+    static final double LIT_AGREES = 0.85;
+
 
     /**
      * The most light the print can show at cell column x: on each row of light references, the

@@ -64,6 +64,23 @@ class RealLightDetectionTest {
     }
 
     /**
+     * Issue 12 (p12): scenes main 4832412 did not read. gradient-shadow: a shadow band's edge across a
+     * marker whose lit part is overexposed to 255 (gradient up to 1.5×), the shaded references below
+     * clipping — the glare guards took the clipped light cells for a lamp (ShadowStep in the dark
+     * print tells the shadow apart); read before the glare work (1287f7f), all of them.
+     * real-light at 640×480: a highlight that reaches the frame's border, carrying the marker's
+     * collection with it (border-touching collections were never examined or proposed).
+     */
+    @ParameterizedTest(name = "{0} {1}x{2}")
+    @CsvSource({
+            "gradient-shadow,320,240,'88 147 150 247'",
+            "gradient-shadow,640,480,'110 198 210 386 458 483'",
+            "real-light,640,480,'87 126 349'"})
+    void shadowEdgesOnOverexposedPrintAndGlareAtTheBorderAreRead(String suite, int w, int h, String scenes) {
+        scenesMissedBeforeAreReadWithTheirTrueSide(suite, w, h, scenes);
+    }
+
+    /**
      * Scenes where a rectangle guessed from three edges once read a wrong side on this branch: a soft
      * halo's guess through a shadow edge across a cell (gradient-shadow, seed 2002, 640×480; now
      * refused by the margin rule) and a clipped highlight at the start end that bent both long edges
