@@ -57,7 +57,7 @@ public final class SideReader {
         double worst = 1;
         double sign = light ? 1 : -1;
         double[] cellMean = new double[5], darkRef = new double[5], lightBeside = new double[5];
-        boolean[] clippedCell = new boolean[5];
+        boolean[] clippedCell = new boolean[5], overexposedCell = new boolean[5];
         if (ceilingGuard) sampleLightRows(g, h, light);
         for (int i = 0; i < 5; i++) {
             double x = -2 + i;
@@ -138,13 +138,14 @@ public final class SideReader {
             cellMean[i] = level + sign * mean * contrast / 2;
             darkRef[i] = light ? bg : fg;
             lightBeside[i] = clipHigh || clipLow ? lightBeside(g, h, x, light) : 255;
-            clippedCell[i] = clippedSamples > 0 && !overexposed;
+            clippedCell[i] = clippedSamples > 0;
+            overexposedCell[i] = overexposed;
         }
         // A cell clipped at 255 where another cell of the same marker shows the print's light
         // unclipped, and the dark print beside both says the light on them is alike (so neither a
         // gradient nor a shadow explains the difference), is lit by the lamp, not printed light.
         for (int i = 0; i < 5; i++) {
-            if (!clippedCell[i] || (fgCell[i] == 1) != light) continue;
+            if (!clippedCell[i] || overexposedCell[i] || (fgCell[i] == 1) != light) continue;
             for (int j = 0; j < 5; j++) {
                 // Cell j must show the print's light as the edges measured it: not in a shadow itself.
                 if (j == i || clippedCell[j] || (fgCell[j] == 1) != light || darkRef[j] < 4 || !(cellMean[j] >= 0.85 * printLight)) continue;
