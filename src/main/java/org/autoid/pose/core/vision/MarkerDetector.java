@@ -389,7 +389,11 @@ public final class MarkerDetector {
         boolean fromThree = false;
         if (r == null && (glareInView || why.startsWith(SEEN))) {
             reader.ceilingGuard(clipInView);
+            // A guessed rectangle is read without the overexposure waiver (p12): with both, a poorer
+            // guess could read before the right one (gradient-shadow, seed 7, 640x480: yaw off by 6°).
+            reader.shadowWaiver(false);
             ThreeEdges.Completed c = threeEdges.read(g, k, reader, minContrast, light, lightLevel, darkLevel, tol);
+            reader.shadowWaiver(true);
             if (c != null) { k = c.corners(); r = c.reading(); refinedAspect = MarkerCorners.aspect(k); fromThree = true; }
         }
         if (fromThree || !blurred(edges, bar)) {

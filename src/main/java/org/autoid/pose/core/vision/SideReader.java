@@ -339,6 +339,7 @@ public final class SideReader {
      * and the glare rules that compare it with the shaded references do not apply.
      */
     private boolean litBesideShadow(double x) {
+        if (!shadowWaiver) return false;
         int idx = (int) Math.round((x - darkX0) / 0.5);
         double best = 0;
         for (int r = 0; r < 2; r++) {
@@ -386,6 +387,10 @@ public final class SideReader {
         return true;
     }
     static final double LIT_AGREES = 0.85;
+
+    /** Whether the next readings may waive glare rules for overexposed print beside a shadow edge (off for rectangles guessed from three edges). */
+    public void shadowWaiver(boolean on) { shadowWaiver = on; }
+    private boolean shadowWaiver = true;
 
 
     /**
