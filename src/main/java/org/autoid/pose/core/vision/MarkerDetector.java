@@ -56,6 +56,8 @@ public final class MarkerDetector {
      * the marker's own rectangle then ranks lower (`highlight` at 640×480: 18 of 500 missed with 4, 3 with 8).
      */
     private static final int MAX_PROPOSALS = 24, HYPOTHESES = 8;
+    /** Largest edge-fit RMS (px) of a rectangle read with the overexposure waiver (the readings it wins: 0.02–0.09 px). */
+    static final double WAIVER_RMS_PX = 0.2;
     /**
      * Set while the new paths run (glare threshold ladder, second candidate path): their markers
      * must also show a clear quiet zone on three sides and a module of at least {@link #NEW_PATH_MIN_MODULE_PX}.
@@ -366,6 +368,9 @@ public final class MarkerDetector {
             Homography h = Homography.fit(MarkerCorners.OUTER, k, homographyWork);
             if (h == null) return reject(rej, bar, "degenerate corners");
             reader.ceilingGuard(clipInView);
+            // The overexposure waiver lifts glare rules: only on a rectangle its edges fit cleanly (p12;
+            // a shadow edge that pulled the fit to 0.37 px RMS read at the coarse level, 1.3 mm off).
+            reader.shadowWaiver(edges.rmsPx() <= WAIVER_RMS_PX);
             r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
             why = r == null ? SEEN + reader.lastFailure() : null;
             // An edge glare washed out was rebuilt at 7:3; the read cells' own transitions place it (docs/vision.md).
