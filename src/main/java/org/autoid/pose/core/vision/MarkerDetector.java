@@ -56,6 +56,8 @@ public final class MarkerDetector {
      * the marker's own rectangle then ranks lower (`highlight` at 640×480: 18 of 500 missed with 4, 3 with 8).
      */
     private static final int MAX_PROPOSALS = 24, HYPOTHESES = 8;
+    /** Largest edge-fit RMS (px) of a rectangle read with the overexposure waiver (the readings it wins: 0.02–0.09 px). */
+    static final double WAIVER_RMS_PX = 0.2;
     /**
      * Set while the new paths run (glare threshold ladder, second candidate path): their markers
      * must also show a clear quiet zone on three sides and a module of at least {@link #NEW_PATH_MIN_MODULE_PX}.
@@ -287,7 +289,15 @@ public final class MarkerDetector {
         for (int c = 0; c < pcs.count(); c++) {
             int a = pcs.area(c);
             if (a < minArea || a > maxArea) continue;
-            if (pcs.minX(c) <= 0 || pcs.minY(c) <= 0 || pcs.maxX(c) >= g.width - 1 || pcs.maxY(c) >= g.height - 1) continue;
+            if (pcs.minX(c) <= 0 || pcs.minY(c) <= 0 || pcs.maxX(c) >= g.width - 1 || pcs.maxY(c) >= g.height - 1) {
+                // Glare that reaches the frame's border can carry a whole marker with it into one
+                // collection: the second path looks for the marker inside (issue 12, p12).
+                if (glareInView) {
+                    int holes = filler.fill(pcs, c).holes();
+                    if (holes >= 1 && holes <= 24) propose(g, c, light);
+                }
+                continue;
+            }
             // A marker already found (in an earlier pass) is not examined again.
             if (!found.isEmpty()) {
                 double sc = coarseStep;
@@ -360,6 +370,9 @@ public final class MarkerDetector {
             Homography h = homography.refit(MarkerCorners.OUTER, k, homographyWork) ? homography : null;
             if (h == null) return reject(rej, bar, "degenerate corners");
             reader.ceilingGuard(clipInView);
+            // The overexposure waiver lifts glare rules: only on a rectangle its edges fit cleanly (p12;
+            // a shadow edge that pulled the fit to 0.37 px RMS read at the coarse level, 1.3 mm off).
+            reader.shadowWaiver(edges.rmsPx() <= WAIVER_RMS_PX);
             r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
             why = r == null ? SEEN + reader.lastFailure() : null;
             // An edge glare washed out was rebuilt at 7:3; the read cells' own transitions place it (docs/vision.md).
@@ -383,7 +396,11 @@ public final class MarkerDetector {
         boolean fromThree = false;
         if (r == null && (glareInView || why.startsWith(SEEN))) {
             reader.ceilingGuard(clipInView);
+            // A guessed rectangle is read without the overexposure waiver (p12): with both, a poorer
+            // guess could read before the right one (gradient-shadow, seed 7, 640x480: yaw off by 6°).
+            reader.shadowWaiver(false);
             ThreeEdges.Completed c = threeEdges.read(g, k, reader, minContrast, light, lightLevel, darkLevel, tol);
+            reader.shadowWaiver(true);
             if (c != null) { k = c.corners(); r = c.reading(); refinedAspect = MarkerCorners.aspect(k); fromThree = true; }
         }
         if (fromThree || !blurred(edges, bar)) {
