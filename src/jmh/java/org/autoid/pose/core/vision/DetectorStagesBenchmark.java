@@ -110,6 +110,9 @@ public class DetectorStagesBenchmark {
 
     @Benchmark public EdgeRefiner.Result edgeFit() { return refiner.refine(gray, bar, lightMarker); }
 
+    /** The edge fit as a first level's candidate runs it (issue 16, p16w): a sparse first pass, the second laid out from it. */
+    @Benchmark public EdgeRefiner.Result edgeFitFromCoarse() { return refiner.refineFromCoarse(gray, bar, lightMarker, false); }
+
     @Benchmark public SideReader.Reading cellReading() { return reader.read(gray, h, 10, lightMarker); }
 
     @Benchmark public DetectionResult wholeDetection() { return detector.detect(frame); }

@@ -72,6 +72,13 @@ public final class EdgeRefiner {
     private final boolean[] lost = new boolean[4];
     private final double[] point = new double[2];
     private static final int[][] CORNER_EDGES = {{3, 2}, {1, 2}, {1, 0}, {3, 0}};
+    /** The first pass's corners when the second pass is laid out from them ({@link #refineFromCoarse}). */
+    private final double[][] seat = new double[4][2];
+
+    /** Samples of a profile are this many times the usual step apart (2 in the sparse first pass of {@link #refineFromCoarse}). */
+    private double sampleStep = 1;
+
+    private static double dist(double[] a, double[] b) { return Math.hypot(a[0] - b[0], a[1] - b[1]); }
 
     /**
      * @param light true when the marker is lighter than its surround
@@ -86,7 +93,18 @@ public final class EdgeRefiner {
      * stand out are dropped, and one washed-out edge is rebuilt from the other three. Without glare
      * in view none of this runs, so clean frames cost what they did.
      */
-    public Result refine(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) {
+    public Result refine(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) { return refine(g, bar, light, glareGuards, false); }
+
+    /**
+     * As {@link #refine(GrayU8, FilledBar, boolean, boolean)} from a coarse level's bar (issue 16): a
+     * bar of two coarse pixels a module has its angle and extent only roughly, and the second pass
+     * lays its profiles out from the bar (their direction and span), so a rough bar moves the result.
+     * Here the second pass is laid out from the first pass's own rectangle (its lines' corners) instead:
+     * what a full-resolution bar would have given, without measuring one.
+     */
+    public Result refineFromCoarse(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) { return refine(g, bar, light, glareGuards, true); }
+
+    private Result refine(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards, boolean reseat) {
         guards = glareGuards;
         double ca = Math.cos(bar.theta()), sa = Math.sin(bar.theta());
         double cx = bar.cx(), cy = bar.cy(), hl = bar.length() / 2, hw = bar.width() / 2;
@@ -98,6 +116,27 @@ public final class EdgeRefiner {
         double[] widths = new double[4];
         int levelN = 0, pts = 0;
         for (int pass = 0; pass < 2; pass++) {
+            if (pass == 1 && reseat && !(lost[0] || lost[1] || lost[2] || lost[3])) {
+                // The first pass's rectangle: centre, axis and extents for the second pass's layout.
+                double sx = 0, sy = 0;
+                for (int i = 0; i < 4; i++) {
+                    double[] p = intersect(lines[CORNER_EDGES[i][0]], lines[CORNER_EDGES[i][1]], seat[i]);
+                    if (p == null) return null;
+                    sx += p[0]; sy += p[1];
+                }
+                double ax = 0, ay = 0;
+                for (int k = 0; k <= 2; k += 2) {
+                    double[] l = lines[k];
+                    double sign = l[2] * ca + l[3] * sa >= 0 ? 1 : -1;
+                    ax += sign * l[2]; ay += sign * l[3];
+                }
+                double an = Math.hypot(ax, ay);
+                if (an > 0) { ca = ax / an; sa = ay / an; }
+                cx = sx / 4; cy = sy / 4;
+                hl = (dist(seat[0], seat[1]) + dist(seat[3], seat[2])) / 4;
+                hw = (dist(seat[0], seat[3]) + dist(seat[1], seat[2])) / 4;
+                module = 2 * hl / 7;
+            }
             fgSum = 0; bgSum = 0; rmsSum = 0; levelN = 0; pts = 0;
             for (int k = 0; k < 4; k++) {
                 double nx, ny, dist, half;
@@ -118,7 +157,10 @@ public final class EdgeRefiner {
                     dist = s;
                 } else { ox = cx + dist * nx; oy = cy + dist * ny; }
                 // About three profiles per module along the edge: more adds time, not accuracy.
-                int n = (int) Math.max(6, Math.min(px.length, Math.round(2 * half * 0.8 * 3 / module)));
+                // From a coarse bar the first pass only places the lines the second is centred on: half the profiles, half the samples.
+                boolean sparse = reseat && pass == 0;
+                int n = (int) Math.max(6, Math.min(px.length, Math.round(2 * half * 0.8 * (sparse ? 1.5 : 3) / module)));
+                sampleStep = sparse ? 2 : 1;
                 int got = 0, clipped = 0;
                 double widthSum = 0;
                 double span = 0.8 * half - 0.5 * module;
@@ -168,6 +210,7 @@ public final class EdgeRefiner {
                 pts += (int) line[5];
             }
         }
+        sampleStep = 1;
         int rebuilt = guards ? rebuildWashedEdge(lines, washed, cx, cy) : -1;
         for (int k = 0; k < 4; k++) if (lost[k] && rebuilt != k) return null;
         // A rebuilt edge's profiles saw glare, not blur: its width says nothing about how blurred the marker is.
@@ -211,7 +254,7 @@ public final class EdgeRefiner {
      * is not at the outside level.
      */
     private double[] edgeAlong(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase, double[] out) {
-        double reach = 0.6 * module, step = Math.max(0.1, Math.min(0.25, module / 20));
+        double reach = 0.6 * module, step = sampleStep * Math.max(0.1, Math.min(0.25, module / 20));
         int m = (int) Math.ceil(2 * reach / step);
         // Sample positions -reach + (j + phase)·step: the phase differs from profile to profile, so the
         // discretisation error of the integral averages out along the edge instead of biasing it.
@@ -287,7 +330,7 @@ public final class EdgeRefiner {
      */
     double interiorEdge(GrayU8 g, double bx, double by, double nx, double ny, double module, boolean light, double phase) {
         boolean was = guards;
-        guards = true; interior = true;
+        guards = true; interior = true; sampleStep = 1;
         try {
             double[] e = edgeAlong(g, bx, by, nx, ny, module, light, phase, interiorOut);
             return e == null || e[4] != 0 ? Double.NaN : e[0];

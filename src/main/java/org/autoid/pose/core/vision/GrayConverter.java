@@ -86,13 +86,23 @@ public final class GrayConverter {
         for (int i = 0; i < 256; i++) hist[i] = h[i] + h[256 + i] + h[512 + i] + h[768 + i];
     }
 
-    /** Converts only the rectangle [x0, x1) × [y0, y1) of {@code src} into the same place of {@code dst}. */
-    public static void convertRegion(RgbU8 src, GrayU8 dst, int x0, int y0, int x1, int y1) {
+    /**
+     * Converts only the rectangle [x0, x1) × [y0, y1) of {@code src} into the same place of {@code dst};
+     * returns the brightest gray value written (0 for an empty rectangle): whether light at clipping lies
+     * there, which a coarse level's histogram can miss between its samples.
+     */
+    public static int convertRegion(RgbU8 src, GrayU8 dst, int x0, int y0, int x1, int y1) {
         byte[] s = src.data, d = dst.data;
+        int max = 0;
         for (int y = y0; y < y1; y++) {
             int si = src.offset + y * src.stride + 3 * x0, di = dst.offset + y * dst.stride + x0, end = di + (x1 - x0);
-            for (; di < end; di++, si += 3) d[di] = (byte) gray(s, si);
+            for (; di < end; di++, si += 3) {
+                int g = gray(s, si);
+                d[di] = (byte) g;
+                max = Math.max(max, g);
+            }
         }
+        return max;
     }
 
     /** Histogram of a gray image (for frames that arrive gray). */

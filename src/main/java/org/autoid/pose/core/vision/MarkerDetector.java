@@ -92,6 +92,22 @@ public final class MarkerDetector {
      */
     private static final int COARSE_WIDTH = 213, COARSE_MIN_WIDTH_STEPPED = 1280;
     /**
+     * Issue 16 (p16w): frames from 640 to 1279 px wide are searched first at step 4 (640×480: a 160×120
+     * image, the paper rig's module ≈ 2.2 coarse pixels) as a plain scan, then at step 2 exactly as
+     * before, then at full resolution; frames from 320 px (320×240) first at step 2 as a plain scan, then
+     * at full resolution exactly as before. A candidate of these levels is refined with the second pass
+     * laid out from the first's rectangle ({@link EdgeRefiner#refineFromCoarse}), and a level hands the
+     * frame on when light at clipping lies in its histogram or in a candidate's full-resolution window.
+     * {@code STEP_VGA = 2} and {@code COARSE_MIN_WIDTH_QVGA = 640} give back the searches of before.
+     */
+    static final int STEP_VGA = 4, COARSE_MIN_WIDTH_QVGA = 320;
+    /** Light at or next to clipping (as {@link #glare}): a plain-scan level's window with such a pixel hands the frame on. */
+    private static final int GLARE_LEVEL = 245;
+    /** Set while a plain-scan level (no glare paths) runs. */
+    private boolean plainLevel;
+    /** A plain-scan level met light at clipping in a candidate's window: it stops, and the next level searches the frame. */
+    private boolean handOn;
+    /**
      * How far beyond the marker's rectangle (modules) the full-resolution readers look, at most:
      * the edge fit ±0.6 module around each edge and its glare guard 1 module out, the cell reader's
      * quiet zone samples at ±2.25 (0.75 beyond the long edges), the blur model's region ±4 × ±2.2,
@@ -124,17 +140,21 @@ public final class MarkerDetector {
         proposals.clear();
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
         long[] coarseNanos = null;
-        if (frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4) {
-            // Coarsest first (step ≈ width / 213 from 1280 px); nothing there, or glare in view → step 2; then full resolution.
-            int first = firstCoarseStep(frame.width, frame.height);
+        int first = firstCoarseStep(frame.width, frame.height);
+        if (first > 0) {
+            // Coarsest first (step 4 at 640 px, ≈ width / 213 from 1280 px); nothing there, or glare in view → step 2;
+            // then full resolution. Below 640 px step 2 is the plain first level, glare and the rest left to full resolution.
+            boolean large = frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4;
             for (int level = 0, step = first; level < 2; level++, step = 2) {
-                DetectionResult r = detectCoarse(frame, level, step, step == 2);
+                DetectionResult r = detectCoarse(frame, level, step, step == 2 && large);
                 coarseNanos = add(coarseNanos, r.stageNanos());
+                lastStep = step;
                 if (r.found()) return level == 0 ? r : withNanos(r, coarseNanos);
                 proposals.clear(); // the next level finds them again, in its own pixels
                 if (step == 2) break;
             }
         }
+        lastStep = 1;
         long t0 = System.nanoTime();
         GrayConverter.convert(frame, gray, hist);
         long t1 = System.nanoTime();
@@ -142,9 +162,16 @@ public final class MarkerDetector {
         return coarseNanos == null ? r : withNanos(r, add(coarseNanos, r.stageNanos()));
     }
 
-    /** The step of the coarsest level searched in a frame of this size (frames of 640×480 and more). */
+    /** The step of the level whose search gave the last colour frame's result (1: full resolution). */
+    private int lastStep = 1;
+
+    int lastLevelStep() { return lastStep; }
+
+    /** The step of the coarsest level searched in a frame of this size (frames of 320×240 and more; 0: none). */
     static int firstCoarseStep(int width, int height) {
-        return width < COARSE_MIN_WIDTH_STEPPED ? 2 : Math.max(2, Math.min(width / COARSE_WIDTH, height / 120));
+        if (width >= COARSE_MIN_WIDTH && height >= COARSE_MIN_WIDTH * 3 / 4)
+            return width < COARSE_MIN_WIDTH_STEPPED ? STEP_VGA : Math.max(2, Math.min(width / COARSE_WIDTH, height / 120));
+        return width >= COARSE_MIN_WIDTH_QVGA && height >= COARSE_MIN_WIDTH_QVGA * 3 / 4 ? 2 : 0;
     }
 
     private static long[] add(long[] sum, long[] n) {
@@ -176,8 +203,9 @@ public final class MarkerDetector {
             this.coarse[level] = coarse = new GrayU8(frame.width / step, frame.height / step);
         GrayConverter.convertDecimated(frame, step, coarse, hist, histScratch);
         nanos[0] += System.nanoTime() - t;
-        // Light at clipping, counted in coarse pixels: coarser than step 2 one pixel is as many frame pixels as three at step 2.
-        glareInView = glare(coarse, step <= 2 ? 3 : 1);
+        // Light at clipping, counted in coarse pixels: on a plain-scan level one pixel is enough (at steps 4–9 one is as many
+        // frame pixels as three at step 2; at 320×240 step 2 hands any glare to full resolution, which counts every pixel).
+        glareInView = glare(coarse, full ? 3 : 1);
         // Glare in view: the threshold ladder and the second path may be needed, and they run at step 2.
         // A plain scan here could find only an unglared marker beside it and end the search (measured:
         // real-light at 640×480 read 33 % instead of 85 % that way), so the frame goes to step 2 as before.
@@ -191,16 +219,23 @@ public final class MarkerDetector {
         Polarity[] order = polarityOrder;
         fineFrame = frame;
         coarseStep = step;
+        plainLevel = !full;
+        handOn = false;
         try {
             for (Polarity p : order) {
                 scan(coarse, p, choice.value(), null, choice.method(), found, rej, candidates, nanos);
-                if (!found.isEmpty()) break;
+                if (!found.isEmpty() || handOn) break;
             }
             if (glareInView && full) glareScans(coarse, order, choice, found, rej, candidates, nanos);
         } finally {
             fineFrame = null;
             coarseStep = 1;
+            plainLevel = false;
         }
+        // Light at clipping in a candidate's window that the coarse samples missed: the glare paths may be needed.
+        boolean handedOn = handOn;
+        handOn = false;
+        if (handedOn) return new DetectionResult(List.of(), choice, false, candidates[0], List.of(), nanos);
         // The second path: where nothing was found, or glare is in view (it may hide a marker next to
         // one found). A clean frame with its marker found never runs it: a rejected candidate there
         // is a side face's foreshortened marker.
@@ -282,7 +317,7 @@ public final class MarkerDetector {
         nanos[2] += t2 - t;
         double minArea = 0.75 * 18 * cfg.minModulePx() * cfg.minModulePx();
         double maxArea = cfg.maxAreaFraction() * g.width * g.height;
-        for (int c = 0; c < pcs.count(); c++) {
+        for (int c = 0; c < pcs.count() && !handOn; c++) {
             int a = pcs.area(c);
             if (a < minArea || a > maxArea) continue;
             if (pcs.minX(c) <= 0 || pcs.minY(c) <= 0 || pcs.maxX(c) >= g.width - 1 || pcs.maxY(c) >= g.height - 1) continue;
@@ -337,15 +372,23 @@ public final class MarkerDetector {
             double hx = cs * bar.length() / 2 + sn * bar.width() / 2 + grow, hy = sn * bar.length() / 2 + cs * bar.width() / 2 + grow;
             int wx0 = Math.max(0, (int) (bar.cx() - hx)), wy0 = Math.max(0, (int) (bar.cy() - hy));
             int wx1 = Math.min(gray.width, (int) (bar.cx() + hx) + 1), wy1 = Math.min(gray.height, (int) (bar.cy() + hy) + 1);
-            GrayConverter.convertRegion(fineFrame, gray, wx0, wy0, wx1, wy1);
+            int brightest = GrayConverter.convertRegion(fineFrame, gray, wx0, wy0, wx1, wy1);
+            if (plainLevel && brightest >= GLARE_LEVEL) { handOn = true; return null; }
+            // Below 1280 px the first level's bar has two coarse pixels a module: the edge fit lays its second pass out anew.
+            fromCoarse = gray.width < COARSE_MIN_WIDTH_STEPPED && s > (gray.width < COARSE_MIN_WIDTH ? 1 : 2);
         }
-        return read(g, bar, light, method, rej, false);
+        try {
+            return read(g, bar, light, method, rej, false);
+        } finally { fromCoarse = false; }
     }
+
+    /** Set while a candidate of a first level below 1280 px is read: its edge fit starts from a bar of two coarse pixels a module. */
+    private boolean fromCoarse;
 
     /** Refines the outer rectangle around a bar hypothesis and reads the cells: a marker, or null with the reason in {@code rej}. */
     private MarkerObservation read(GrayU8 g, FilledBar bar, boolean light, ThresholdSelector.Method method, List<Rejection> rej, boolean second) {
         double tol = cfg.aspectTolerance();
-        EdgeRefiner.Result edges = refiner.refine(g, bar, light, glareInView);
+        EdgeRefiner.Result edges = fromCoarse ? refiner.refineFromCoarse(g, bar, light, glareInView) : refiner.refine(g, bar, light, glareInView);
         if (edges == null) return reject(rej, bar, "outer edges not found");
         double[] k = edges.corners();
         double refinedAspect = MarkerCorners.aspect(k);

@@ -18,12 +18,15 @@ import static org.assertj.core.api.Assertions.assertThat;
  * filled with a 0/255 checkerboard before each frame (anything read outside a window is that
  * garbage) and once with it holding the whole frame's gray; the markers and the rejections must
  * be the same to the last bit. Suites with blur (the blur model's region) and glare (the guards,
- * the ladder, the second path) are in, at 640×480 (step 2) and 1280×720 (step 6, then 2; glare: step 2).
+ * the ladder, the second path) are in, at 320×240 (step 2, then full), 640×480 (step 4, then 2) and 1280×720
+ * (step 6, then 2; glare: step 2).
  */
 class CoarseWindowTest {
     @ParameterizedTest(name = "{0} at {1}x{2}")
     @CsvSource({"nominal,640,480,8", "motion-blur,640,480,8", "highlight,640,480,8", "highlight-cells,640,480,100",
-            "gradient-shadow,640,480,6", "dark-polarity,640,480,6", "real-light,640,480,6", "nominal,1280,720,6", "motion-blur,1280,720,5"})
+            "gradient-shadow,640,480,6", "dark-polarity,640,480,6", "real-light,640,480,6", "nominal,1280,720,6", "motion-blur,1280,720,5",
+            // 320×240: step 2 first since p16w (a plain scan; glare goes to full resolution).
+            "nominal,320,240,8", "highlight,320,240,8", "real-light,320,240,6", "dark-polarity,320,240,6"})
     void windowsHoldEveryPixelTheReadersLookAt(String suite, int w, int h, int count) {
         MarkerDetector garbage = new MarkerDetector(), whole = new MarkerDetector();
         int compared = 0, found = 0;
