@@ -64,23 +64,26 @@ public final class GrayConverter {
         Arrays.fill(h, 0, SCRATCH, 0);
         byte[] s = src.data, d = dst.data;
         int p = 3 * step, rowStep = step * src.stride;
+        int w = dst.width, w4 = w & ~3;
         for (int y = 0; y < dst.height; y++) {
-            int si = src.offset + y * rowStep, di = dst.offset + y * dst.stride, end = di + dst.width;
-            for (; di + 3 < end; di += 4, si += 4 * p) {
+            int row = src.offset + y * rowStep, drow = dst.offset + y * dst.stride;
+            // One counter (x): the indices are linear in it, so the JIT can drop their bounds checks.
+            for (int x = 0; x < w4; x += 4) {
+                int si = row + x * p, di = drow + x;
                 int g0 = gray(s, si), g1 = gray(s, si + p), g2 = gray(s, si + 2 * p), g3 = gray(s, si + 3 * p);
                 d[di] = (byte) g0;
                 d[di + 1] = (byte) g1;
                 d[di + 2] = (byte) g2;
                 d[di + 3] = (byte) g3;
-                h[g0]++;
-                h[256 + g1]++;
-                h[512 + g2]++;
-                h[768 + g3]++;
+                h[g0 & 255]++;
+                h[256 + (g1 & 255)]++;
+                h[512 + (g2 & 255)]++;
+                h[768 + (g3 & 255)]++;
             }
-            for (; di < end; di++, si += p) {
-                int g = gray(s, si);
-                d[di] = (byte) g;
-                h[g]++;
+            for (int x = w4; x < w; x++) {
+                int g = gray(s, row + x * p);
+                d[drow + x] = (byte) g;
+                h[g & 255]++;
             }
         }
         for (int i = 0; i < 256; i++) hist[i] = h[i] + h[256 + i] + h[512 + i] + h[768 + i];
