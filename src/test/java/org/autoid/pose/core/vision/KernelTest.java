@@ -36,6 +36,27 @@ class KernelTest {
     }
 
     @Test
+    void regionGrayWritesOnlyItsRectangleAndReturnsItsBrightestValue() {
+        // The coarse levels' glare check (issue 16, p16w): the window's brightest gray value, not the frame's.
+        java.util.SplittableRandom rng = new java.util.SplittableRandom(17);
+        byte[] data = new byte[12 * 40 + 3];
+        rng.nextBytes(data);
+        RgbU8 c = new RgbU8(data, 12, 12, 40, 3);
+        GrayU8 full = new GrayU8(12, 12), g = new GrayU8(12, 12);
+        GrayConverter.convert(c, full, null);
+        java.util.Arrays.fill(g.data, (byte) 7);
+        int max = GrayConverter.convertRegion(c, g, 2, 3, 9, 8), expected = 0;
+        for (int y = 0; y < 12; y++)
+            for (int x = 0; x < 12; x++) {
+                boolean inside = x >= 2 && x < 9 && y >= 3 && y < 8;
+                assertThat(g.get(x, y)).as("pixel %d,%d", x, y).isEqualTo(inside ? full.get(x, y) : 7);
+                if (inside) expected = Math.max(expected, full.get(x, y));
+            }
+        assertThat(max).isEqualTo(expected);
+        assertThat(GrayConverter.convertRegion(c, g, 4, 4, 4, 9)).isZero();
+    }
+
+    @Test
     void decimatedGrayIsEveryStepthPixelOfEveryStepthRowWithItsHistogram() {
         // 23 x 14 with a pseudo-random colour per pixel, a row stride with padding, steps 1 to 6.
         java.util.SplittableRandom rng = new java.util.SplittableRandom(16);
