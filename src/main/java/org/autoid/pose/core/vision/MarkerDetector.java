@@ -83,12 +83,9 @@ public final class MarkerDetector {
     /**
      * From 1280 px wide the coarsest image is about this wide: 1280×720 is searched at step 6,
      * 1920×1080 at 9, so the paper rig's 5 mm module is ≈ 2.9 coarse pixels (found from 2.2 up).
-     * Narrower frames start at step 2 (640×480: module ≈ 4.3 coarse pixels). Step 3 at 640×480
-     * saved ≈ 0.04 ms but moved the 640×480 accuracy figures (a few for the worse, from the
-     * coarser starting bar), so 640×480 keeps step 2 and its figures to the bit; step 4 (n16, with
-     * the bar measured again at full resolution) read one wrong side in 500 highlight-cells scenes
-     * and saved nothing beyond the spread, and a step-2 first level at 320×240 saved nothing either
-     * (docs/performance.md, "Third pass").
+     * Narrower frames: {@link #STEP_VGA}. (n16's step 4 measured the bar again at full resolution,
+     * which cost back its gain, and read one wrong side in 500 highlight-cells scenes;
+     * docs/performance.md, "Third pass" and "Fourth pass".)
      */
     private static final int COARSE_WIDTH = 213, COARSE_MIN_WIDTH_STEPPED = 1280;
     /**
