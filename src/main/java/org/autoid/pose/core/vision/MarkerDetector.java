@@ -218,6 +218,7 @@ public final class MarkerDetector {
         coarseStep = step;
         plainLevel = !full;
         handOn = false;
+        int blurKept = blurFailures.size();
         try {
             for (Polarity p : order) {
                 scan(coarse, p, choice.value(), null, choice.method(), found, rej, candidates, nanos);
@@ -229,6 +230,10 @@ public final class MarkerDetector {
             coarseStep = 1;
             plainLevel = false;
         }
+        // A blur reading that failed from a first level's edge fit (below 1280 px) is tried again by the next level, from the
+        // fit of its own bar: one motion-blur scene in 1000 at 320×240 read only that way. (No allocation: frames without one pay nothing.)
+        if (!full && frame.width < COARSE_MIN_WIDTH_STEPPED && found.isEmpty())
+            while (blurFailures.size() > blurKept) blurFailures.remove(blurFailures.size() - 1);
         // Light at clipping in a candidate's window that the coarse samples missed: the glare paths may be needed.
         boolean handedOn = handOn;
         handOn = false;
