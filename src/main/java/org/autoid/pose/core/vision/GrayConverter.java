@@ -64,35 +64,48 @@ public final class GrayConverter {
         Arrays.fill(h, 0, SCRATCH, 0);
         byte[] s = src.data, d = dst.data;
         int p = 3 * step, rowStep = step * src.stride;
+        int w = dst.width, w4 = w & ~3;
         for (int y = 0; y < dst.height; y++) {
-            int si = src.offset + y * rowStep, di = dst.offset + y * dst.stride, end = di + dst.width;
-            for (; di + 3 < end; di += 4, si += 4 * p) {
+            int row = src.offset + y * rowStep, drow = dst.offset + y * dst.stride;
+            // One counter (x): the indices are linear in it, so the JIT can drop their bounds checks.
+            for (int x = 0; x < w4; x += 4) {
+                int si = row + x * p, di = drow + x;
                 int g0 = gray(s, si), g1 = gray(s, si + p), g2 = gray(s, si + 2 * p), g3 = gray(s, si + 3 * p);
                 d[di] = (byte) g0;
                 d[di + 1] = (byte) g1;
                 d[di + 2] = (byte) g2;
                 d[di + 3] = (byte) g3;
-                h[g0]++;
-                h[256 + g1]++;
-                h[512 + g2]++;
-                h[768 + g3]++;
+                h[g0 & 255]++;
+                h[256 + (g1 & 255)]++;
+                h[512 + (g2 & 255)]++;
+                h[768 + (g3 & 255)]++;
             }
-            for (; di < end; di++, si += p) {
-                int g = gray(s, si);
-                d[di] = (byte) g;
-                h[g]++;
+            for (int x = w4; x < w; x++) {
+                int g = gray(s, row + x * p);
+                d[drow + x] = (byte) g;
+                h[g & 255]++;
             }
         }
         for (int i = 0; i < 256; i++) hist[i] = h[i] + h[256 + i] + h[512 + i] + h[768 + i];
     }
 
-    /** Converts only the rectangle [x0, x1) × [y0, y1) of {@code src} into the same place of {@code dst}. */
-    public static void convertRegion(RgbU8 src, GrayU8 dst, int x0, int y0, int x1, int y1) {
+    /**
+     * Converts only the rectangle [x0, x1) × [y0, y1) of {@code src} into the same place of {@code dst};
+     * returns the brightest gray value written (0 for an empty rectangle): whether light at clipping lies
+     * there, which a coarse level's histogram can miss between its samples.
+     */
+    public static int convertRegion(RgbU8 src, GrayU8 dst, int x0, int y0, int x1, int y1) {
         byte[] s = src.data, d = dst.data;
+        int max = 0;
         for (int y = y0; y < y1; y++) {
             int si = src.offset + y * src.stride + 3 * x0, di = dst.offset + y * dst.stride + x0, end = di + (x1 - x0);
-            for (; di < end; di++, si += 3) d[di] = (byte) gray(s, si);
+            for (; di < end; di++, si += 3) {
+                int g = gray(s, si);
+                d[di] = (byte) g;
+                max = Math.max(max, g);
+            }
         }
+        return max;
     }
 
     /** Histogram of a gray image (for frames that arrive gray). */
