@@ -27,7 +27,7 @@ public record SheetView(int width, int height, List<MarkerObservation> detected,
 
     /** Detects the markers in {@code image} and identifies them on {@code sheet}. The detector is not thread-safe: one per thread. */
     public static SheetView detect(MarkerDetector detector, CalibrationSheet sheet, RgbU8 image, double sheetZ) {
-        List<MarkerObservation> found = detector.detect(image).markers();
+        List<MarkerObservation> found = detector.detectEveryMarker(image).markers();
         return new SheetView(image.width, image.height, found, SheetMatcher.match(sheet, found), sheetZ);
     }
 

@@ -161,6 +161,21 @@ public final class MarkerDetector {
         return coarseNanos == null ? r : withNanos(r, add(coarseNanos, r.stageNanos()));
     }
 
+    /**
+     * Every marker in view, searched at full resolution only: no coarse level that returns once it has found some.
+     * For a calibration sheet, where every marker counts and time does not (a step-4 first level at 640×480 found
+     * one of a tilted sheet's markers and stopped: CameraCalibratorTest).
+     */
+    public DetectionResult detectEveryMarker(RgbU8 frame) {
+        forgetBlurFailures();
+        proposals.clear();
+        if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
+        lastStep = 1;
+        long t0 = System.nanoTime();
+        GrayConverter.convert(frame, gray, hist);
+        return detectGray(gray, System.nanoTime() - t0);
+    }
+
     /** The step of the level whose search gave the last colour frame's result (1: full resolution). */
     private int lastStep = 1;
 

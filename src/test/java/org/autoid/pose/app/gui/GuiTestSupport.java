@@ -109,9 +109,20 @@ abstract class GuiTestSupport {
      * and a button below the fold is not clickable even though a user would simply scroll to it.
      */
     static void click(FxRobot robot, Node node) {
-        fxRun(() -> scrollIntoView(node));
-        waitUntil("the button to be in view", 10, () -> inView(node));
-        robot.clickOn(node);
+        // the panel may grow again between the check and the click (a PML or reader line appearing), moving the node
+        // out of view: TestFX then refuses the click (bounds not visible), and the user would scroll again, so do we
+        long deadline = System.nanoTime() + 60_000_000_000L;
+        while (true) {
+            fxRun(() -> scrollIntoView(node));
+            waitUntil("the button to be in view", 60, () -> inView(node));
+            try {
+                robot.clickOn(node);
+                return;
+            } catch (RuntimeException e) {
+                boolean moved = e.getCause() instanceof org.testfx.service.locator.BoundsLocatorException;
+                if (!moved || System.nanoTime() > deadline) throw e;
+            }
+        }
     }
 
     private static void scrollIntoView(Node node) {
