@@ -88,7 +88,9 @@ public final class RegionSearch {
         wholeNext = false;
         lastWasRegions = r != null;
         if (r == null) {
-            r = full.detect(frame);
+            // every marker in view: a coarse first level returns once it has found some, and a box of a smaller class
+            // put down beside larger ones was then not seen for seconds (640x480, step 4: 268 and 305 frames)
+            r = full.detectEveryMarker(frame);
             sinceFull = 0;
         } else sinceFull++;
         predictor.observe(r);

@@ -37,6 +37,25 @@ class RegionSearchTest {
         return out;
     }
 
+    /**
+     * A whole frame finds every marker in view, not only the first level's: a coarse first level (step 4 at
+     * 640×480, step 2 at 320×240) returns once it has found a marker, and a box of a smaller class beside a larger
+     * one went unseen for seconds in the station (`station --bench --boxes 4 --size 640x480`: 268 and 305 frames).
+     */
+    @org.junit.jupiter.params.ParameterizedTest(name = "{0}x{1}")
+    @org.junit.jupiter.params.provider.CsvSource({"640, 480", "320, 240"})
+    void aWholeFrameFindsASmallerClassesMarkerBesideALargerOne(int w, int h) {
+        CameraParams cam = CameraParams.paperRig().withSize(w, h);
+        var big = SceneSuites.paperBox();
+        var small = org.autoid.pose.core.sim.TableScript.SMALL_BOX;
+        RgbU8 frame = SceneRenderer.renderSeveral(SceneSpec.builder().camera(cam).box(big).boxVisible(false).noiseSigma(2).blurSigma(0.5)
+                .seed(3).build(), List.of(
+                new SceneRenderer.Placed(big, org.autoid.pose.core.geometry.Pose.resting(big, Side.TOP, -0.035, 0.0, 20)),
+                new SceneRenderer.Placed(small, org.autoid.pose.core.geometry.Pose.resting(small, Side.TOP, 0.055, 0.01, 110))), List.of());
+        DetectionResult r = new RegionSearch(DetectorConfig.defaults(), 15).detect(frame);
+        assertThat(r.markers()).as("markers found in the whole frame: %s", r.markers()).hasSize(2);
+    }
+
     @Test
     void regionsFindWhatTheWholeFrameFindsAndTheWholeFrameComesOnSchedule() {
         List<RgbU8> frames = sliding(Side.values()[2], 35);
@@ -120,7 +139,7 @@ class RegionSearchTest {
         assertThat(search.detect(a.get(1)).found()).isTrue();
         assertThat(search.lastWasRegions()).isTrue();
         // Another box elsewhere: nothing where the last marker was, so the same frame is searched whole.
-        MarkerObservation there = new MarkerDetector().detect(b.get(0)).markers().get(0), was = new MarkerDetector().detect(a.get(1)).markers().get(0);
+        MarkerObservation there = new MarkerDetector().detectEveryMarker(b.get(0)).markers().get(0), was = new MarkerDetector().detect(a.get(1)).markers().get(0);
         assertThat(Math.hypot(there.u() - was.u(), there.v() - was.v())).as("the other box is outside the last marker's region").isGreaterThan(12 * was.modulePx());
         DetectionResult r = search.detect(b.get(0));
         assertThat(search.lastWasRegions()).isFalse();
