@@ -135,9 +135,7 @@ public final class MarkerDetector {
     public int[] lastHistogram() { return hist; }
 
     public DetectionResult detect(RgbU8 frame) {
-        forgetBlurFailures();
-        proposals.clear();
-        if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
+        begin(frame);
         long[] coarseNanos = null;
         int first = firstCoarseStep(frame.width, frame.height);
         if (first > 0) {
@@ -153,23 +151,29 @@ public final class MarkerDetector {
                 if (step == 2) break;
             }
         }
-        lastStep = 1;
-        long t0 = System.nanoTime();
-        GrayConverter.convert(frame, gray, hist);
-        long t1 = System.nanoTime();
-        DetectionResult r = detectGray(gray, t1 - t0);
+        DetectionResult r = atFullResolution(frame);
         return coarseNanos == null ? r : withNanos(r, add(coarseNanos, r.stageNanos()));
     }
 
     /**
      * Every marker in view, searched at full resolution only: no coarse level that returns once it has found some.
-     * For a calibration sheet, where every marker counts and time does not (a step-4 first level at 640×480 found
-     * one of a tilted sheet's markers and stopped: CameraCalibratorTest).
+     * For a calibration sheet and for the station's whole frames, where every marker counts (a step-4 first level at
+     * 640×480 found one of a tilted sheet's markers and stopped, and missed a smaller box beside larger ones).
      */
     public DetectionResult detectEveryMarker(RgbU8 frame) {
+        begin(frame);
+        return atFullResolution(frame);
+    }
+
+    /** A new frame: last frame's blur failures and proposals forgotten, the gray image sized to it. */
+    private void begin(RgbU8 frame) {
         forgetBlurFailures();
         proposals.clear();
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
+    }
+
+    /** The paper's pipeline on the whole frame's full-resolution gray (§4.1–4.6). */
+    private DetectionResult atFullResolution(RgbU8 frame) {
         lastStep = 1;
         long t0 = System.nanoTime();
         GrayConverter.convert(frame, gray, hist);
@@ -494,7 +498,7 @@ public final class MarkerDetector {
             String why2 = newPathCheck(g, corners, r.bits(), light, edges);
             if (why2 != null) return reject(rej, bar, why2);
         }
-        double[] centre = centreOf(corners);
+        double[] centre = MarkerCorners.centre(corners, this.centre);
         if (centre == null) return reject(rej, bar, "diagonals do not cross");
         double angle = axisAngle(corners, centre);
         double module = MarkerCorners.modulePx(k);
@@ -688,7 +692,7 @@ public final class MarkerDetector {
     private final int[] levelCandidates = new int[1];
     private final long[] levelNanos = new long[DetectionResult.STAGES.length];
     private final Homography homography = new Homography();
-    private final double[] reversedCorners = new double[8], diagonal1 = new double[4], diagonal2 = new double[4], centre = new double[2];
+    private final double[] reversedCorners = new double[8], centre = new double[2];
 
     private static <T> List<T> cleared(List<T> l) { l.clear(); return l; }
 
@@ -704,19 +708,6 @@ public final class MarkerDetector {
         double[] c = reversedCorners;
         c[0] = k[4]; c[1] = k[5]; c[2] = k[6]; c[3] = k[7]; c[4] = k[0]; c[5] = k[1]; c[6] = k[2]; c[7] = k[3];
         return c;
-    }
-
-    /** {@link #diagonalCentre} in the detector's scratch. */
-    private double[] centreOf(double[] k) {
-        diagonal1[0] = k[0]; diagonal1[1] = k[1]; diagonal1[2] = k[4] - k[0]; diagonal1[3] = k[5] - k[1];
-        diagonal2[0] = k[2]; diagonal2[1] = k[3]; diagonal2[2] = k[6] - k[2]; diagonal2[3] = k[7] - k[3];
-        return EdgeRefiner.intersect(diagonal1, diagonal2, centre);
-    }
-
-    /** Intersection of the diagonals 0–2 and 1–3: the image of the marker centre under perspective. */
-    static double[] diagonalCentre(double[] k) {
-        double[] d1 = {k[0], k[1], k[4] - k[0], k[5] - k[1]}, d2 = {k[2], k[3], k[6] - k[2], k[7] - k[3]};
-        return EdgeRefiner.intersect(d1, d2);
     }
 
     /**

@@ -58,7 +58,7 @@ public final class MarkerFollower {
     private final double[] edgeOut = new double[4], homographyWork = new double[Homography.WORK];
     // Issue 16: the prediction, the corners, the bits, the diagonals and the cells' homography live here from frame to frame.
     private final double[] predicted = new double[8], corners = new double[8];
-    private final double[] diagonal1 = new double[4], diagonal2 = new double[4], centrePoint = new double[2];
+    private final double[] centrePoint = new double[2];
     private final int[] bits = new int[5];
     private final Homography homography = new Homography();
     private int levelN;
@@ -166,7 +166,7 @@ public final class MarkerFollower {
         double aspect = MarkerCorners.aspect(c), lastAspect = MarkerCorners.aspect(k), newModule = MarkerCorners.modulePx(c);
         if (Math.abs(aspect / lastAspect - 1) > ASPECT_CHANGE || Math.abs(aspect / ASPECT - 1) > 0.22) return fail("aspect %.2f (last %.2f)", aspect, lastAspect);
         if (Math.abs(newModule / module - 1) > MODULE_CHANGE) return fail("module %.2f px (last %.2f)", newModule, module);
-        double[] centre = diagonalCentre(c);
+        double[] centre = MarkerCorners.centre(c, centrePoint);
         if (centre == null) return fail("diagonals do not cross");
         double predU = lu + du, predV = lv + dv;
         if (Math.hypot(centre[0] - predU, centre[1] - predV) > GATE_MODULES * module) return fail("moved beyond the gate");
@@ -178,13 +178,6 @@ public final class MarkerFollower {
         // The one allocation of a followed marker: the result (its constructor copies the corners and bits).
         return new MarkerObservation(last.side(), centre[0], centre[1], MarkerDetector.axisAngle(c, centre), c, newModule,
                 margin * shape * Math.exp(-rms), last.polarity(), last.threshold(), bits, rms);
-    }
-
-    /** {@link MarkerDetector#diagonalCentre} in this follower's scratch: the diagonals 0–2 and 1–3 crossed, the same arithmetic. */
-    private double[] diagonalCentre(double[] k) {
-        diagonal1[0] = k[0]; diagonal1[1] = k[1]; diagonal1[2] = k[4] - k[0]; diagonal1[3] = k[5] - k[1];
-        diagonal2[0] = k[2]; diagonal2[1] = k[3]; diagonal2[2] = k[6] - k[2]; diagonal2[3] = k[7] - k[3];
-        return EdgeRefiner.intersect(diagonal1, diagonal2, centrePoint);
     }
 
     /**
