@@ -19,6 +19,8 @@ final class FieldReads implements FrameAnalyzer.ReadState {
     private final Map<String, Instant> readAt = new HashMap<>();
     private final Map<String, String> departed = new HashMap<>();
     private Instant lastReadAt;
+    /** Read without the lock on every frame (FrameAnalyzer's tracked-frame shortcut); written under it. */
+    private volatile Instant lastArrivalAt;
 
     synchronized void read(Set<TagRead> seen, Instant now) {
         Map<String, Set<Integer>> ants = new HashMap<>();
@@ -35,6 +37,7 @@ final class FieldReads implements FrameAnalyzer.ReadState {
     synchronized void arrived(TagRead tag) {
         departed.remove(tag.epcHex());
         readAt.putIfAbsent(tag.epcHex(), tag.time());
+        if (tag.time() != null && (lastArrivalAt == null || tag.time().isAfter(lastArrivalAt))) lastArrivalAt = tag.time();
         if (tag.antenna() > 0) antennas.putIfAbsent(tag.epcHex(), Set.of(tag.antenna()));
     }
 
@@ -58,6 +61,11 @@ final class FieldReads implements FrameAnalyzer.ReadState {
     @Override
     public synchronized Instant readAt(TagRead tag) {
         return readAt.getOrDefault(tag.epcHex(), tag.time());
+    }
+
+    @Override
+    public Instant lastArrivalAt() {
+        return lastArrivalAt;
     }
 
     @Override

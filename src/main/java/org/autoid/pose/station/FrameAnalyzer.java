@@ -72,6 +72,15 @@ public final class FrameAnalyzer {
         /** The last successful read; null when not known (then every track counts as covered by a read, as before issue 13). */
         Instant lastReadAt();
 
+        /**
+         * The latest arrival of a tag in the field, or null when not kept (then each tag's {@link #arrivedAt} is looked at):
+         * a tracked frame long after it needs no look at the tags (issue 16: that look, cold after the frame period, was
+         * 5–10 µs of a 0.1 ms tracked frame).
+         */
+        default Instant lastArrivalAt() {
+            return null;
+        }
+
         /** Why a tag no longer in the field left ({@code reader offline}), or null for an ordinary departure. */
         default String departureReason(String epcHex) {
             return null;
@@ -97,22 +106,23 @@ public final class FrameAnalyzer {
      * @param poseNanos   time spent on the lookups' answers and matching markers to boxes
      * @param regionsOnly the detector searched only around the expected markers (a tracked frame, {@link RegionSearch})
      * @param identity    the tracker's and binder's frame (tracks, bindings, their events, their cost); null when detection could not run
+     * @param changeNanos of {@code detectNanos}: the change grid and the arrival check that decide whether the frame is searched whole
      */
     public record Analysis(DetectionResult detection, List<TagResult> results, long detectNanos, long poseNanos, boolean regionsOnly,
-                           TableTracker.Step identity) {
+                           TableTracker.Step identity, long changeNanos) {
         public Analysis {
             results = List.copyOf(results);
         }
 
         public Analysis(DetectionResult detection, List<TagResult> results, long detectNanos, long poseNanos) {
-            this(detection, results, detectNanos, poseNanos, false, null);
+            this(detection, results, detectNanos, poseNanos, false, null, 0);
         }
     }
 
     private final CameraParams camera;
     private final RegionSearch detector;
     /** Something changed away from the tracked markers: a box may have come into view (issue 13, docs/station.md). */
-    private final ChangeDetector change = new ChangeDetector();
+    private final ChangeDetector change = ChangeDetector.interleaved();
     private final BoxMatcher matcher;
     private final TableTracker identity;
     /** The last frame's identity step: which tags had a track (a tag that arrived and has none makes the next frame whole). */
@@ -167,9 +177,14 @@ public final class FrameAnalyzer {
      */
     private boolean awaitsItsBox(Frame frame, List<TagRead> field, ReadState reads) {
         if (field.isEmpty() || frame.time() == null) return false;
-        double t = seconds(frame.time());
-        for (TagRead r : field)
-            if (!placedLastFrame(r.epcHex()) && t - seconds(reads.arrivedAt(r)) <= BinderConfig.STATION.arrivalWindowS()) return true;
+        double t = seconds(frame.time()), window = BinderConfig.STATION.arrivalWindowS();
+        Instant latest = reads.lastArrivalAt();
+        if (latest != null && t - seconds(latest) > window) return false;
+        // the arrival's time first: a tag in the field for longer needs no look at the last step's outcomes
+        for (int i = 0, n = field.size(); i < n; i++) {
+            TagRead r = field.get(i);
+            if (t - seconds(reads.arrivedAt(r)) <= window && !placedLastFrame(r.epcHex())) return true;
+        }
         return false;
     }
 
@@ -196,6 +211,7 @@ public final class FrameAnalyzer {
         // view, before the read that names it (else the binder waits a poll); run on every frame, to keep its last grid
         boolean changed = sizeOk && change.changedOutside(image, detector.expected());
         if (sizeOk && (changed || awaitsItsBox(frame, field, reads))) detector.searchWholeFrameNext();
+        long tSearch = System.nanoTime();
         DetectionResult det = sizeOk ? detector.detect(image) : null;
         long tDet = System.nanoTime();
         TagResult[] out = new TagResult[field.size()];
@@ -255,7 +271,7 @@ public final class FrameAnalyzer {
                         o.boundBy() == null ? null : o.boundBy().word);
             }
         }
-        return new Analysis(det, List.of(out), tDet - t0, System.nanoTime() - tDet, sizeOk && detector.lastWasRegions(), step);
+        return new Analysis(det, List.of(out), tDet - t0, System.nanoTime() - tDet, sizeOk && detector.lastWasRegions(), step, tSearch - t0);
     }
 
     private static TagResult.Status status(FramePose fp) {

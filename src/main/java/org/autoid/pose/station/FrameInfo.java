@@ -53,11 +53,12 @@ public record FrameInfo(long seq, Instant time, RgbU8 image, DetectionResult det
      * @param latencyMs from capture to this event (end to end)
      * @param regionsOnly detection searched only around the expected markers (a tracked frame)
      * @param trackMs   of {@code poseMs}: the tracker and binder (issue 13)
+     * @param changeMs  of {@code detectMs}: the change grid and arrival check before the search (issue 16's breakdown)
      */
     public record Timings(double captureMs, double waitMs, double detectMs, double poseMs, double latencyMs, boolean regionsOnly,
-                          double trackMs) {
+                          double trackMs, double changeMs) {
         public Timings(double captureMs, double waitMs, double detectMs, double poseMs, double latencyMs) {
-            this(captureMs, waitMs, detectMs, poseMs, latencyMs, false, 0);
+            this(captureMs, waitMs, detectMs, poseMs, latencyMs, false, 0, 0);
         }
     }
 }

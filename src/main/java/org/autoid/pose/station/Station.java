@@ -397,7 +397,7 @@ public final class Station implements AutoCloseable {
             poller.readSoon(READ_ON_SIGHT_AFTER);
         FrameInfo.Timings tm = new FrameInfo.Timings(f.captureMs(), (tTake - f.captureNanos()) / 1e6, a.detectNanos() / 1e6,
                 a.poseNanos() / 1e6, (System.nanoTime() - f.captureNanos()) / 1e6, a.regionsOnly(),
-                a.identity() == null ? 0 : a.identity().nanos() / 1e6);
+                a.identity() == null ? 0 : a.identity().nanos() / 1e6, a.changeNanos() / 1e6);
         if (a.identity() != null)
             for (org.autoid.pose.core.track.BindingEvent b : a.identity().bindings().events())
                 publish(new TagBindingEvent(f.time(), b.kind() == org.autoid.pose.core.track.BindingEvent.Kind.BOUND ? "bound" : "unbound",

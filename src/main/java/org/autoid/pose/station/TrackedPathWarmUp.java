@@ -32,7 +32,7 @@ public final class TrackedPathWarmUp {
         RgbU8 wide = SceneRenderer.render(SimulatedStation.scene(WIDTH + SLIDE, HEIGHT, 2).toBuilder()
                 .resting(p.side(), p.x(), p.y(), p.yawDeg()).seed(16).build()).image();
         RegionSearch search = new RegionSearch(cfg, Integer.MAX_VALUE);
-        ChangeDetector change = new ChangeDetector();
+        ChangeDetector change = ChangeDetector.interleaved();
         int followed = 0;
         for (int i = 0; i < frames; i++) {
             int phase = i % (2 * SLIDE), x = phase < SLIDE ? phase : 2 * SLIDE - phase;

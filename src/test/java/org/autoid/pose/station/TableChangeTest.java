@@ -30,7 +30,7 @@ class TableChangeTest {
         for (int b = 1; b < SCRIPT.actors().size(); b++) {
             int first = (int) Math.ceil(SCRIPT.actors().get(b).arriveS() * 30 - 1e-9);
             RegionSearch rs = new RegionSearch(DetectorConfig.defaults(), Integer.MAX_VALUE);
-            ChangeDetector cd = new ChangeDetector();
+            ChangeDetector cd = ChangeDetector.interleaved();
             // the boxes already there, tracked over two frames before the new one appears
             for (int i = first - 2; i < first; i++) {
                 cd.changedOutside(frame(i), rs.expected());
@@ -38,7 +38,7 @@ class TableChangeTest {
             }
             assertThat(rs.expected()).as("box %d's predecessors tracked", b).hasSize(b);
             assertThat(cd.changedOutside(frame(first), rs.expected())).as("box %d appears in frame %d", b, first).isTrue();
-            assertThat(cd.changedCells()).isGreaterThan(20);
+            assertThat(cd.changedCells()).as("box %d: changed cells in one row set", b).isGreaterThanOrEqualTo(2 * ChangeDetector.DEFAULT_MIN_CELLS);
         }
     }
 
@@ -49,7 +49,7 @@ class TableChangeTest {
         int from = (int) Math.ceil((dance + 2.8) * 30), to = from + 60;
         assertThat(SCRIPT.handsAt(from / 30.0)).isEmpty();
         RegionSearch rs = new RegionSearch(DetectorConfig.defaults(), Integer.MAX_VALUE);
-        ChangeDetector cd = new ChangeDetector();
+        ChangeDetector cd = ChangeDetector.interleaved();
         int changes = 0;
         for (int i = from; i < to; i++) {
             RgbU8 f = frame(i);

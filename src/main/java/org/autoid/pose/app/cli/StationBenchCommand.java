@@ -88,8 +88,10 @@ final class StationBenchCommand {
                     var t = f.frame().timings();
                     // Columns 4..7: the detector's own stages (gray, threshold, label, localize), to see where a frame's time goes.
                     long[] stages = f.frame().detection() == null ? new long[DetectionResult.STAGES.length] : f.frame().detection().stageNanos();
-                    double[] row = new double[4 + DetectionResult.STAGES.length];
+                    // Column 8: of the detection, the change grid and arrival check before the search.
+                    double[] row = new double[5 + DetectionResult.STAGES.length];
                     row[0] = t.latencyMs(); row[1] = t.detectMs(); row[2] = t.poseMs(); row[3] = t.regionsOnly() ? 1 : 0;
+                    row[4 + DetectionResult.STAGES.length] = t.changeMs();
                     for (int i = 0; i < stages.length && i < DetectionResult.STAGES.length; i++) row[4 + i] = stages[i] / 1e6;
                     samples.add(row);
                     all.incrementAndGet();
@@ -114,6 +116,11 @@ final class StationBenchCommand {
         double[] l = ErrorTable.stats(column(samples, 0)), dt = ErrorTable.stats(column(samples, 1)), ps = ErrorTable.stats(column(samples, 2));
         // Tracked frames (only the regions around the last markers searched) apart from whole-frame searches.
         double[] dTracked = ErrorTable.stats(column(samples, 1, 1)), dWhole = ErrorTable.stats(column(samples, 1, 0));
+        int changeCol = 4 + DetectionResult.STAGES.length;
+        double[] changeTracked = ErrorTable.stats(column(samples, changeCol, 1));
+        List<double[]> trackedRows = samples.stream().filter(r -> r[3] == 1).toList();
+        double[] searchTracked = ErrorTable.stats(trackedRows.isEmpty() ? new double[] {Double.NaN}
+                : trackedRows.stream().mapToDouble(r -> r[1] - r[changeCol]).toArray());
         long tracked = samples.stream().filter(r -> r[3] == 1).count();
         double trackedFraction = samples.isEmpty() ? 0 : (double) tracked / samples.size();
         double processedFps = (s1.processed() - s0.processed()) / secs, capturedFps = (s1.captured() - s0.captured()) / secs;
@@ -132,6 +139,7 @@ final class StationBenchCommand {
             o.put("detect_full_median_ms", dWhole[0]); o.put("detect_full_p95_ms", dWhole[1]);
             for (int i = 0; i < DetectionResult.STAGES.length; i++)
                 o.put("detect_tracked_" + DetectionResult.STAGES[i] + "_median_ms", ErrorTable.stats(column(samples, 4 + i, 1))[0]);
+            o.put("detect_tracked_change_median_ms", changeTracked[0]); o.put("detect_tracked_search_median_ms", searchTracked[0]);
             out.println(new ObjectMapper().writeValueAsString(o));
         } else {
             out.printf(Locale.ROOT, "station bench: %dx%d simulated frames at %.0f fps requested, %.1f s measured (after the tracked path followed %d times and 2 s), %d processors%n",
@@ -146,6 +154,8 @@ final class StationBenchCommand {
             for (int i = 0; i < DetectionResult.STAGES.length; i++)
                 stages.append(String.format(Locale.ROOT, "  %s %.3f", DetectionResult.STAGES[i], ErrorTable.stats(column(samples, 4 + i, 1))[0]));
             out.printf(Locale.ROOT, "%-22s%s   (medians, ms)%n", "      stages", stages);
+            out.printf(Locale.ROOT, "%-22s %10.3f %10.3f   (change grid and arrival check, before the search)%n", "      change", changeTracked[0], changeTracked[1]);
+            out.printf(Locale.ROOT, "%-22s %10.3f %10.3f   (the region search around the tracks)%n", "      search", searchTracked[0], searchTracked[1]);
             out.printf(Locale.ROOT, "%-22s %10.3f %10.3f%n", "    whole-frame search", dWhole[0], dWhole[1]);
             out.printf(Locale.ROOT, "%-22s %10.2f %10.2f%n", "  match+pose", ps[0], ps[1]);
             out.printf(Locale.ROOT, "cpu         %.2f cores used by the process (render beforehand: %.1f ms/frame, not counted)%n", cores, renderMs);

@@ -111,6 +111,7 @@ public final class MarkerFollower {
         // Bounds for the bilinear's four pixels: sample centres at least half a pixel inside the region.
         double bx0 = x0 + 0.5, by0 = y0 + 0.5, bx1 = x1 - 0.501, by1 = y1 - 0.501;
         double reach = REACH_MODULES * module;
+        prefetch(frame, k, reach + 2, x0, y0, x1, y1);
         levelN = 0;
         widthMax = 0;
         double rmsSum = 0;
@@ -294,6 +295,30 @@ public final class MarkerFollower {
             edgeOut[3] = 6 * spread * step;
         }
         return true;
+    }
+
+    /** Kept so the JIT keeps {@link #prefetch}'s reads. */
+    private int touched;
+
+    /**
+     * One read of each cache line of the predicted marker's box (grown by {@code pad}, inside the region) before the
+     * profiles: the frame arrives cold from memory, and these independent reads overlap their misses, where the
+     * profiles, walking across rows, would meet them one after another (issue 16: the edges' 46 µs became 30–33 µs,
+     * this loop included; docs/performance.md).
+     */
+    private void prefetch(RgbU8 f, double[] k, double pad, int x0, int y0, int x1, int y1) {
+        double minX = Math.min(Math.min(k[0], k[2]), Math.min(k[4], k[6])) - pad, maxX = Math.max(Math.max(k[0], k[2]), Math.max(k[4], k[6])) + pad;
+        double minY = Math.min(Math.min(k[1], k[3]), Math.min(k[5], k[7])) - pad, maxY = Math.max(Math.max(k[1], k[3]), Math.max(k[5], k[7])) + pad;
+        int ax = Math.max(x0, (int) minX), bx = Math.min(x1 - 1, (int) maxX), ay = Math.max(y0, (int) minY), by = Math.min(y1 - 1, (int) maxY);
+        if (ax > bx || ay > by) return;
+        byte[] d = f.data;
+        int t = 0;
+        for (int y = ay; y <= by; y++) {
+            int i0 = f.offset + y * f.stride + 3 * ax, i1 = f.offset + y * f.stride + 3 * bx + 2;
+            for (int i = i0; i < i1; i += 64) t += d[i];
+            t += d[i1];
+        }
+        touched = t;
     }
 
     /** Bilinear gray (NTSC weights, as {@link GrayConverter}) at (x, y), pixel centres at +0.5; inside the image. */

@@ -142,5 +142,8 @@ class StationCliTest {
         assertThat(n.get("tracked_fraction").asDouble()).isGreaterThan(0.5);
         for (String stage : new String[] {"gray", "threshold", "label", "localize"})
             assertThat(n.get("detect_tracked_" + stage + "_median_ms").asDouble()).as(stage).isGreaterThan(0).isLessThan(n.get("detect_tracked_p95_ms").asDouble() + 1e-9);
+        // and split in two: the change grid with the arrival check, then the region search
+        for (String part : new String[] {"change", "search"})
+            assertThat(n.get("detect_tracked_" + part + "_median_ms").asDouble()).as(part).isGreaterThan(0).isLessThan(n.get("detect_tracked_p95_ms").asDouble() + 1e-9);
     }
 }

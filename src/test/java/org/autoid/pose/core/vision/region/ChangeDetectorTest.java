@@ -101,6 +101,47 @@ class ChangeDetectorTest {
     }
 
     @Test
+    void readInRowSetsABoxIsSeenInTheFrameItAppearsInWhicheverSetIsRead() {
+        RgbU8 t = table(320, 240, 90);
+        // a dark box face 40 x 60 px (8 x 12 cells, so 2 rows of every set of 6)
+        RgbU8 b = withBox(t, 200, 100, 240, 160, 20, 20, 25);
+        for (int start = 0; start < ChangeDetector.DEFAULT_PHASES; start++) {
+            ChangeDetector cd = ChangeDetector.interleaved();
+            cd.changedOutside(t, List.of());
+            for (int i = 0; i < start; i++) assertThat(cd.changedOutside(t, List.of())).isFalse();
+            assertThat(cd.changedOutside(b, List.of())).as("put down when row set %d is read", start).isTrue();
+            assertThat(cd.changedCells()).as("two rows of 8 cells").isEqualTo(2 * 8);
+            // the other sets have not seen it yet: each finds it once, then nothing changes
+            for (int i = 1; i < ChangeDetector.DEFAULT_PHASES; i++) assertThat(cd.changedOutside(b, List.of())).isTrue();
+            for (int i = 0; i < ChangeDetector.DEFAULT_PHASES; i++) assertThat(cd.changedOutside(b, List.of())).isFalse();
+        }
+    }
+
+    @Test
+    void readInRowSetsWhatATrackedBoxUncoversIsExplainedByWhereItWasWhenThoseRowsWereRead() {
+        RgbU8 t = table(320, 240, 90);
+        RgbU8 atA = withBox(t, 60, 100, 100, 140, 20, 20, 25), atB = withBox(t, 200, 100, 240, 140, 20, 20, 25);
+        List<SearchHint> hintA = List.of(new SearchHint(80, 120, 15)), hintB = List.of(new SearchHint(220, 120, 15));
+        ChangeDetector cd = ChangeDetector.interleaved(), fullOnly = new ChangeDetector();
+        cd.changedOutside(atA, hintA);
+        fullOnly.changedOutside(atA, hintA);
+        for (int i = 0; i < ChangeDetector.DEFAULT_PHASES; i++) assertThat(cd.changedOutside(atA, hintA)).isFalse();
+        // one frame later the tracked box is at B (a fast slide; the grid read whole compares with one frame before)
+        assertThat(cd.changedOutside(atB, hintB)).as("what it uncovered at A lies in the disc it had there").isFalse();
+        assertThat(cd.changedCells()).isZero();
+        // the rule is the old disc, not the row sets: without it the uncovered face at A would count
+        ChangeDetector noMemory = new ChangeDetector();
+        noMemory.changedOutside(atA, List.of());
+        assertThat(noMemory.changedOutside(atB, hintB)).isTrue();
+        // a box put down at C while B is tracked is still a change
+        RgbU8 withC = withBox(atB, 120, 180, 160, 220, 20, 20, 25);
+        boolean seen = false;
+        for (int i = 0; i < ChangeDetector.DEFAULT_PHASES && !seen; i++) seen = cd.changedOutside(withC, hintB);
+        assertThat(seen).isTrue();
+        assertThatThrownBy(() -> new ChangeDetector(40, 3, 1.8, 64, 0)).hasMessageContaining("row sets");
+    }
+
+    @Test
     void aFrameOfAnotherSizeStartsAfreshAndBadSettingsAreRefused() {
         ChangeDetector cd = new ChangeDetector();
         cd.changedOutside(table(320, 240, 90), List.of());
