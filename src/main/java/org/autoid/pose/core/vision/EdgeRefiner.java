@@ -18,10 +18,36 @@ public final class EdgeRefiner {
      * edge glare washed out and that was rebuilt from the other three (0: y = +1.5, 1: x = +3.5,
      * 2: y = −1.5, 3: x = −3.5), or −1.
      */
-    public record Result(double[] corners, double fgLevel, double bgLevel, double rmsPx, int points, double[] edgeWidthPx, int washedEdge) {
+    public static final class Result {
+        final double[] corners = new double[8], edgeWidthPx = new double[4];
+        double fgLevel, bgLevel, rmsPx;
+        int points, washedEdge;
+
+        public double[] corners() { return corners; }
+        public double fgLevel() { return fgLevel; }
+        public double bgLevel() { return bgLevel; }
+        public double rmsPx() { return rmsPx; }
+        public int points() { return points; }
+        public double[] edgeWidthPx() { return edgeWidthPx; }
+        public int washedEdge() { return washedEdge; }
+
         /** The widest of the four edges' mean transition widths (pixels): how far blur spreads an edge. */
         public double maxEdgeWidthPx() { return Math.max(Math.max(edgeWidthPx[0], edgeWidthPx[1]), Math.max(edgeWidthPx[2], edgeWidthPx[3])); }
+
+        private Result copy() {
+            Result r = new Result();
+            System.arraycopy(corners, 0, r.corners, 0, 8);
+            System.arraycopy(edgeWidthPx, 0, r.edgeWidthPx, 0, 4);
+            r.fgLevel = fgLevel; r.bgLevel = bgLevel; r.rmsPx = rmsPx; r.points = points; r.washedEdge = washedEdge;
+            return r;
+        }
     }
+
+    /**
+     * The refiner's own result (issue 16): what {@link #refineScratch} and {@link #refineFromCoarseScratch} return, valid
+     * until this refiner's next refinement. The public methods hand out a copy, which never changes.
+     */
+    private final Result own = new Result();
 
     private final double[] px = new double[256], py = new double[256], edge = new double[5];
     /** Profiles that read a clipped pixel (255 or 0): kept aside, used only if an edge has too few others. */
@@ -93,7 +119,7 @@ public final class EdgeRefiner {
      * stand out are dropped, and one washed-out edge is rebuilt from the other three. Without glare
      * in view none of this runs, so clean frames cost what they did.
      */
-    public Result refine(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) { return refine(g, bar, light, glareGuards, false); }
+    public Result refine(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) { return copy(refine(g, bar, light, glareGuards, false)); }
 
     /**
      * As {@link #refine(GrayU8, FilledBar, boolean, boolean)} from a coarse level's bar (issue 16): a
@@ -102,7 +128,15 @@ public final class EdgeRefiner {
      * Here the second pass is laid out from the first pass's own rectangle (its lines' corners) instead:
      * what a full-resolution bar would have given, without measuring one.
      */
-    public Result refineFromCoarse(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) { return refine(g, bar, light, glareGuards, true); }
+    public Result refineFromCoarse(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) { return copy(refine(g, bar, light, glareGuards, true)); }
+
+    /** As {@link #refine(GrayU8, FilledBar, boolean, boolean)}, into the refiner's own result: valid until its next refinement. */
+    Result refineScratch(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) { return refine(g, bar, light, glareGuards, false); }
+
+    /** As {@link #refineFromCoarse}, into the refiner's own result: valid until its next refinement. */
+    Result refineFromCoarseScratch(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards) { return refine(g, bar, light, glareGuards, true); }
+
+    private static Result copy(Result r) { return r == null ? null : r.copy(); }
 
     private Result refine(GrayU8 g, FilledBar bar, boolean light, boolean glareGuards, boolean reseat) {
         guards = glareGuards;
@@ -113,7 +147,8 @@ public final class EdgeRefiner {
         java.util.Arrays.fill(washed, false);
         java.util.Arrays.fill(lost, false);
         double fgSum = 0, bgSum = 0, rmsSum = 0;
-        double[] widths = new double[4];
+        double[] widths = own.edgeWidthPx;
+        java.util.Arrays.fill(widths, 0);
         int levelN = 0, pts = 0;
         for (int pass = 0; pass < 2; pass++) {
             if (pass == 1 && reseat && !(lost[0] || lost[1] || lost[2] || lost[3])) {
@@ -215,14 +250,16 @@ public final class EdgeRefiner {
         for (int k = 0; k < 4; k++) if (lost[k] && rebuilt != k) return null;
         // A rebuilt edge's profiles saw glare, not blur: its width says nothing about how blurred the marker is.
         if (rebuilt >= 0) widths[rebuilt] = (widths[0] + widths[1] + widths[2] + widths[3] - widths[rebuilt]) / 3;
-        double[] corners = new double[8];
+        double[] corners = own.corners;
         // Corner order: marker (-3.5,-1.5), (3.5,-1.5), (3.5,1.5), (-3.5,1.5).
         for (int i = 0; i < 4; i++) {
             double[] p = intersect(lines[CORNER_EDGES[i][0]], lines[CORNER_EDGES[i][1]], point);
             if (p == null) return null;
             corners[2 * i] = p[0]; corners[2 * i + 1] = p[1];
         }
-        return new Result(corners, fgSum / levelN, bgSum / levelN, Math.sqrt(rmsSum / Math.max(1, pts)), pts, widths, rebuilt);
+        own.fgLevel = fgSum / levelN; own.bgLevel = bgSum / levelN; own.rmsPx = Math.sqrt(rmsSum / Math.max(1, pts));
+        own.points = pts; own.washedEdge = rebuilt;
+        return own;
     }
 
     /**
@@ -242,7 +279,9 @@ public final class EdgeRefiner {
         double d = (k % 2 == 0 ? 3.0 / 7.0 : 7.0 / 3.0) * spacing;
         double nx = -opp[3], ny = opp[2];
         if ((cx - opp[0]) * nx + (cy - opp[1]) * ny < 0) { nx = -nx; ny = -ny; }
-        lines[k] = new double[] {opp[0] + d * nx, opp[1] + d * ny, opp[2], opp[3], opp[4], opp[5]};
+        // In place (the refiner's own line; the other three are read above): no array a frame.
+        double[] l = lines[k];
+        l[0] = opp[0] + d * nx; l[1] = opp[1] + d * ny; l[2] = opp[2]; l[3] = opp[3]; l[4] = opp[4]; l[5] = opp[5];
         return k;
     }
 

@@ -17,7 +17,15 @@ public final class HoleFiller {
     /** Mask width and height including the margin and the wall ring; box origin (margin pixel) in image pixels. */
     private int mw, mh, ox, oy;
 
-    public FilledBar fill(PixelCollections pc, int c) {
+    /** The filled bar of collection c (a new bar). */
+    public FilledBar fill(PixelCollections pc, int c) { return fill(pc, c, new FilledBar()); }
+
+    /** As {@link #fill(PixelCollections, int)}, into this filler's own bar: valid until its next fill (issue 16). */
+    FilledBar fillScratch(PixelCollections pc, int c) { return fill(pc, c, own); }
+
+    private final FilledBar own = new FilledBar();
+
+    private FilledBar fill(PixelCollections pc, int c, FilledBar out) {
         ox = pc.minX(c) - 1; oy = pc.minY(c) - 1;
         mw = pc.maxX(c) - pc.minX(c) + 5; mh = pc.maxY(c) - pc.minY(c) + 5;
         int n = mw * mh;
@@ -46,7 +54,7 @@ public final class HoleFiller {
             a += ra; sx += rsx; sxx += rsxx; sy += ra * y; sxy += rsx * y; syy += ra * y * y;
         }
         double mx = (double) sx / a, my = (double) sy / a;
-        return FilledBar.fromMoments((int) a, holes, mx + ox + 0.5, my + oy + 0.5,
+        return out.setFromMoments((int) a, holes, mx + ox + 0.5, my + oy + 0.5,
                 (double) sxx / a - mx * mx, (double) sxy / a - mx * my, (double) syy / a - my * my);
     }
 

@@ -48,8 +48,23 @@ public final class MarkerDetector {
      * A marker-sized collection the paper's pipeline could not make a marker of (full-resolution
      * bounding box, inclusive): where the second candidate path looks.
      */
-    private record Proposal(int x0, int y0, int x1, int y1, boolean light) {}
-    private final List<Proposal> proposals = new ArrayList<>();
+    private static final class Proposal {
+        private int x0, y0, x1, y1;
+        private boolean light;
+
+        Proposal set(int x0, int y0, int x1, int y1, boolean light) {
+            this.x0 = x0; this.y0 = y0; this.x1 = x1; this.y1 = y1; this.light = light;
+            return this;
+        }
+
+        int x0() { return x0; }
+        int y0() { return y0; }
+        int x1() { return x1; }
+        int y1() { return y1; }
+        boolean light() { return light; }
+    }
+    /** This frame's proposals, slots of {@link #proposalPool} (the detector's own, reused from frame to frame). */
+    private final List<Proposal> proposals = new ArrayList<>(), proposalPool = new ArrayList<>();
     /**
      * Rectangles read per proposal (best per unit edge length first). A large highlight at a corner
      * or a long edge makes the projections' strongest pairs the frame band's end or a cell group;
@@ -124,7 +139,6 @@ public final class MarkerDetector {
 
     /** The polarities scanned, in order (not modified), and the ranking of a frame's markers: made once, not per frame. */
     private final Polarity[] polarityOrder;
-    private static final Comparator<MarkerObservation> BEST_FIRST = Comparator.comparingDouble(MarkerObservation::quality).reversed();
 
     public DetectorConfig config() { return cfg; }
 
@@ -135,24 +149,31 @@ public final class MarkerDetector {
     public int[] lastHistogram() { return hist; }
 
     public DetectionResult detect(RgbU8 frame) {
+        search(frame);
+        return result();
+    }
+
+    /**
+     * The search of {@link #detect(RgbU8)}; what it found is left in the detector's own state (the level's markers,
+     * threshold, rejections, the frame's stage times) for {@link #result} to hand out.
+     */
+    private void search(RgbU8 frame) {
         begin(frame);
-        long[] coarseNanos = null;
         int first = firstCoarseStep(frame.width, frame.height);
         if (first > 0) {
             // Coarsest first (step 4 at 640 px, ≈ width / 213 from 1280 px); nothing there, or glare in view → step 2;
             // then full resolution. Below 640 px step 2 is the plain first level, glare and the rest left to full resolution.
             boolean large = frame.width >= COARSE_MIN_WIDTH && frame.height >= COARSE_MIN_WIDTH * 3 / 4;
             for (int level = 0, step = first; level < 2; level++, step = 2) {
-                DetectionResult r = detectCoarse(frame, level, step, step == 2 && large);
-                coarseNanos = add(coarseNanos, r.stageNanos());
+                boolean found = detectCoarse(frame, level, step, step == 2 && large);
+                addLevelNanos();
                 lastStep = step;
-                if (r.found()) return level == 0 ? r : withNanos(r, coarseNanos);
+                if (found) return;
                 proposals.clear(); // the next level finds them again, in its own pixels
                 if (step == 2) break;
             }
         }
-        DetectionResult r = atFullResolution(frame);
-        return coarseNanos == null ? r : withNanos(r, add(coarseNanos, r.stageNanos()));
+        atFullResolution(frame);
     }
 
     /**
@@ -162,22 +183,25 @@ public final class MarkerDetector {
      */
     public DetectionResult detectEveryMarker(RgbU8 frame) {
         begin(frame);
-        return atFullResolution(frame);
+        atFullResolution(frame);
+        return result();
     }
 
-    /** A new frame: last frame's blur failures and proposals forgotten, the gray image sized to it. */
+    /** A new frame: last frame's blur failures and proposals forgotten, its stage times zero, the gray image sized to it. */
     private void begin(RgbU8 frame) {
         forgetBlurFailures();
         proposals.clear();
+        java.util.Arrays.fill(frameNanos, 0);
         if (gray == null || gray.width != frame.width || gray.height != frame.height) gray = new GrayU8(frame.width, frame.height);
     }
 
     /** The paper's pipeline on the whole frame's full-resolution gray (§4.1–4.6). */
-    private DetectionResult atFullResolution(RgbU8 frame) {
+    private void atFullResolution(RgbU8 frame) {
         lastStep = 1;
         long t0 = System.nanoTime();
         GrayConverter.convert(frame, gray, hist);
-        return detectGray(gray, System.nanoTime() - t0);
+        detectGray(gray, System.nanoTime() - t0);
+        addLevelNanos();
     }
 
     /** The step of the level whose search gave the last colour frame's result (1: full resolution). */
@@ -192,15 +216,9 @@ public final class MarkerDetector {
         return width >= COARSE_MIN_WIDTH_QVGA && height >= COARSE_MIN_WIDTH_QVGA * 3 / 4 ? 2 : 0;
     }
 
-    private static long[] add(long[] sum, long[] n) {
-        if (sum == null) return n;
-        for (int i = 0; i < n.length; i++) sum[i] += n[i];
-        return sum;
-    }
-
-    /** The result with the stage times of every level searched for it. */
-    private static DetectionResult withNanos(DetectionResult r, long[] nanos) {
-        return new DetectionResult(r.markers(), r.threshold(), r.usedLocal(), r.candidates(), r.rejections(), nanos);
+    /** The frame's stage times: those of every level searched for its result. */
+    private void addLevelNanos() {
+        for (int i = 0; i < frameNanos.length; i++) frameNanos[i] += levelNanos[i];
     }
 
     /**
@@ -213,7 +231,7 @@ public final class MarkerDetector {
      * with glare in view: glare's threshold ladder and the second path are left to step 2, which
      * runs them as before.
      */
-    private DetectionResult detectCoarse(RgbU8 frame, int level, int step, boolean full) {
+    private boolean detectCoarse(RgbU8 frame, int level, int step, boolean full) {
         long[] nanos = levelNanos(0);
         long t = System.nanoTime();
         GrayU8 coarse = this.coarse[level];
@@ -227,12 +245,15 @@ public final class MarkerDetector {
         // Glare in view: the threshold ladder and the second path may be needed, and they run at step 2.
         // A plain scan here could find only an unglared marker beside it and end the search (measured:
         // real-light at 640×480 read 33 % instead of 85 % that way), so the frame goes to step 2 as before.
-        if (glareInView && !full) return new DetectionResult(List.of(), new ThresholdSelector.Choice(0, ThresholdSelector.Method.OTSU, -1, -1), false, 0, List.of(), nanos);
+        if (glareInView && !full) return false;
         t = System.nanoTime();
-        ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
+        int[] choice = this.choice;
+        ThresholdSelector.select(hist, thresholdWork, choice);
+        ThresholdSelector.Method method = ThresholdSelector.method(choice);
         nanos[1] += System.nanoTime() - t;
-        List<Rejection> rej = cleared(levelRejections);
-        List<MarkerObservation> found = cleared(levelFound);
+        usedLocal = false;
+        List<Pending> rej = clearedRejections();
+        List<Found> found = clearedFound();
         int[] candidates = levelCandidates;
         candidates[0] = 0;
         Polarity[] order = polarityOrder;
@@ -243,10 +264,10 @@ public final class MarkerDetector {
         int blurKept = blurFailures.size();
         try {
             for (Polarity p : order) {
-                scan(coarse, p, choice.value(), null, choice.method(), found, rej, candidates, nanos);
+                scan(coarse, p, choice[0], null, method, found, rej, candidates, nanos);
                 if (!found.isEmpty() || handOn) break;
             }
-            if (glareInView && full) glareScans(coarse, order, choice, found, rej, candidates, nanos);
+            if (glareInView && full) glareScans(coarse, order, choice[0], found, rej, candidates, nanos);
         } finally {
             fineFrame = null;
             coarseStep = 1;
@@ -259,53 +280,62 @@ public final class MarkerDetector {
         // Light at clipping in a candidate's window that the coarse samples missed: the glare paths may be needed.
         boolean handedOn = handOn;
         handOn = false;
-        if (handedOn) return new DetectionResult(List.of(), choice, false, candidates[0], List.of(), nanos);
+        if (handedOn) return false;
         // The second path: where nothing was found, or glare is in view (it may hide a marker next to
         // one found). A clean frame with its marker found never runs it: a rejected candidate there
         // is a side face's foreshortened marker.
         if (full && !proposals.isEmpty() && (found.isEmpty() || glareInView)) {
             t = System.nanoTime();
             // The second path reads full-resolution gray: convert around each proposal only.
-            for (Proposal pr : proposals) {
+            for (int i = 0; i < proposals.size(); i++) {
+                Proposal pr = proposals.get(i);
                 int m = margin(pr);
                 GrayConverter.convertRegion(frame, gray, Math.max(0, pr.x0() - m - 2), Math.max(0, pr.y0() - m - 2),
                         Math.min(gray.width, pr.x1() + m + 3), Math.min(gray.height, pr.y1() + m + 3));
             }
             nanos[0] += System.nanoTime() - t;
             t = System.nanoTime();
-            secondPath(gray, choice.method(), found, rej);
+            secondPath(gray, method, found, rej);
             nanos[3] += System.nanoTime() - t;
         }
         if (found.size() > 1) found.sort(BEST_FIRST);
-        return new DetectionResult(found, choice, false, candidates[0], seenFirst(rej), nanos);
+        return !found.isEmpty();
     }
 
     /** Detection on a gray frame (the histogram is computed here). */
     public DetectionResult detect(GrayU8 g) {
         forgetBlurFailures();
         proposals.clear();
+        java.util.Arrays.fill(frameNanos, 0);
         long t0 = System.nanoTime();
         GrayConverter.histogram(g, hist);
-        return detectGray(g, System.nanoTime() - t0);
+        detectGray(g, System.nanoTime() - t0);
+        addLevelNanos();
+        return result();
     }
 
-    private DetectionResult detectGray(GrayU8 g, long grayNanos) {
+    private void detectGray(GrayU8 g, long grayNanos) {
         long[] nanos = levelNanos(grayNanos);
-        List<Rejection> rej = cleared(levelRejections);
+        List<Pending> rej = clearedRejections();
+        List<Found> found = clearedFound();
+        usedLocal = false;
         if (g.width < 16 || g.height < 8) {
-            rej.add(new Rejection(0, 0, "frame " + g.width + "x" + g.height + " is too small to hold a marker"));
-            return new DetectionResult(List.of(), new ThresholdSelector.Choice(0, ThresholdSelector.Method.OTSU, -1, -1), false, 0, rej, nanos);
+            rej.add(pending(0, 0, reason.of("frame %dx%d is too small to hold a marker").i(g.width).i(g.height)));
+            ThresholdSelector.set(choice, 0, ThresholdSelector.Method.OTSU, -1, -1);
+            levelCandidates[0] = 0;
+            return;
         }
         long t = System.nanoTime();
-        ThresholdSelector.Choice choice = ThresholdSelector.select(hist, thresholdWork);
+        int[] choice = this.choice;
+        ThresholdSelector.select(hist, thresholdWork, choice);
+        ThresholdSelector.Method method = ThresholdSelector.method(choice);
         nanos[1] += System.nanoTime() - t;
         glareInView = glare(g, 3);
         Polarity[] order = polarityOrder;
         int[] candidates = levelCandidates;
         candidates[0] = 0;
-        List<MarkerObservation> found = cleared(levelFound);
         for (Polarity p : order) {
-            scan(g, p, choice.value(), null, choice.method(), found, rej, candidates, nanos);
+            scan(g, p, choice[0], null, method, found, rej, candidates, nanos);
             if (!found.isEmpty()) break;
         }
         boolean usedLocal = false;
@@ -313,28 +343,28 @@ public final class MarkerDetector {
         for (int pass = 0; pass < 2 && found.isEmpty() && cfg.localFallback(); pass++) {
             usedLocal = true;
             t = System.nanoTime();
-            local.compute(g, LocalThreshold.tileFor(g.width, g.height), choice.value(), 40, pass == 1);
+            local.compute(g, LocalThreshold.tileFor(g.width, g.height), choice[0], 40, pass == 1);
             nanos[1] += System.nanoTime() - t;
             for (Polarity p : order) {
-                scan(g, p, choice.value(), local, ThresholdSelector.Method.LOCAL, found, rej, candidates, nanos);
+                scan(g, p, choice[0], local, ThresholdSelector.Method.LOCAL, found, rej, candidates, nanos);
                 if (!found.isEmpty()) break;
             }
         }
-        if (glareInView) glareScans(g, order, choice, found, rej, candidates, nanos);
+        if (glareInView) glareScans(g, order, choice[0], found, rej, candidates, nanos);
         // The second path: where nothing was found, or glare is in view (it may hide a marker next to
         // one found). A clean frame with its marker found never runs it: a rejected candidate there
         // is a side face's foreshortened marker.
         if (!proposals.isEmpty() && (found.isEmpty() || glareInView)) {
             t = System.nanoTime();
-            secondPath(g, choice.method(), found, rej);
+            secondPath(g, method, found, rej);
             nanos[3] += System.nanoTime() - t;
         }
         if (found.size() > 1) found.sort(BEST_FIRST);
-        return new DetectionResult(found, choice, usedLocal, candidates[0], seenFirst(rej), nanos);
+        this.usedLocal = usedLocal;
     }
 
     private void scan(GrayU8 g, Polarity p, int threshold, LocalThreshold lt, ThresholdSelector.Method method,
-                      List<MarkerObservation> found, List<Rejection> rej, int[] candidates, long[] nanos) {
+                      List<Found> found, List<Pending> rej, int[] candidates, long[] nanos) {
         boolean light = p == Polarity.LIGHT;
         long t = System.nanoTime();
         labeler.label(g, light, threshold, lt, pcs);
@@ -349,7 +379,7 @@ public final class MarkerDetector {
                 // Glare that reaches the frame's border can carry a whole marker with it into one
                 // collection: the second path looks for the marker inside (issue 12, p12).
                 if (glareInView) {
-                    int holes = filler.fill(pcs, c).holes();
+                    int holes = filler.fillScratch(pcs, c).holes();
                     if (holes >= 1 && holes <= 24) propose(g, c, light);
                 }
                 continue;
@@ -360,42 +390,42 @@ public final class MarkerDetector {
                 if (covered(found, sc * pcs.centroidX(c), sc * pcs.centroidY(c))) continue;
             }
             // Cheap shape test on the raw collection before any per-pixel work.
-            double[] m = pcs.centralMoments(c);
-            FilledBar raw = FilledBar.fromMoments(a, 0, 0, 0, m[0], m[1], m[2]);
+            double[] m = pcs.centralMoments(c, moments);
+            FilledBar raw = rawBar.setFromMoments(a, 0, 0, 0, m[0], m[1], m[2]);
             if (raw.aspect() < 1.4 || raw.aspect() > 3.6 || raw.rectangularity() < 0.6 || raw.rectangularity() > 1.15) {
                 // Not bar-shaped, but it has holes like a marker's cells: glare may have joined the
                 // light frame to something. The second path looks here.
                 // With glare in view only those with holes like cells (the fill costs the bounding box);
                 // without, only while nothing is found, and unfilled, so a clean frame pays nothing.
                 if (glareInView) {
-                    int holes = filler.fill(pcs, c).holes();
+                    int holes = filler.fillScratch(pcs, c).holes();
                     if (holes >= 1 && holes <= 24) propose(g, c, light);
                 } else if (found.isEmpty()) propose(g, c, light);
                 continue;
             }
             candidates[0]++;
-            MarkerObservation o = examine(g, c, light, method, rej);
+            Found o = examine(g, c, light, method, rej);
             if (o != null) found.add(o);
             else if (glareInView || found.isEmpty()) propose(g, c, light);
         }
         nanos[3] += System.nanoTime() - t2;
     }
 
-    private MarkerObservation examine(GrayU8 g, int c, boolean light, ThresholdSelector.Method method, List<Rejection> rej) {
-        FilledBar bar = filler.fill(pcs, c);
+    private Found examine(GrayU8 g, int c, boolean light, ThresholdSelector.Method method, List<Pending> rej) {
+        FilledBar bar = filler.fillScratch(pcs, c);
         double tol = cfg.aspectTolerance();
         // On the coarse image the shape checks use the coarse bar; the refinement and every
         // reported position use the same bar in full-resolution pixels (coarse pixel centre
         // i + 0.5 is full-resolution pixel s·i, centre s·i + 0.5, s the step).
         int s = coarseStep;
         FilledBar fine = fineFrame == null ? bar
-                : new FilledBar(bar.area() * s * s, bar.holes(), s * bar.cx() - (s - 1) / 2.0, s * bar.cy() - (s - 1) / 2.0, bar.theta(),
+                : fineBar.set(bar.area() * s * s, bar.holes(), s * bar.cx() - (s - 1) / 2.0, s * bar.cy() - (s - 1) / 2.0, bar.theta(),
                         s * bar.length(), s * bar.width());
         // A marker has 1 or 2 holes; blur can close them, so 0 is allowed and the cells decide.
-        if (bar.holes() > 3) return reject(rej, fine, bar.holes() + " holes (a marker has 1 or 2)");
-        if (Math.abs(bar.aspect() / ASPECT - 1) > 1.6 * tol) return reject(rej, fine, String.format(Locale.ROOT, "filled aspect %.2f, not 7:3", bar.aspect()));
-        if (bar.rectangularity() < 0.85 || bar.rectangularity() > 1.1) return reject(rej, fine, String.format(Locale.ROOT, "filled bar is not a rectangle (%.2f)", bar.rectangularity()));
-        if (fine.length() / 7 < cfg.minModulePx()) return reject(rej, fine, String.format(Locale.ROOT, "module %.1f px too small", fine.length() / 7));
+        if (bar.holes() > 3) return reject(rej, fine, reason.of("%d holes (a marker has 1 or 2)").i(bar.holes()));
+        if (Math.abs(bar.aspect() / ASPECT - 1) > 1.6 * tol) return reject(rej, fine, reason.of("filled aspect %.2f, not 7:3").d(bar.aspect()));
+        if (bar.rectangularity() < 0.85 || bar.rectangularity() > 1.1) return reject(rej, fine, reason.of("filled bar is not a rectangle (%.2f)").d(bar.rectangularity()));
+        if (fine.length() / 7 < cfg.minModulePx()) return reject(rej, fine, reason.of("module %.1f px too small").d(fine.length() / 7));
         bar = fine;
         if (fineFrame != null) {
             g = gray;
@@ -419,32 +449,34 @@ public final class MarkerDetector {
     private boolean fromCoarse;
 
     /** Refines the outer rectangle around a bar hypothesis and reads the cells: a marker, or null with the reason in {@code rej}. */
-    private MarkerObservation read(GrayU8 g, FilledBar bar, boolean light, ThresholdSelector.Method method, List<Rejection> rej, boolean second) {
+    private Found read(GrayU8 g, FilledBar bar, boolean light, ThresholdSelector.Method method, List<Pending> rej, boolean second) {
         double tol = cfg.aspectTolerance();
-        EdgeRefiner.Result edges = fromCoarse ? refiner.refineFromCoarse(g, bar, light, glareInView) : refiner.refine(g, bar, light, glareInView);
-        if (edges == null) return reject(rej, bar, "outer edges not found");
+        EdgeRefiner.Result edges = fromCoarse ? refiner.refineFromCoarseScratch(g, bar, light, glareInView) : refiner.refineScratch(g, bar, light, glareInView);
+        if (edges == null) return reject(rej, bar, reason.of("outer edges not found"));
         double[] k = edges.corners();
         double refinedAspect = MarkerCorners.aspect(k);
         double contrast = Math.abs(edges.fgLevel() - edges.bgLevel()), minContrast = Math.max(10, 0.2 * contrast);
         SideReader.Reading r = null;
-        String why;
+        Reason why = readWhy;
         // The print's own light and dark, as its edges measured them: the reader's guard against glare.
         double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
         if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
             Homography h = homography.refit(MarkerCorners.OUTER, k, homographyWork) ? homography : null;
-            if (h == null) return reject(rej, bar, "degenerate corners");
+            if (h == null) return reject(rej, bar, reason.of("degenerate corners"));
             reader.ceilingGuard(clipInView);
             // The overexposure waiver lifts glare rules: only on a rectangle its edges fit cleanly (p12;
             // a shadow edge that pulled the fit to 0.37 px RMS read at the coarse level, 1.3 mm off).
             reader.shadowWaiver(edges.rmsPx() <= WAIVER_RMS_PX);
-            r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel) : reader.read(g, h, minContrast, light);
-            why = r == null ? SEEN + reader.lastFailure() : null;
+            r = glareInView ? reader.read(g, h, minContrast, light, lightLevel, darkLevel, reading) : reader.read(g, h, minContrast, light, Double.NaN, Double.NaN, reading);
+            if (r == null) why.copy(SEEN, reader.lastReason());
+            else why.clear();
             // An edge glare washed out was rebuilt at 7:3; the read cells' own transitions place it (docs/vision.md).
             if (r != null && edges.washedEdge() >= 0) {
                 double[] k2 = washedFit.fit(g, k, edges.washedEdge(), tentativeColours(r), light);
-                Homography h2 = k2 == null ? null : Homography.fit(MarkerCorners.OUTER, k2);
+                Homography h2 = k2 == null ? null : washedHomography.refit(MarkerCorners.OUTER, k2, homographyWork) ? washedHomography : null;
                 SideReader.Reading r2 = h2 == null || Math.abs(MarkerCorners.aspect(k2) / ASPECT - 1) > tol ? null
-                        : glareInView ? reader.read(g, h2, minContrast, light, lightLevel, darkLevel) : reader.read(g, h2, minContrast, light);
+                        : glareInView ? reader.read(g, h2, minContrast, light, lightLevel, darkLevel, washedReading)
+                        : reader.read(g, h2, minContrast, light, Double.NaN, Double.NaN, washedReading);
                 if (r2 != null && r2.side() == r.side() && r2.reversed() == r.reversed()) {
                     k = k2;
                     refinedAspect = MarkerCorners.aspect(k2);
@@ -453,7 +485,7 @@ public final class MarkerDetector {
             }
             // Glare over the cells: the blur model would fit the lamp's light as well as the print's.
             if (r == null && (glareInView || reader.lastFailureIsCeiling()) && reader.lastFailureIsGlare()) return reject(rej, bar, why);
-        } else why = String.format(Locale.ROOT, "refined aspect %.2f, not 7:3", refinedAspect);
+        } else why.of("refined aspect %.2f, not 7:3").d(refinedAspect);
         // Issue 12: glare pulled one edge, three are clean: the rectangle from those (ThreeEdges).
         // Without light at clipping (a soft halo) only where the outline passed and the cells failed:
         // a side face's foreshortened marker fails the aspect and never pays for it.
@@ -479,32 +511,33 @@ public final class MarkerDetector {
                 if (seen == null) blurFailures.add(seen = new BlurFailure(bar.cx(), bar.cy(), light, blurReader.lastFailure(), blurReader.lastContradicts()));
                 String bwhy = seen.why();
                 boolean contradicts = seen.contradicts();
-                if (r == null) return reject(rej, bar, why + "; " + bwhy);
-                if (contradicts) return reject(rej, bar, "cells read side " + r.side() + ", but " + bwhy);
+                // (The blur path, which allocates anyway: its reasons are strings.)
+                if (r == null) return reject(rej, bar, reason.of(why.format() + "; " + bwhy));
+                if (contradicts) return reject(rej, bar, reason.of("cells read side %d, but %s").i(r.side()).s(bwhy));
                 // The model could not fit at all (a shadow edge across the marker, the frame's edge): the cells stand.
             } else {
                 if (r != null && (r.side() != b.side() || r.reversed() != b.reversed()))
-                    return reject(rej, bar, String.format(Locale.ROOT, "cells read side %d, the blur model side %d", r.side(), b.side()));
+                    return reject(rej, bar, reason.of("cells read side %d, the blur model side %d").i(r.side()).i(b.side()));
                 double a2 = MarkerCorners.aspect(b.corners());
                 if (Math.abs(a2 / ASPECT - 1) <= tol) {
                     k = b.corners();
                     refinedAspect = a2;
-                    r = new SideReader.Reading(b.side(), b.reversed(), b.bits(), b.margin());
-                } else if (r == null) return reject(rej, bar, String.format(Locale.ROOT, "%s; blur model's corners have aspect %.2f, not 7:3", why, a2));
+                    r = blurReading.set(b.side(), b.reversed(), b.bits(), b.margin());
+                } else if (r == null) return reject(rej, bar, reason.of(String.format(Locale.ROOT, "%s; blur model's corners have aspect %.2f, not 7:3", why.format(), a2)));
             }
         }
         double[] corners = r.reversed() ? reversed(k) : k;
         if (second || newPath || fromThree) {
-            String why2 = newPathCheck(g, corners, r.bits(), light, edges);
+            Reason why2 = newPathCheck(g, corners, r.bits(), light, edges);
             if (why2 != null) return reject(rej, bar, why2);
         }
         double[] centre = MarkerCorners.centre(corners, this.centre);
-        if (centre == null) return reject(rej, bar, "diagonals do not cross");
+        if (centre == null) return reject(rej, bar, reason.of("diagonals do not cross"));
         double angle = axisAngle(corners, centre);
         double module = MarkerCorners.modulePx(k);
         double shape = Math.max(0, 1 - Math.abs(refinedAspect / ASPECT - 1) / tol);
         double quality = r.margin() * shape * Math.exp(-edges.rmsPx());
-        return new MarkerObservation(r.side(), centre[0], centre[1], angle, corners, module, quality,
+        return foundSlot().set(r.side(), centre[0], centre[1], angle, corners, module, quality,
                 light ? Polarity.LIGHT : Polarity.DARK, method, r.bits(), edges.rmsPx());
     }
 
@@ -525,13 +558,13 @@ public final class MarkerDetector {
      * its own Otsu threshold, clipped pixels left out (they are evidence of nothing), and the
      * dark class likewise for dark prints; both are scanned like the first path.
      */
-    private void glareScans(GrayU8 g, Polarity[] order, ThresholdSelector.Choice choice, List<MarkerObservation> found,
-                            List<Rejection> rej, int[] candidates, long[] nanos) {
+    private void glareScans(GrayU8 g, Polarity[] order, int threshold, List<Found> found,
+                            List<Pending> rej, int[] candidates, long[] nanos) {
         for (Polarity p : order) {
             boolean light = p == Polarity.LIGHT;
             // A ladder of thresholds: split the marker's class again, and again, until the print
             // stands apart from a light table, then from lighter things (a hand) the glare touches.
-            int t = choice.value();
+            int t = threshold;
             newPath = true;
             for (int step = 0; step < GLARE_STEPS; step++) {
                 int next = light ? ThresholdSelector.otsu(hist, t + 1, 254) : ThresholdSelector.otsu(hist, 1, t - 1);
@@ -553,16 +586,16 @@ public final class MarkerDetector {
      * marker's surround-coloured cells show (marker.md: the dark cells are the face), and the frame
      * band solid.
      */
-    private String newPathCheck(GrayU8 g, double[] corners, int[] bits, boolean light, EdgeRefiner.Result edges) {
+    private Reason newPathCheck(GrayU8 g, double[] corners, int[] bits, boolean light, EdgeRefiner.Result edges) {
         double module = MarkerCorners.modulePx(corners);
-        if (module < NEW_PATH_MIN_MODULE_PX) return String.format(Locale.ROOT, "module %.1f px too small for the glare paths", module);
+        if (module < NEW_PATH_MIN_MODULE_PX) return reason.of("module %.1f px too small for the glare paths").d(module);
         double[] qz = QuietZone.check(g, corners, light, edges.fgLevel(), edges.bgLevel());
-        if (qz[0] < 2) return "quiet zone clear on " + (int) qz[0] + " sides only (a marker's is clear all round)";
-        Homography h = Homography.fit(MarkerCorners.OUTER, corners);
-        if (h == null) return "degenerate corners";
+        if (qz[0] < 2) return reason.of("quiet zone clear on %d sides only (a marker's is clear all round)").i((int) qz[0]);
+        Homography h = checkHomography.refit(MarkerCorners.OUTER, corners, homographyWork) ? checkHomography : null;
+        if (h == null) return reason.of("degenerate corners");
         double sum = 0;
         int n = 0;
-        double[] p = new double[2];
+        double[] p = mapped;
         for (int i = 0; i < 5; i++) {
             if (bits[i] != 0) continue;
             h.map(-2 + i, 0, p);
@@ -575,13 +608,13 @@ public final class MarkerDetector {
         double level = (edges.fgLevel() + edges.bgLevel()) / 2, sign = light ? 1 : -1;
         int band = 0, printColoured = 0;
         for (double x = -3; x <= 3 + 1e-9; x += 0.5)
-            for (double y : new double[] {-1.25, -0.75, 0.75, 1.25}) {
+            for (double y : BAND_ROWS) {
                 h.map(x, y, p);
                 double v = Bilinear.sample(g, p[0], p[1]);
                 band++;
                 if (sign * (v - level) > 0) printColoured++;
             }
-        for (double x : new double[] {-3.25, -2.75, 2.75, 3.25})
+        for (double x : BAND_COLUMNS)
             for (double y = -1; y <= 1 + 1e-9; y += 0.5) {
                 h.map(x, y, p);
                 double v = Bilinear.sample(g, p[0], p[1]);
@@ -589,15 +622,18 @@ public final class MarkerDetector {
                 if (sign * (v - level) > 0) printColoured++;
             }
         if (printColoured < 0.85 * band)
-            return String.format(Locale.ROOT, "frame band not solid (%d of %d samples print-coloured)", printColoured, band);
+            return reason.of("frame band not solid (%d of %d samples print-coloured)").i(printColoured).i(band);
         if (!(Math.abs(cells - qz[1]) <= 0.3 * contrast))
-            return String.format(Locale.ROOT, "surround-coloured cells (%.0f) are not the quiet zone's colour (%.0f)", cells, qz[1]);
+            return reason.of("surround-coloured cells (%.0f) are not the quiet zone's colour (%.0f)").d(cells).d(qz[1]);
         return null;
     }
 
+    /** Where the frame band is sampled across (rows) and along (columns), in modules. */
+    private static final double[] BAND_ROWS = {-1.25, -0.75, 0.75, 1.25}, BAND_COLUMNS = {-3.25, -2.75, 2.75, 3.25};
+
     /** The five cells in the tentative frame of the refinement (1 = the print's colour). */
-    private static int[] tentativeColours(SideReader.Reading r) {
-        int[] b = r.bits(), c = new int[5];
+    private int[] tentativeColours(SideReader.Reading r) {
+        int[] b = r.bits(), c = tentative;
         for (int i = 0; i < 5; i++) c[i] = r.reversed() ? b[4 - i] : b[i];
         return c;
     }
@@ -605,20 +641,18 @@ public final class MarkerDetector {
     /** How a rejection starts when the outline was a marker's but its cells could not be read. */
     static final String SEEN = "marker seen, cells unreadable: ";
 
-    /** Rejections whose outline was a marker's first: they say most about a frame with no marker. */
-    private List<Rejection> seenFirst(List<Rejection> rej) {
-        List<Rejection> out = cleared(rankedRejections);
-        for (Rejection r : rej) if (r.reason().startsWith(SEEN)) out.add(r);
-        for (Rejection r : rej) if (!r.reason().startsWith(SEEN)) out.add(r);
-        return out;
-    }
 
     /** Remembers collection c (of the image being scanned) for the second path, in full-resolution pixels. */
     private void propose(GrayU8 g, int c, boolean light) {
         if (proposals.size() >= MAX_PROPOSALS) return;
         int s = coarseStep;
-        Proposal p = new Proposal(pcs.minX(c) * s, pcs.minY(c) * s, pcs.maxX(c) * s + s - 1, pcs.maxY(c) * s + s - 1, light);
-        for (Proposal q : proposals) if (q.light() == light && overlapsMostly(p, q)) return;
+        // The next free proposal of the pool (the detector's own, issue 16), kept only if it adds a place.
+        if (proposalPool.size() == proposals.size()) proposalPool.add(new Proposal());
+        Proposal p = proposalPool.get(proposals.size()).set(pcs.minX(c) * s, pcs.minY(c) * s, pcs.maxX(c) * s + s - 1, pcs.maxY(c) * s + s - 1, light);
+        for (int i = 0; i < proposals.size(); i++) {
+            Proposal q = proposals.get(i);
+            if (q.light() == light && overlapsMostly(p, q)) return;
+        }
         proposals.add(p);
     }
 
@@ -639,22 +673,26 @@ public final class MarkerDetector {
      * ({@link RectangleProposer}) are refined and read exactly like the first path's bars. A marker
      * found again (both polarities, several passes) is kept once.
      */
-    private void secondPath(GrayU8 g, ThresholdSelector.Method method, List<MarkerObservation> found, List<Rejection> rej) {
-        for (Proposal p : proposals) {
+    private void secondPath(GrayU8 g, ThresholdSelector.Method method, List<Found> found, List<Pending> rej) {
+        for (int i = 0; i < proposals.size(); i++) {
+            Proposal p = proposals.get(i);
             double pcx = (p.x0() + p.x1() + 1) / 2.0, pcy = (p.y0() + p.y1() + 1) / 2.0;
             if (covered(found, pcx, pcy)) continue;
             int m = margin(p);
             for (FilledBar bar : proposer.propose(g, p.x0() - m, p.y0() - m, p.x1() + m + 1, p.y1() + m + 1, p.light(), cfg.minModulePx(), HYPOTHESES)) {
                 if (covered(found, bar.cx(), bar.cy())) break;
-                MarkerObservation o = read(g, bar, p.light(), method, rej, true);
+                Found o = read(g, bar, p.light(), method, rej, true);
                 if (o != null) { found.add(o); break; }
             }
         }
     }
 
     /** Whether (u, v) lies within the outer rectangle of a marker already found. */
-    private static boolean covered(List<MarkerObservation> found, double u, double v) {
-        for (MarkerObservation o : found) if (Math.hypot(o.u() - u, o.v() - v) < 3.5 * o.modulePx()) return true;
+    private static boolean covered(List<Found> found, double u, double v) {
+        for (int i = 0; i < found.size(); i++) {
+            Found o = found.get(i);
+            if (Math.hypot(o.u - u, o.v - v) < 3.5 * o.modulePx) return true;
+        }
         return false;
     }
 
@@ -667,13 +705,16 @@ public final class MarkerDetector {
     /** A failed blur reading at this place (within half a module) and polarity in this frame, or null. */
     private BlurFailure blurTried(FilledBar bar, boolean light) {
         double near = bar.length() / 14;
-        for (BlurFailure f : blurFailures) if (f.light() == light && Math.hypot(f.cx() - bar.cx(), f.cy() - bar.cy()) < near) return f;
+        for (int i = 0; i < blurFailures.size(); i++) {
+            BlurFailure f = blurFailures.get(i);
+            if (f.light() == light && Math.hypot(f.cx() - bar.cx(), f.cy() - bar.cy()) < near) return f;
+        }
         return null;
     }
 
-    private static MarkerObservation reject(List<Rejection> rej, FilledBar bar, String why) {
+    private Found reject(List<Pending> rej, FilledBar bar, Reason why) {
         // A marker seen with unreadable cells is the news of its frame: kept even past the cap.
-        if (rej.size() < MAX_REJECTIONS || (why.startsWith(SEEN) && rej.size() < 2 * MAX_REJECTIONS)) rej.add(new Rejection(bar.cx(), bar.cy(), why));
+        if (rej.size() < MAX_REJECTIONS || (why.startsWith(SEEN) && rej.size() < 2 * MAX_REJECTIONS)) rej.add(pending(bar.cx(), bar.cy(), why));
         return null;
     }
 
@@ -687,14 +728,105 @@ public final class MarkerDetector {
     // Issue 16, result construction: a level's lists, candidate count and stage times, the cells' homography, the reversed
     // corners and the centre are the detector's own, reused from level to level and frame to frame (the DetectionResult and
     // the MarkerObservation copy what they keep), so a frame allocates its result, not its bookkeeping.
-    private final List<Rejection> levelRejections = new ArrayList<>(), rankedRejections = new ArrayList<>();
-    private final List<MarkerObservation> levelFound = new ArrayList<>();
+    private final List<Rejection> resultRejections = new ArrayList<>();
+    private final List<MarkerObservation> resultMarkers = new ArrayList<>();
     private final int[] levelCandidates = new int[1];
     private final long[] levelNanos = new long[DetectionResult.STAGES.length];
     private final Homography homography = new Homography();
     private final double[] reversedCorners = new double[8], centre = new double[2];
 
-    private static <T> List<T> cleared(List<T> l) { l.clear(); return l; }
+    // Issue 16 (q16a): a whole frame allocates only the result it returns. The stages' scratch (bars, the edge fit's
+    // result, the cell readings, moments, homographies) is the detector's or the stage's own; a level's markers,
+    // rejections and proposals are pooled slots, reused from frame to frame; reasons stay unformatted (Reason) until a
+    // result asks for them; the threshold is four ints. {@link #result()} makes the DetectionResult of them.
+    private final FilledBar rawBar = new FilledBar(), fineBar = new FilledBar();
+    private final double[] moments = new double[3], mapped = new double[2];
+    private final int[] tentative = new int[5];
+    private final Homography washedHomography = new Homography(), checkHomography = new Homography();
+    private final SideReader.Reading reading = new SideReader.Reading(), washedReading = new SideReader.Reading(),
+            blurReading = new SideReader.Reading();
+    /** The reason a reading failed (kept through the rest of {@link #read}) and the scratch reason of a rejection. */
+    private final Reason readWhy = new Reason(), reason = new Reason();
+    /** The last level's threshold ({@link ThresholdSelector#select(int[], double[], int[])}) and whether tile thresholds found its markers. */
+    private final int[] choice = new int[ThresholdSelector.CHOICE];
+    private boolean usedLocal;
+    /** The frame's stage times: every level searched for its result. */
+    private final long[] frameNanos = new long[DetectionResult.STAGES.length];
+
+    /** A marker the last level found: the detector's own slot, a {@link MarkerObservation} only in the returned result. */
+    private static final class Found {
+        int side;
+        double u, v, angleImgDeg, modulePx, quality, edgeRmsPx;
+        final double[] corners = new double[8];
+        final int[] bits = new int[5];
+        Polarity polarity;
+        ThresholdSelector.Method method;
+
+        Found set(int side, double u, double v, double angleImgDeg, double[] corners, double modulePx, double quality,
+                  Polarity polarity, ThresholdSelector.Method method, int[] bits, double edgeRmsPx) {
+            this.side = side; this.u = u; this.v = v; this.angleImgDeg = angleImgDeg; this.modulePx = modulePx; this.quality = quality;
+            this.edgeRmsPx = edgeRmsPx; this.polarity = polarity; this.method = method;
+            System.arraycopy(corners, 0, this.corners, 0, 8);
+            System.arraycopy(bits, 0, this.bits, 0, 5);
+            return this;
+        }
+
+        MarkerObservation observation() {
+            return new MarkerObservation(side, u, v, angleImgDeg, corners, modulePx, quality, polarity, method, bits, edgeRmsPx);
+        }
+    }
+
+    /** A rejection of the last level, its reason unformatted. */
+    private static final class Pending {
+        double u, v;
+        final Reason why = new Reason();
+    }
+
+    private final List<Found> levelFound = new ArrayList<>(), foundPool = new ArrayList<>();
+    private final List<Pending> levelRejections = new ArrayList<>(), pendingPool = new ArrayList<>();
+    private static final Comparator<Found> BEST_FIRST = Comparator.comparingDouble((Found f) -> f.quality).reversed();
+
+    /** A new level: no markers found yet (their slots free again). */
+    private List<Found> clearedFound() { levelFound.clear(); return levelFound; }
+
+    /** The next free marker slot (the level's found markers hold the ones before it). */
+    private Found foundSlot() {
+        if (foundPool.size() == levelFound.size()) foundPool.add(new Found());
+        return foundPool.get(levelFound.size());
+    }
+
+    private List<Pending> clearedRejections() { levelRejections.clear(); return levelRejections; }
+
+    /** A rejection at (u, v) for {@link #levelRejections} (a free pooled slot, the reason copied into it). */
+    private Pending pending(double u, double v, Reason why) {
+        if (pendingPool.size() == levelRejections.size()) pendingPool.add(new Pending());
+        Pending p = pendingPool.get(levelRejections.size());
+        p.u = u; p.v = v;
+        p.why.copy(why);
+        return p;
+    }
+
+    /**
+     * The result of the last search: the last level's markers (best first), threshold, tile-threshold flag, candidates and
+     * rejections — those whose outline was a marker's first (they say most about a frame with no marker) — and the frame's
+     * stage times. The only allocation of a frame: the result and what it holds.
+     */
+    private DetectionResult result() {
+        List<MarkerObservation> ms = resultMarkers;
+        ms.clear();
+        for (int i = 0; i < levelFound.size(); i++) ms.add(levelFound.get(i).observation());
+        List<Rejection> rs = resultRejections;
+        rs.clear();
+        for (int seen = 1; seen >= 0; seen--)
+            for (int i = 0; i < levelRejections.size(); i++) {
+                Pending p = levelRejections.get(i);
+                if (p.why.startsWith(SEEN) == (seen == 1)) rs.add(new Rejection(p.u, p.v, p.why.format()));
+            }
+        DetectionResult r = new DetectionResult(ms, ThresholdSelector.choice(choice), usedLocal, levelCandidates[0], rs, frameNanos);
+        ms.clear();
+        rs.clear();
+        return r;
+    }
 
     /** This level's stage times, zero but the gray stage's. */
     private long[] levelNanos(long grayNanos) {

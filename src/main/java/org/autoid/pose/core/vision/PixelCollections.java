@@ -25,9 +25,13 @@ public final class PixelCollections {
     public double centroidY(int c) { return (double) sy[c] / area[c] + 0.5; }
 
     /** Central second moments per pixel: {μxx, μxy, μyy}. */
-    public double[] centralMoments(int c) {
+    public double[] centralMoments(int c) { return centralMoments(c, new double[3]); }
+
+    /** As {@link #centralMoments(int)}, into {@code out} (3 doubles): the detector's own, so a frame allocates none. */
+    public double[] centralMoments(int c, double[] out) {
         double n = area[c], mx = (double) sx[c] / n, my = (double) sy[c] / n;
-        return new double[] {sxx[c] / n - mx * mx, sxy[c] / n - mx * my, syy[c] / n - my * my};
+        out[0] = sxx[c] / n - mx * mx; out[1] = sxy[c] / n - mx * my; out[2] = syy[c] / n - my * my;
+        return out;
     }
 
     /** First run of collection c; follow with {@link #nextRun(int)} until -1. */

@@ -17,11 +17,37 @@ import org.autoid.pose.core.vision.image.GrayU8;
  */
 public final class SideReader {
     /** A successful reading: side 1..6, whether the tentative axis had to be reversed, bits in reading order, worst margin in [0,1]. */
-    public record Reading(int side, boolean reversed, int[] bits, double margin) {}
+    public static final class Reading {
+        int side;
+        boolean reversed;
+        final int[] bits = new int[5];
+        double margin;
+
+        public Reading(int side, boolean reversed, int[] bits, double margin) { set(side, reversed, bits, margin); }
+
+        /** A reading to be filled by {@link #read(GrayU8, Homography, double, boolean, double, double, Reading)} (issue 16: one per caller, reused). */
+        Reading() {}
+
+        Reading set(int side, boolean reversed, int[] bits, double margin) {
+            this.side = side; this.reversed = reversed; System.arraycopy(bits, 0, this.bits, 0, 5); this.margin = margin;
+            return this;
+        }
+
+        public int side() { return side; }
+        public boolean reversed() { return reversed; }
+        /** The five cells in reading order (1 = marker colour); the reading's own array. */
+        public int[] bits() { return bits; }
+        public double margin() { return margin; }
+    }
 
     private static final double[] OFF = {-0.25, 0, 0.25};
     private final double[] tmp = new double[2];
-    private String failure;
+    /** Why the last reading failed, formatted only when asked for ({@link #lastFailure()}): a failed reading allocates nothing. */
+    private final Reason failure = new Reason();
+    // Per reading: the cells and their references (issue 16: the reader's own, not new arrays per call).
+    private final int[] fgCell = new int[5], bitsRead = new int[5];
+    private final double[] cellMean = new double[5], darkRef = new double[5], lightBeside = new double[5];
+    private final boolean[] clippedCell = new boolean[5], overexposedCell = new boolean[5];
 
     /**
      * @param h           marker coordinates (modules, tentative axis) → image
@@ -30,7 +56,7 @@ public final class SideReader {
      * @return the reading, or null with the reason left in {@link #lastFailure()}
      */
     public Reading read(GrayU8 g, Homography h, double minContrast, boolean light) {
-        return read(g, h, minContrast, light, Double.NaN, Double.NaN);
+        return read(g, h, minContrast, light, Double.NaN, Double.NaN, new Reading());
     }
 
     /** How much the dark-to-light ratio at a cell may exceed the print's before the cell counts as under glare. */
@@ -48,31 +74,36 @@ public final class SideReader {
      * of the frame band are judged only where they are not clipped.
      */
     public Reading read(GrayU8 g, Homography h, double minContrast, boolean light, double lightLevel, double darkLevel) {
+        return read(g, h, minContrast, light, lightLevel, darkLevel, new Reading());
+    }
+
+    /** As {@link #read(GrayU8, Homography, double, boolean, double, double)}, into the caller's {@code out} (returned; null on failure, out then unchanged). */
+    Reading read(GrayU8 g, Homography h, double minContrast, boolean light, double lightLevel, double darkLevel, Reading out) {
         this.clipHigh = lightLevel < 250; this.clipLow = darkLevel > 5;
         this.printRatio = lightLevel > 0 ? Math.max(0, darkLevel) / lightLevel : Double.NaN;
         this.printLight = lightLevel;
         this.printDark = darkLevel;
-        failure = null;
-        int[] fgCell = new int[5];
+        failure.clear();
+        int[] fgCell = this.fgCell;
         double worst = 1;
         double sign = light ? 1 : -1;
-        double[] cellMean = new double[5], darkRef = new double[5], lightBeside = new double[5];
-        boolean[] clippedCell = new boolean[5], overexposedCell = new boolean[5];
+        double[] cellMean = this.cellMean, darkRef = this.darkRef, lightBeside = this.lightBeside;
+        boolean[] clippedCell = this.clippedCell, overexposedCell = this.overexposedCell;
         if (ceilingGuard) sampleLightRows(g, h, light);
         for (int i = 0; i < 5; i++) {
             double x = -2 + i;
             double fg = reference(g, h, x, 1.0), bg = reference(g, h, x, 2.0);
-            if (Double.isNaN(fg) || Double.isNaN(bg)) { failure = "marker too near the image edge"; return null; }
-            if (underGlare(g, h, x, light, false)) { failure = "glare over cell " + i + " (dark print lifted toward the light)"; return null; }
+            if (Double.isNaN(fg) || Double.isNaN(bg)) { failure.of("marker too near the image edge"); return null; }
+            if (underGlare(g, h, x, light, false)) { failure.of("glare over cell %d (dark print lifted toward the light)").i(i); return null; }
             double contrast = sign * (fg - bg);
-            if (contrast < minContrast) { failure = "frame band beside cell " + i + " has no contrast"; return null; }
+            if (contrast < minContrast) { failure.of("frame band beside cell %d has no contrast").i(i); return null; }
             double level = (fg + bg) / 2;
             double sum = 0, lo = 255, hi = 0;
             int clearlyFg = 0, clearlyBg = 0, clippedSamples = 0, ns = 0, cellClipped = 0;
             for (double dy : OFF)
                 for (double dx : OFF) {
                     double v = clipHigh || clipLow || ceilingGuard ? atFlagged(g, h, x + dx, dy) : at(g, h, x + dx, dy);
-                    if (Double.isNaN(v)) { failure = "cell outside the image"; return null; }
+                    if (Double.isNaN(v)) { failure.of("cell outside the image"); return null; }
                     boolean clippedNow = v >= Bilinear.CLIPPED;
                     if (clippedNow) { v -= Bilinear.CLIPPED; if ((clipHigh || clipLow) && nearClipping(v)) clippedSamples++; }
                     if (clippedNow && v > 127) cellClipped++;
@@ -88,49 +119,49 @@ public final class SideReader {
             // surround is lifted toward the light on a side.
             boolean overexposed = ceilingGuard && litBesideShadow(x);
             if (clippedSamples > 0 && !overexposed && ((hi - lo > 0.25 * contrast && (!ceilingGuard || !shadeBeside(x))) || underGlare(g, h, x, light, true))) {
-                failure = "cell " + i + " saturated by glare";
+                failure.of("cell %d saturated by glare").i(i);
                 return null;
             }
             if (clearlyFg > 0 && clearlyBg > 0) {
-                failure = "cell " + i + " not uniform (" + clearlyFg + " of 9 samples marker-coloured, " + clearlyBg + " surround-coloured)";
+                failure.of("cell %d not uniform (%d of 9 samples marker-coloured, %d surround-coloured)").i(i).i(clearlyFg).i(clearlyBg);
                 return null;
             }
             double mean = sum / 9;
-            if (Math.abs(mean) < 0.1) { failure = "cell " + i + " is neither light nor dark"; return null; }
+            if (Math.abs(mean) < 0.1) { failure.of("cell %d is neither light nor dark").i(i); return null; }
             fgCell[i] = mean > 0 ? 1 : 0;
             // A cell that reads the print's light: is it more light than the print can show here, or
             // is the dark print beside it lifted as no shading can lift it?
             if (ceilingGuard && (fgCell[i] == 1) == light) {
                 double ceiling = lightCeiling(x), median = median9(cellSamples);
                 if (median > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE && !overexposed) {
-                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f where the print's light beside it is at most %.0f)", i, median, ceiling);
+                    failure.of("glare over cell %d (%.0f where the print's light beside it is at most %.0f)").i(i).d(median).d(ceiling);
                     return null;
                 }
                 // A lamp's spot on a dark cell: it rises above the print's light at its peak and falls off within the cell.
                 if (cellClipped > 0 && hi > ceiling * (1 + CEILING_GAIN) + CEILING_NOISE && hi - lo > BUMP_SPREAD * contrast && !overexposed) {
-                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (a spot: %.0f to %.0f where the print's light beside it is at most %.0f)", i, lo, hi, ceiling);
+                    failure.of("glare over cell %d (a spot: %.0f to %.0f where the print's light beside it is at most %.0f)").i(i).d(lo).d(hi).d(ceiling);
                     return null;
                 }
                 // The frame band beside the cell clipped on both sides, the cell well short of the print's light: lamp light on a dark cell.
                 // With one side clipped only where the dark print on both sides is alike (no shadow edge between them).
                 if ((bandClippedBothSides(x, light) || (bandClippedOneSide(x) && darkSidesAlike(x))) && !Double.isInfinite(ceiling)
                         && median < darkBeside(x) + SHORT_OF_LIGHT * (ceiling - darkBeside(x))) {
-                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f, short of the print's light %.0f beside a clipped frame band)", i, median, ceiling);
+                    failure.of("glare over cell %d (%.0f, short of the print's light %.0f beside a clipped frame band)").i(i).d(median).d(ceiling);
                     return null;
                 }
                 // Beside a clipped frame band, a cell reading the print's light only faintly is lamp light on a dark cell.
                 if (bandClippedBothSides(x, light) && Math.abs(mean) < FAINT) {
-                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (only %.2f of the way to the print's light beside a clipped frame band)", i, (1 + Math.abs(mean)) / 2);
+                    failure.of("glare over cell %d (only %.2f of the way to the print's light beside a clipped frame band)").i(i).d((1 + Math.abs(mean)) / 2);
                     return null;
                 }
                 // Beside a frame band clipped on one side, a light reading that falls off within the cell is a spot's flank.
                 if (bandClippedOneSide(x) && hi - lo > FLANK_SPREAD * contrast && darkSidesAlike(x) && !overexposed) {
-                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (%.0f to %.0f within the cell beside a clipped frame band)", i, lo, hi);
+                    failure.of("glare over cell %d (%.0f to %.0f within the cell beside a clipped frame band)").i(i).d(lo).d(hi);
                     return null;
                 }
                 double lift = darkLift(x);
                 if (lift > DARK_LIFT_NOISE + DARK_LIFT_CONTRAST * contrast) {
-                    failure = String.format(java.util.Locale.ROOT, "glare over cell %d (the dark print beside it lifted by %.0f where the print's light beside it is at most %.0f)", i, lift, ceiling);
+                    failure.of("glare over cell %d (the dark print beside it lifted by %.0f where the print's light beside it is at most %.0f)").i(i).d(lift).d(ceiling);
                     return null;
                 }
             }
@@ -154,7 +185,7 @@ public final class SideReader {
                 double illum = darkRef[i] / darkRef[j];
                 if (Math.abs(illum - 1) > 0.25 && lightBeside[i] >= 250) continue;
                 double expected = Math.abs(illum - 1) > 0.25 ? lightBeside[i] : cellMean[j] * illum;
-                if (expected < 240) { failure = "cell " + i + " saturated by glare (cell " + j + " shows the print's light at " + Math.round(cellMean[j]) + ")"; return null; }
+                if (expected < 240) { failure.of("cell %d saturated by glare (cell %d shows the print's light at %d)").i(i).i(j).i(Math.round(cellMean[j])); return null; }
             }
         }
         // Ends of the frame band, beyond the start and stop cells, must be marker-coloured. Glare that
@@ -167,19 +198,19 @@ public final class SideReader {
             // So is the dark side lifted well above the print's dark (shading multiplies it by 1.5 at most): a lamp beside that end
             // (n12h), or an unclipped halo beyond it that leaves the light side at the print's light or above (n12r).
             if (endLifted(light ? bg : v) || haloAtEnd(g, h, end, light)) continue;
-            if (Double.isNaN(v) || Double.isNaN(bg) || sign * (v - bg) < minContrast) { failure = "frame band broken at the " + (end < 0 ? "start" : "stop") + " end"; return null; }
+            if (Double.isNaN(v) || Double.isNaN(bg) || sign * (v - bg) < minContrast) { failure.of(end < 0 ? "frame band broken at the start end" : "frame band broken at the stop end"); return null; }
             judged++;
         }
-        if (judged == 0) { failure = "frame band saturated (glare) at both ends"; return null; }
+        if (judged == 0) { failure.of("frame band saturated (glare) at both ends"); return null; }
         boolean reversed;
         if (fgCell[0] == 1 && fgCell[4] == 0) reversed = false;
         else if (fgCell[0] == 0 && fgCell[4] == 1) reversed = true;
-        else { failure = "no light start cell and dark stop cell at opposite ends"; return null; }
-        int[] bits = new int[5];
+        else { failure.of("no light start cell and dark stop cell at opposite ends"); return null; }
+        int[] bits = bitsRead;
         for (int i = 0; i < 5; i++) bits[i] = reversed ? fgCell[4 - i] : fgCell[i];
         int side = bits[1] * 4 + bits[2] * 2 + bits[3];
-        if (side == 0 || side == 7) { failure = "code " + bits[1] + bits[2] + bits[3] + " is not a side"; return null; }
-        return new Reading(side, reversed, bits, Math.min(1, worst));
+        if (side == 0 || side == 7) { failure.of("code %d%d%d is not a side").i(bits[1]).i(bits[2]).i(bits[3]); return null; }
+        return out.set(side, reversed, bits, Math.min(1, worst));
     }
 
     /**
@@ -192,7 +223,7 @@ public final class SideReader {
      * lifts the dark print; a shadow band's edge crossing a clipped light cell is what splits it.
      */
     private boolean shadeBeside(double x) {
-        double[] all = new double[2 * darkN];
+        double[] all = shadeAll;
         int n = 0;
         for (int r = 0; r < 2; r++) for (int j = 0; j < darkN; j++) all[n++] = darkRow[r][j];
         java.util.Arrays.sort(all, 0, n);
@@ -204,6 +235,7 @@ public final class SideReader {
         return false;
     }
     static final double SHADE = 0.85;
+    private final double[] shadeAll = new double[2 * 17];
 
     public void ceilingGuard(boolean on) { ceilingGuard = on; }
     private boolean ceilingGuard;
@@ -559,11 +591,15 @@ public final class SideReader {
         return Bilinear.clipped(g, tmp[0], tmp[1], clipHigh, clipLow);
     }
 
-    public String lastFailure() { return failure; }
+    /** Why the last reading failed (formatted here, when asked for), or null. */
+    public String lastFailure() { return failure.format(); }
+
+    /** The last failure's reason itself (not formatted; valid until the next reading): for a caller that keeps it lazily. */
+    Reason lastReason() { return failure; }
 
     /** Whether the last reading failed because of glare (clipped or lamp-lifted cells): no other reading of these cells is to be trusted. */
-    public boolean lastFailureIsGlare() { return failure != null && failure.contains("glare"); }
+    public boolean lastFailureIsGlare() { return failure.mentions("glare"); }
 
     /** Whether the last reading failed on the light ceiling's rules (every one says "glare over cell i (…)"): a cell lit beyond what the print can show. */
-    public boolean lastFailureIsCeiling() { return failure != null && failure.startsWith("glare over cell"); }
+    public boolean lastFailureIsCeiling() { return failure.startsWith("glare over cell"); }
 }

@@ -21,10 +21,14 @@ import org.autoid.pose.core.vision.image.GrayU8;
  * module, which the cell reader's ±¼-module samples tolerate.
  */
 final class ThreeEdges {
-    /** A rectangle rebuilt from three edges, and the cells read through it. */
+    /** A rectangle rebuilt from three edges, and the cells read through it (the reading is this object's own: valid until its next {@link #read}). */
     record Completed(double[] corners, SideReader.Reading reading, int rebuiltEdge) {}
 
     private final double[] k2 = new double[8];
+    // Each guess's homography and reading are this object's own (issue 16); a Completed is made only for the one that reads.
+    private final Homography homography = new Homography();
+    private final double[] homographyWork = new double[Homography.WORK];
+    private final SideReader.Reading reading = new SideReader.Reading();
     /** Least cell margin (SideReader's worst |mean|, 0–1) of a reading through a guessed rectangle. */
     static final double MIN_MARGIN = 0.4;
     /** How much the rebuilt edge's length may differ from its opposite's: perspective at the rigs' tilts changes it by a few per cent. */
@@ -49,9 +53,8 @@ final class ThreeEdges {
             double oppositeLen = e % 2 == 0 ? MarkerCorners.dist(k2, 3, 2) : MarkerCorners.dist(k2, 0, 3);
             if (e == 2 || e == 3) { double t = rebuiltLen; rebuiltLen = oppositeLen; oppositeLen = t; }
             if (Math.abs(rebuiltLen / oppositeLen - 1) > PARALLEL) continue;
-            Homography h = Homography.fit(MarkerCorners.OUTER, k2);
-            if (h == null) continue;
-            SideReader.Reading r = reader.read(g, h, minContrast, light, lightLevel, darkLevel);
+            if (!homography.refit(MarkerCorners.OUTER, k2, homographyWork)) continue;
+            SideReader.Reading r = reader.read(g, homography, minContrast, light, lightLevel, darkLevel, reading);
             // Four guesses are four chances to misread a marginal cell (a shadow edge across it): a
             // guessed rectangle must read every cell clearly (measured: real-light readings ≥ 0.48,
             // the one wrong side of gradient-shadow at 640×480 read at 0.24).

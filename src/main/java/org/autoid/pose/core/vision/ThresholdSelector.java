@@ -21,6 +21,22 @@ public final class ThresholdSelector {
 
     /** As {@link #select(int[])}, smoothing in {@code work} ({@link #WORK} doubles, any content). */
     public static Choice select(int[] hist, double[] work) {
+        int[] c = new int[CHOICE];
+        select(hist, work, c);
+        return choice(c);
+    }
+
+    /** Length of the array {@link #select(int[], double[], int[])} fills: value, method (ordinal), low and high peak. */
+    static final int CHOICE = 4;
+    private static final Method[] METHODS = Method.values();
+
+    /** The choice {@link #select(int[], double[], int[])} wrote into {@code c}. */
+    static Choice choice(int[] c) { return new Choice(c[0], METHODS[c[1]], c[2], c[3]); }
+
+    static Method method(int[] c) { return METHODS[c[1]]; }
+
+    /** As {@link #select(int[], double[])}, into {@code c} ({@link #CHOICE} ints) instead of a new {@link Choice}: the detector's path, allocation-free (issue 16). */
+    static void select(int[] hist, double[] work, int[] c) {
         double[] sm = smooth(hist, work);
         int p1 = 0;
         for (int i = 1; i < 256; i++) if (sm[i] > sm[p1]) p1 = i;
@@ -45,10 +61,15 @@ public final class ThresholdSelector {
                 int a = valley, b = valley;
                 while (b + 1 < hi && sm[b + 1] <= sm[valley] * 1.05 + 1e-9) b++;
                 while (a - 1 > lo && sm[a - 1] <= sm[valley] * 1.05 + 1e-9) a--;
-                return new Choice((a + b) / 2, Method.BIMODAL_VALLEY, lo, hi);
+                set(c, (a + b) / 2, Method.BIMODAL_VALLEY, lo, hi);
+                return;
             }
         }
-        return new Choice(otsu(hist), Method.OTSU, -1, -1);
+        set(c, otsu(hist), Method.OTSU, -1, -1);
+    }
+
+    static void set(int[] c, int value, Method method, int peakLow, int peakHigh) {
+        c[0] = value; c[1] = method.ordinal(); c[2] = peakLow; c[3] = peakHigh;
     }
 
     /** Otsu's threshold: maximises the between-class variance; light class is gray &gt; t. */
