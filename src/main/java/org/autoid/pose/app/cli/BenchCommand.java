@@ -14,6 +14,7 @@ import org.autoid.pose.core.sim.SceneSpec;
 import org.autoid.pose.core.sim.SceneSuites;
 import org.autoid.pose.core.vision.DetectionResult;
 import org.autoid.pose.core.vision.MarkerDetector;
+import org.autoid.pose.core.vision.ReusableDetection;
 import org.autoid.pose.core.vision.image.RgbU8;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -72,7 +73,9 @@ public final class BenchCommand implements Callable<Integer> {
             source = "rendered " + w + "x" + h + (motionPx == null ? "" : String.format(Locale.ROOT, ", %.1f px motion blur", motionPx));
         }
         MarkerDetector det = new MarkerDetector();
-        for (int r = 0; r < warmup; r++) for (RgbU8 f : imgs) det.detect(f);
+        // The loop keeps nothing of a frame but its figures: the reusable result, so the timed detections allocate nothing (issue 16).
+        ReusableDetection d = new ReusableDetection();
+        for (int r = 0; r < warmup; r++) for (RgbU8 f : imgs) det.detect(f, d);
         int n = imgs.size() * rounds, found = 0;
         double[][] stage = new double[DetectionResult.STAGES.length][n];
         double[] total = new double[n];
@@ -80,10 +83,9 @@ public final class BenchCommand implements Callable<Integer> {
         for (int r = 0; r < rounds; r++)
             for (RgbU8 f : imgs) {
                 long t0 = System.nanoTime();
-                DetectionResult d = det.detect(f);
+                det.detect(f, d);
                 total[k] = (System.nanoTime() - t0) / 1e6;
-                long[] s = d.stageNanos();
-                for (int i = 0; i < s.length; i++) stage[i][k] = s[i] / 1e6;
+                for (int i = 0; i < stage.length; i++) stage[i][k] = d.stageNanos(i) / 1e6;
                 if (d.found()) found++;
                 k++;
             }

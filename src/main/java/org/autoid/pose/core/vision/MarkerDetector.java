@@ -154,6 +154,23 @@ public final class MarkerDetector {
     }
 
     /**
+     * As {@link #detect(RgbU8)}, into the caller's {@code into} (returned), which is overwritten: no allocation at all in
+     * steady state (issue 16). For a caller that reads each frame's outcome and lets it go; one that keeps it or passes it
+     * to another thread takes {@link ReusableDetection#toResult()} or {@link #detect(RgbU8)}.
+     */
+    public ReusableDetection detect(RgbU8 frame, ReusableDetection into) {
+        search(frame);
+        return fill(into);
+    }
+
+    /** As {@link #detectEveryMarker(RgbU8)}, into the caller's {@code into}: see {@link #detect(RgbU8, ReusableDetection)}. */
+    public ReusableDetection detectEveryMarker(RgbU8 frame, ReusableDetection into) {
+        begin(frame);
+        atFullResolution(frame);
+        return fill(into);
+    }
+
+    /**
      * The search of {@link #detect(RgbU8)}; what it found is left in the detector's own state (the level's markers,
      * threshold, rejections, the frame's stage times) for {@link #result} to hand out.
      */
@@ -826,6 +843,22 @@ public final class MarkerDetector {
         ms.clear();
         rs.clear();
         return r;
+    }
+
+    /** The same content as {@link #result()}, copied into the caller's reusable one (nothing allocated once its slots exist). */
+    private ReusableDetection fill(ReusableDetection into) {
+        into.clear();
+        for (int i = 0; i < levelFound.size(); i++) {
+            Found f = levelFound.get(i);
+            into.addMarker(f.side, f.u, f.v, f.angleImgDeg, f.corners, f.modulePx, f.quality, f.polarity, f.method, f.bits, f.edgeRmsPx);
+        }
+        for (int seen = 1; seen >= 0; seen--)
+            for (int i = 0; i < levelRejections.size(); i++) {
+                Pending p = levelRejections.get(i);
+                if (p.why.startsWith(SEEN) == (seen == 1)) into.addRejection(p.u, p.v, p.why);
+            }
+        into.setFrame(choice, usedLocal, levelCandidates[0], frameNanos);
+        return into;
     }
 
     /** This level's stage times, zero but the gray stage's. */

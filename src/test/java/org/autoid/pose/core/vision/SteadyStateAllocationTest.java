@@ -19,27 +19,35 @@ import java.util.SplittableRandom;
 import static org.assertj.core.api.Assertions.assertThat;
 
 /**
- * Steady state costs the detector no work arrays (issue 16): after warm-up, the bytes the detecting
- * thread allocates over 100 frames stay within what the results themselves take (the
- * {@link DetectionResult}, its lists, each {@link MarkerObservation} and its copies, the edge fit's
- * and cell reading's small result records, a rejection's message) — no buffer, histogram or image
- * grows with the frame.
+ * Steady state costs the detector nothing but its result (issue 16): after warm-up, the bytes the detecting thread
+ * allocates over 100 frames are what the returned result takes (the {@link DetectionResult}, its lists, the
+ * {@link MarkerObservation} and its copies, the threshold) — no buffer, scratch object, iterator or message — and
+ * nothing at all with the caller's {@link ReusableDetection}.
+ *
+ * <p>The counts do not depend on the machine's load, and not on the JIT either: the same bytes were measured with
+ * escape analysis off ({@code -XX:-DoEscapeAnalysis}), so whether C2 has compiled a method by the measured frames does not
+ * matter; the warm-up only sizes the buffers and pools.
  */
 class SteadyStateAllocationTest {
     /**
-     * Results of one frame with one marker and a rejected candidate or two: measured 1.22–1.39 KB since the detector's
-     * lists, stage times, cells' homography, reversed corners and centre are its own (issue 16, p16t; 1.56–1.85 KB
-     * before, under 2.5 KB). What is left besides the result: the edge fit's, hole filler's and cell reader's small
-     * records and arrays, a rejection's message.
+     * A frame's returned result, one marker, no rejection: measured 384 B at all three sizes (issue 16, q16a; 1.25 KB
+     * before, when the stages' small records and arrays, the level's intermediate results and the iterators were
+     * allocated too). Bound: the result's own size with a quarter's margin (compressed object pointers, surefire's -Xmx2g).
      */
-    static final long BOUND_BYTES_PER_FRAME = 1792;
+    static final long BOUND_BYTES_PER_FRAME = 512;
+
+    /**
+     * With the caller's {@link ReusableDetection}: measured 0–5 B a frame (0–456 B over 100 frames), whole frames and
+     * every-marker frames alike (those carry rejections, whose reasons stay unformatted); a few dozen bytes a frame at most.
+     */
+    static final long REUSABLE_BOUND_BYTES_PER_FRAME = 32;
 
     /**
      * A tracked frame's result and nothing else: the {@link DetectionResult}, its one-marker list and stage times, the
      * followed {@link MarkerObservation} with its corner and bit copies, and the next frame's {@link SearchHint} —
-     * measured 350–460 B (issue 16, p16t; 1.24 KB before), bound with a margin.
+     * measured 392 B (issue 16, p16t; 1.24 KB before), bound as the whole frame's result.
      */
-    static final long TRACKED_BOUND_BYTES_PER_FRAME = 640;
+    static final long TRACKED_BOUND_BYTES_PER_FRAME = 512;
 
     private static CameraParams camera(int w, int h) {
         CameraParams rig = CameraParams.paperRig();
@@ -50,6 +58,16 @@ class SteadyStateAllocationTest {
     private static long allocatedBytes() {
         var mx = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
         return mx.getThreadAllocatedBytes(Thread.currentThread().getId());
+    }
+
+    /** What one reading of {@link #allocatedBytes()} allocates itself (≈ 800 B here), taken off each measurement. */
+    private static long readingOverhead() {
+        long least = Long.MAX_VALUE;
+        for (int i = 0; i < 5; i++) {
+            long a = allocatedBytes();
+            least = Math.min(least, allocatedBytes() - a);
+        }
+        return least;
     }
 
     @ParameterizedTest(name = "{0}x{1}")
@@ -71,21 +89,20 @@ class SteadyStateAllocationTest {
         RegionSearch search = new RegionSearch(DetectorConfig.defaults(), Integer.MAX_VALUE);
         for (int r = 0; r < 400; r++) search.detect(frames.get(r % frames.size())); // JIT warm, buffers sized
         int followed = 0;
-        long before = allocatedBytes();
+        long overhead = readingOverhead(), before = allocatedBytes();
         for (int i = 400; i < 500; i++) {
             DetectionResult d = search.detect(frames.get(i % frames.size()));
             if (search.lastWasRegions() && d.found()) followed += search.lastFollowed();
         }
-        long bytes = allocatedBytes() - before;
+        long bytes = allocatedBytes() - before - overhead;
         System.out.printf(Locale.ROOT, "[allocation tracked %dx%d] %d bytes over 100 frames (%d a frame), %d followed%n", w, h, bytes, bytes / 100, followed);
         // At each turn back the prediction is two steps off; the last position is tried then, and holds.
         assertThat(followed).as("tracked frames followed").isGreaterThanOrEqualTo(95);
         assertThat(bytes / 100).as("bytes allocated a tracked frame in steady state").isLessThanOrEqualTo(TRACKED_BOUND_BYTES_PER_FRAME);
     }
 
-    @ParameterizedTest(name = "{0}x{1}")
-    @CsvSource({"320,240", "640,480", "1280,720"})
-    void hundredFramesAllocateOnlyTheirResults(int w, int h) {
+    /** Ten nominal frames of this size, each with its marker in view. */
+    private static List<RgbU8> nominalFrames(int w, int h) {
         CameraParams cam = camera(w, h);
         SplittableRandom rng = new SplittableRandom(16);
         List<RgbU8> frames = new ArrayList<>();
@@ -94,14 +111,47 @@ class SteadyStateAllocationTest {
             double[] xy = SceneSuites.placeMarkerInFrame(cam, s.box(), side, s.pose().yawDeg(), rng);
             frames.add(SceneRenderer.render(s.toBuilder().camera(cam).resting(side, xy[0], xy[1], s.pose().yawDeg()).build()).image());
         }
+        return frames;
+    }
+
+    @ParameterizedTest(name = "{0}x{1}")
+    @CsvSource({"320,240", "640,480", "1280,720"})
+    void hundredFramesAllocateOnlyTheirResults(int w, int h) {
+        List<RgbU8> frames = nominalFrames(w, h);
         MarkerDetector det = new MarkerDetector();
-        for (int r = 0; r < 20; r++) for (RgbU8 f : frames) det.detect(f); // buffers sized, JIT warm
+        for (int r = 0; r < 50; r++) for (RgbU8 f : frames) det.detect(f); // buffers sized, JIT warm
         int found = 0;
-        long before = allocatedBytes();
+        long overhead = readingOverhead(), before = allocatedBytes();
         for (int i = 0; i < 100; i++) if (det.detect(frames.get(i % frames.size())).found()) found++;
-        long bytes = allocatedBytes() - before;
+        long bytes = allocatedBytes() - before - overhead;
         System.out.printf(Locale.ROOT, "[allocation %dx%d] %d bytes over 100 frames (%d a frame), %d with a marker%n", w, h, bytes, bytes / 100, found);
         assertThat(found).as("frames with a marker").isEqualTo(100);
-        assertThat(bytes / 100).as("bytes allocated a frame in steady state (a 640x480 gray image is 300 KB)").isLessThanOrEqualTo(BOUND_BYTES_PER_FRAME);
+        assertThat(bytes / 100).as("bytes allocated a frame in steady state: the returned result only").isLessThanOrEqualTo(BOUND_BYTES_PER_FRAME);
+    }
+
+    /** Whole frames (coarse levels first) and every-marker frames (full resolution, with rejections) into a reusable result. */
+    @ParameterizedTest(name = "{0}x{1}, every marker {2}")
+    @CsvSource({"320,240,false", "640,480,false", "1280,720,false", "320,240,true", "640,480,true", "1280,720,true"})
+    void aReusableResultMakesFramesAllocateNothing(int w, int h, boolean everyMarker) {
+        List<RgbU8> frames = nominalFrames(w, h);
+        MarkerDetector det = new MarkerDetector();
+        ReusableDetection into = new ReusableDetection();
+        for (int r = 0; r < 50; r++) for (RgbU8 f : frames) detect(det, f, into, everyMarker); // buffers and slots sized, JIT warm
+        int found = 0, rejections = 0;
+        long overhead = readingOverhead(), before = allocatedBytes();
+        for (int i = 0; i < 100; i++) {
+            if (detect(det, frames.get(i % frames.size()), into, everyMarker).found()) found++;
+            rejections += into.rejectionCount();
+        }
+        long bytes = allocatedBytes() - before - overhead;
+        System.out.printf(Locale.ROOT, "[allocation reusable %dx%d%s] %d bytes over 100 frames (%d a frame), %d with a marker, %d rejections%n",
+                w, h, everyMarker ? " every marker" : "", bytes, bytes / 100, found, rejections);
+        assertThat(found).as("frames with a marker").isEqualTo(100);
+        if (everyMarker) assertThat(rejections).as("rejections (their reasons must not be formatted per frame)").isPositive();
+        assertThat(bytes / 100).as("bytes allocated a frame in steady state with a reusable result").isLessThanOrEqualTo(REUSABLE_BOUND_BYTES_PER_FRAME);
+    }
+
+    private static ReusableDetection detect(MarkerDetector det, RgbU8 f, ReusableDetection into, boolean everyMarker) {
+        return everyMarker ? det.detectEveryMarker(f, into) : det.detect(f, into);
     }
 }
