@@ -33,8 +33,39 @@ public final class BlurModelReader {
      * refined corners (tentative order, like the input), blur length and direction found, fit
      * residual as a fraction of the contrast.
      */
-    public record Reading(int side, boolean reversed, int[] bits, double margin, double[] corners, double blurPx,
-                          double blurDeg, double residual) {}
+    public static final class Reading {
+        int side;
+        boolean reversed;
+        final int[] bits = new int[5];
+        final double[] corners = new double[8];
+        double margin, blurPx, blurDeg, residual;
+
+        public Reading(int side, boolean reversed, int[] bits, double margin, double[] corners, double blurPx, double blurDeg, double residual) {
+            set(side, reversed, bits, margin, corners, blurPx, blurDeg, residual);
+        }
+
+        private Reading() {}
+
+        private Reading set(int side, boolean reversed, int[] bits, double margin, double[] corners, double blurPx, double blurDeg, double residual) {
+            this.side = side; this.reversed = reversed; this.margin = margin; this.blurPx = blurPx; this.blurDeg = blurDeg; this.residual = residual;
+            System.arraycopy(bits, 0, this.bits, 0, 5);
+            System.arraycopy(corners, 0, this.corners, 0, 8);
+            return this;
+        }
+
+        private Reading copy() { return new Reading(side, reversed, bits, margin, corners, blurPx, blurDeg, residual); }
+
+        public int side() { return side; }
+        public boolean reversed() { return reversed; }
+        /** Bits in reading order (the reading's own array). */
+        public int[] bits() { return bits; }
+        public double margin() { return margin; }
+        /** Refined corners, tentative order (the reading's own array). */
+        public double[] corners() { return corners; }
+        public double blurPx() { return blurPx; }
+        public double blurDeg() { return blurDeg; }
+        public double residual() { return residual; }
+    }
 
     /** The rival pattern's residual sum of squares must exceed the winner's by this factor. */
     static final double MIN_RATIO = 2.0;
@@ -53,8 +84,17 @@ public final class BlurModelReader {
     private int n;
     private double delta, modulePx, tapPx;
     private boolean light;
-    private String failure;
+    /** Why the last reading failed, formatted only when asked for ({@link #lastFailure()}). */
+    private final Reason failure = new Reason();
     private boolean contradicts;
+    // Issue 16 (q16a): the reading's homographies, parameter vectors, fit work and result are this reader's own.
+    private final Homography toImage = new Homography(), toMarker = new Homography(), refinedH = new Homography(), residualH = new Homography();
+    private final double[] hWork = new double[Homography.WORK], qFirst = new double[PARAMS], qRival = new double[PARAMS], mapped = new double[2];
+    private final double[] trial = new double[PARAMS], normal = new double[PARAMS * PARAMS], gvec = new double[PARAMS], step = new double[PARAMS],
+            start = new double[PARAMS], damped = new double[PARAMS * (PARAMS + 1)];
+    private final int[] bitsRead = new int[5];
+    private final Reading own = new Reading();
+    private static final double[] REFINED_DL = {0, -0.15, 0.15}, REFINED_DT = {0, -12, 12};
     private final double[] e0 = new double[2], e1 = new double[2], basis = new double[6];
     private final double[] gram = new double[49], rhs = new double[7];
     /** Per pattern (bit i = cell i marker-coloured): best residual sum of squares, its blur vector, its contrast. */
@@ -70,11 +110,18 @@ public final class BlurModelReader {
      * @return the reading, or null with the reason in {@link #lastFailure()}
      */
     public Reading read(GrayU8 g, double[] corners, double minContrast, boolean light) {
-        failure = null;
+        Reading r = readScratch(g, corners, minContrast, light);
+        return r == null ? null : r.copy();
+    }
+
+    /** As {@link #read}, into this reader's own reading: valid until its next reading (issue 16). */
+    Reading readScratch(GrayU8 g, double[] corners, double minContrast, boolean light) {
+        failure.clear();
         contradicts = false;
         this.light = light;
-        Homography toImage = Homography.fit(MARKER, corners), toMarker = Homography.fit(corners, MARKER);
-        if (toImage == null || toMarker == null) { failure = "blur model: degenerate corners"; return null; }
+        boolean fitted = toImage.refit(MARKER, corners, hWork);
+        fitted &= toMarker.refit(corners, MARKER, hWork);
+        if (!fitted) { failure.of("blur model: degenerate corners"); return null; }
         modulePx = MarkerCorners.modulePx(corners);
         if (!collect(g, toImage, toMarker)) return null;
         delta = FOOTPRINT_PX / modulePx;
@@ -84,48 +131,53 @@ public final class BlurModelReader {
         // 1. Coarse grid, every second sample.
         coarseGrid(toMarker);
         int first = best(-1);
-        if (!isSideCode(first)) { failure = "blur model: best pattern " + bits(first) + " is not a side code"; contradicts = true; return null; }
+        if (!isSideCode(first)) { bits(failure.of("blur model: best pattern %d%d%d%d%d is not a side code"), first); contradicts = true; return null; }
         // Nothing marker-like even at the best blur: not worth refining (clutter, mostly).
         double coarseResidual = Math.sqrt(bestSse[first] / ((n + 1) / 2)) / Math.max(1e-9, Math.abs(bestContrast[first]));
         if (bestContrast[first] == 0 || coarseResidual > 2.5 * MAX_RESIDUAL) {
-            failure = String.format(Locale.ROOT, "blur model does not fit (residual %.2f of the contrast)", coarseResidual);
+            failure.of("blur model does not fit (residual %.2f of the contrast)").d(coarseResidual);
             return null;
         }
         // 2. Refine corners and blur for the winner.
-        double[] q = params(corners, bestDx[first], bestDy[first]);
+        double[] q = params(corners, bestDx[first], bestDy[first], qFirst);
         double sse1 = refine(q, first);
-        if (!Double.isFinite(sse1)) { failure = "blur model found no fit"; return null; }
+        if (!Double.isFinite(sse1)) { failure.of("blur model found no fit"); return null; }
         double c1 = fitContrast;
-        // 3. Every pattern again, at the refined corners, around the refined blur.
-        Homography refined = Homography.fit(Arrays.copyOf(q, 8), MARKER);
-        if (refined == null) { failure = "blur model: refined corners degenerate"; return null; }
+        // 3. Every pattern again, at the refined corners, around the refined blur (the fit reads q's corners only).
+        Homography refined = refinedH.refit(q, MARKER, hWork) ? refinedH : null;
+        if (refined == null) { failure.of("blur model: refined corners degenerate"); return null; }
         Arrays.fill(bestSse, Double.POSITIVE_INFINITY);
         double l = Math.hypot(q[8], q[9]), th = Math.atan2(-q[9], q[8]);
-        for (double dl : new double[] {0, -0.15, 0.15})
-            for (double dt : new double[] {0, -12, 12}) {
+        for (double dl : REFINED_DL)
+            for (double dt : REFINED_DT) {
                 double ll = Math.max(0, l + dl * modulePx), tt = th + Math.toRadians(dt);
                 score(refined, ll * Math.cos(tt), -ll * Math.sin(tt), 1);
             }
         int rival = best(first);
         double sse2 = bestSse[rival];
         if (sse2 < MIN_RATIO * 2 * sse1) {
-            double[] q2 = params(Arrays.copyOf(q, 8), bestDx[rival], bestDy[rival]);
+            double[] q2 = params(q, bestDx[rival], bestDy[rival], qRival);
             sse2 = Math.min(sse2, refine(q2, rival));
         }
 
         // first is a side code (checked above): a light start and a dark stop at opposite ends.
         int p = first;
         boolean reversed = (p & 1) == 0;
-        int[] bits = new int[5];
+        int[] bits = bitsRead;
         for (int i = 0; i < 5; i++) bits[i] = (p >> (reversed ? 4 - i : i)) & 1;
         int side = bits[1] * 4 + bits[2] * 2 + bits[3];
         double c = Math.abs(c1);
-        if (c < minContrast) { failure = String.format(Locale.ROOT, "blur model: contrast %.0f too low", c); return null; }
+        if (c < minContrast) { failure.of("blur model: contrast %.0f too low").d(c); return null; }
         double residual = Math.sqrt(sse1 / n) / c;
-        if (residual > MAX_RESIDUAL) { failure = String.format(Locale.ROOT, "blur model does not fit (residual %.2f of the contrast)", residual); return null; }
+        if (residual > MAX_RESIDUAL) { failure.of("blur model does not fit (residual %.2f of the contrast)").d(residual); return null; }
         double ratio = sse2 / Math.max(sse1, 1e-9);
-        if (ratio < MIN_RATIO) { failure = String.format(Locale.ROOT, "blur model: patterns %s and %s fit almost equally (ratio %.2f)", bits(p), bits(rival), ratio); contradicts = true; return null; }
-        return new Reading(side, reversed, bits, Math.min(1, (ratio - 1) / 9), Arrays.copyOf(q, 8), Math.hypot(q[8], q[9]),
+        if (ratio < MIN_RATIO) {
+            bits(bits(failure.of("blur model: patterns %d%d%d%d%d and %d%d%d%d%d fit almost equally (ratio %.2f)"), p), rival).d(ratio);
+            contradicts = true;
+            return null;
+        }
+        // own.set copies the first eight of q: the corners.
+        return own.set(side, reversed, bits, Math.min(1, (ratio - 1) / 9), q, Math.hypot(q[8], q[9]),
                 (Math.toDegrees(Math.atan2(-q[9], q[8])) % 180 + 180) % 180, residual);
     }
 
@@ -139,7 +191,10 @@ public final class BlurModelReader {
             }
     }
 
-    public String lastFailure() { return failure; }
+    public String lastFailure() { return failure.format(); }
+
+    /** The last failure's reason itself (unformatted, valid until the next reading). */
+    Reason lastReason() { return failure; }
 
     /**
      * Whether the last failure says the image shows another pattern (a non-side pattern, or two
@@ -154,16 +209,17 @@ public final class BlurModelReader {
         return (forward || backward) && mid != 0 && mid != 7;
     }
 
-    private static double[] params(double[] corners, double dx, double dy) {
-        double[] q = Arrays.copyOf(corners, PARAMS);
+    /** The parameter vector (corners, blur vector) into {@code q}, returned; corners may be a vector of its own (its first 8 read). */
+    private static double[] params(double[] corners, double dx, double dy, double[] q) {
+        System.arraycopy(corners, 0, q, 0, 8);
         q[8] = dx; q[9] = dy;
         return q;
     }
 
-    private static String bits(int p) {
-        StringBuilder s = new StringBuilder(5);
-        for (int i = 0; i < 5; i++) s.append((p >> i) & 1);
-        return s.toString();
+    /** Pattern p's five bits (cell 0 first) as the next arguments of {@code r} (for %d%d%d%d%d). */
+    private static Reason bits(Reason r, int p) {
+        for (int i = 0; i < 5; i++) r.i((p >> i) & 1);
+        return r;
     }
 
     /**
@@ -171,7 +227,7 @@ public final class BlurModelReader {
      * checkerboard, then every k-th pixel) so the cost does not grow with the marker's size.
      */
     private boolean collect(GrayU8 g, Homography toImage, Homography toMarker) {
-        double[] t = new double[2];
+        double[] t = mapped;
         double x0 = Double.MAX_VALUE, y0 = Double.MAX_VALUE, x1 = -Double.MAX_VALUE, y1 = -Double.MAX_VALUE;
         for (int i = 0; i < 4; i++) {
             toImage.map((i == 1 || i == 2) ? RX : -RX, i >= 2 ? RY : -RY, t);
@@ -194,7 +250,7 @@ public final class BlurModelReader {
             }
         }
         double expected = 4 * RX * RY * modulePx * modulePx / (step * step) / (checker ? 2 : 1);
-        if (n < 0.8 * expected || n < 60) { failure = "blur model: marker region leaves the image"; return false; }
+        if (n < 0.8 * expected || n < 60) { failure.of("blur model: marker region leaves the image"); return false; }
         if (resid.length < n) { resid = new double[px.length]; model = new double[px.length]; jac = new double[PARAMS][px.length]; }
         return true;
     }
@@ -297,7 +353,8 @@ public final class BlurModelReader {
      * of the wrong polarity) and leaves the contrast in {@link #fitContrast}.
      */
     private double residuals(double[] q, int p, double[] out) {
-        Homography h = Homography.fit(Arrays.copyOf(q, 8), MARKER);
+        // The fit reads q's first eight entries only: its corners.
+        Homography h = residualH.refit(q, MARKER, hWork) ? residualH : null;
         if (h == null) return Double.POSITIVE_INFINITY;
         int taps = taps(q[8], q[9]);
         double s1 = 0, s2 = 0, si = 0, smi = 0;
@@ -331,8 +388,9 @@ public final class BlurModelReader {
         double sse = residuals(q, p, resid);
         if (!Double.isFinite(sse)) return sse;
         double contrast = fitContrast, lambda = 1e-3;
-        double[] trial = new double[PARAMS], a = new double[PARAMS * PARAMS], gvec = new double[PARAMS], step = new double[PARAMS];
-        double[] r0 = resid, start = q.clone();
+        double[] trial = this.trial, a = normal, gvec = this.gvec, step = this.step;
+        double[] r0 = resid, start = this.start;
+        System.arraycopy(q, 0, start, 0, PARAMS);
         for (int it = 0; it < 5; it++) {
             for (int k = 0; k < PARAMS; k++) {
                 double hk = k < 8 ? 0.05 : 0.2;
@@ -358,7 +416,7 @@ public final class BlurModelReader {
             }
             boolean improved = false;
             for (int tries = 0; tries < 4 && !improved; tries++) {
-                if (!solveDamped(a, gvec, lambda, step)) { lambda *= 10; continue; }
+                if (!solveDamped(a, gvec, lambda, step, damped)) { lambda *= 10; continue; }
                 for (int k = 0; k < PARAMS; k++) trial[k] = q[k] - step[k];
                 if (!withinBounds(trial, start)) { lambda *= 8; continue; }
                 double[] out = spare();
@@ -393,9 +451,9 @@ public final class BlurModelReader {
     }
 
     /** (A + λ·diag A)·x = g by Gaussian elimination with partial pivoting. */
-    private static boolean solveDamped(double[] a0, double[] g, double lambda, double[] x) {
+    private static boolean solveDamped(double[] a0, double[] g, double lambda, double[] x, double[] work) {
         int m = g.length;
-        double[] a = new double[m * (m + 1)];
+        double[] a = work; // m·(m + 1), every entry written below
         for (int i = 0; i < m; i++) {
             for (int j = 0; j < m; j++) a[i * (m + 1) + j] = a0[i * m + j];
             a[i * (m + 1) + i] += lambda * Math.max(a0[i * m + i], 1e-9);

@@ -39,8 +39,28 @@ public final class MarkerDetector {
     private final WashedEdgeFit washedFit = new WashedEdgeFit(refiner);
     private final BlurModelReader blurReader = new BlurModelReader();
     /** A blur reading that failed in this frame: where, for which polarity, why, and whether it contradicted the cells. */
-    private record BlurFailure(double cx, double cy, boolean light, String why, boolean contradicts) {}
-    private final List<BlurFailure> blurFailures = new ArrayList<>();
+    private static final class BlurFailure {
+        private double cx, cy;
+        private boolean light, contradicts;
+        private final Reason why = new Reason();
+
+        double cx() { return cx; }
+        double cy() { return cy; }
+        boolean light() { return light; }
+        Reason why() { return why; }
+        boolean contradicts() { return contradicts; }
+    }
+    /** This frame's failed blur readings: slots of {@link #blurFailurePool} (the detector's own, reused). */
+    private final List<BlurFailure> blurFailures = new ArrayList<>(), blurFailurePool = new ArrayList<>();
+
+    /** A failed blur reading at (cx, cy) for {@link #blurFailures}: a free pooled slot, the reader's reason copied into it. */
+    private BlurFailure blurFailure(double cx, double cy, boolean light, Reason why, boolean contradicts) {
+        if (blurFailurePool.size() == blurFailures.size()) blurFailurePool.add(new BlurFailure());
+        BlurFailure f = blurFailurePool.get(blurFailures.size());
+        f.cx = cx; f.cy = cy; f.light = light; f.contradicts = contradicts;
+        f.why.copy(why);
+        return f;
+    }
     private final LocalThreshold local = new LocalThreshold();
     private final RectangleProposer proposer = new RectangleProposer();
     private final ThreeEdges threeEdges = new ThreeEdges();
@@ -523,14 +543,13 @@ public final class MarkerDetector {
             // cell sampler can even misread. The blur model decides, and gives corners free of the
             // blur's bias; a sampler reading it contradicts is dropped.
             BlurFailure seen = blurTried(bar, light);
-            BlurModelReader.Reading b = seen != null ? null : blurReader.read(g, k, minContrast, light);
+            BlurModelReader.Reading b = seen != null ? null : blurReader.readScratch(g, k, minContrast, light);
             if (b == null) {
-                if (seen == null) blurFailures.add(seen = new BlurFailure(bar.cx(), bar.cy(), light, blurReader.lastFailure(), blurReader.lastContradicts()));
-                String bwhy = seen.why();
+                if (seen == null) blurFailures.add(seen = blurFailure(bar.cx(), bar.cy(), light, blurReader.lastReason(), blurReader.lastContradicts()));
+                Reason bwhy = seen.why();
                 boolean contradicts = seen.contradicts();
-                // (The blur path, which allocates anyway: its reasons are strings.)
-                if (r == null) return reject(rej, bar, reason.of(why.format() + "; " + bwhy));
-                if (contradicts) return reject(rej, bar, reason.of("cells read side %d, but %s").i(r.side()).s(bwhy));
+                if (r == null) return reject(rej, bar, reason.copy(why).and("; ", bwhy));
+                if (contradicts) return reject(rej, bar, reason.of("cells read side %d, but ").i(r.side()).and("", bwhy));
                 // The model could not fit at all (a shadow edge across the marker, the frame's edge): the cells stand.
             } else {
                 if (r != null && (r.side() != b.side() || r.reversed() != b.reversed()))
@@ -540,7 +559,7 @@ public final class MarkerDetector {
                     k = b.corners();
                     refinedAspect = a2;
                     r = blurReading.set(b.side(), b.reversed(), b.bits(), b.margin());
-                } else if (r == null) return reject(rej, bar, reason.of(String.format(Locale.ROOT, "%s; blur model's corners have aspect %.2f, not 7:3", why.format(), a2)));
+                } else if (r == null) return reject(rej, bar, reason.copy(why).and("; blur model's corners have aspect %.2f, not 7:3").d(a2));
             }
         }
         double[] corners = r.reversed() ? reversed(k) : k;
@@ -584,7 +603,7 @@ public final class MarkerDetector {
             int t = threshold;
             newPath = true;
             for (int step = 0; step < GLARE_STEPS; step++) {
-                int next = light ? ThresholdSelector.otsu(hist, t + 1, 254) : ThresholdSelector.otsu(hist, 1, t - 1);
+                int next = light ? ThresholdSelector.otsu(hist, t + 1, 254, histPart) : ThresholdSelector.otsu(hist, 1, t - 1, histPart);
                 if (light ? next <= t || next >= 250 : next >= t || next <= 5) break;
                 t = next;
                 scan(g, p, t, null, ThresholdSelector.Method.OTSU, found, rej, candidates, nanos);
@@ -606,7 +625,7 @@ public final class MarkerDetector {
     private Reason newPathCheck(GrayU8 g, double[] corners, int[] bits, boolean light, EdgeRefiner.Result edges) {
         double module = MarkerCorners.modulePx(corners);
         if (module < NEW_PATH_MIN_MODULE_PX) return reason.of("module %.1f px too small for the glare paths").d(module);
-        double[] qz = QuietZone.check(g, corners, light, edges.fgLevel(), edges.bgLevel());
+        double[] qz = QuietZone.check(g, corners, light, edges.fgLevel(), edges.bgLevel(), checkHomography, homographyWork, mapped, quietZone);
         if (qz[0] < 2) return reason.of("quiet zone clear on %d sides only (a marker's is clear all round)").i((int) qz[0]);
         Homography h = checkHomography.refit(MarkerCorners.OUTER, corners, homographyWork) ? checkHomography : null;
         if (h == null) return reason.of("degenerate corners");
@@ -696,7 +715,9 @@ public final class MarkerDetector {
             double pcx = (p.x0() + p.x1() + 1) / 2.0, pcy = (p.y0() + p.y1() + 1) / 2.0;
             if (covered(found, pcx, pcy)) continue;
             int m = margin(p);
-            for (FilledBar bar : proposer.propose(g, p.x0() - m, p.y0() - m, p.x1() + m + 1, p.y1() + m + 1, p.light(), cfg.minModulePx(), HYPOTHESES)) {
+            List<FilledBar> bars = proposer.propose(g, p.x0() - m, p.y0() - m, p.x1() + m + 1, p.y1() + m + 1, p.light(), cfg.minModulePx(), HYPOTHESES);
+            for (int b = 0; b < bars.size(); b++) {
+                FilledBar bar = bars.get(b);
                 if (covered(found, bar.cx(), bar.cy())) break;
                 Found o = read(g, bar, p.light(), method, rej, true);
                 if (o != null) { found.add(o); break; }
@@ -758,7 +779,8 @@ public final class MarkerDetector {
     // result asks for them; the threshold is four ints. {@link #result()} makes the DetectionResult of them.
     private final FilledBar rawBar = new FilledBar(), fineBar = new FilledBar();
     private final double[] moments = new double[3], mapped = new double[2];
-    private final int[] tentative = new int[5];
+    private final int[] tentative = new int[5], histPart = new int[256];
+    private final double[] quietZone = new double[2];
     private final Homography washedHomography = new Homography(), checkHomography = new Homography();
     private final SideReader.Reading reading = new SideReader.Reading(), washedReading = new SideReader.Reading(),
             blurReading = new SideReader.Reading();

@@ -18,12 +18,16 @@ final class QuietZone {
 
     /** {number of clear sides, mean grey of the clear sides' samples (NaN if none)}. */
     static double[] check(GrayU8 g, double[] corners, boolean light, double fgLevel, double bgLevel) {
-        Homography h = Homography.fit(MarkerCorners.OUTER, corners);
-        if (h == null) return new double[] {0, Double.NaN};
+        return check(g, corners, light, fgLevel, bgLevel, new Homography(), new double[Homography.WORK], new double[2], new double[2]);
+    }
+
+    /** As {@link #check(GrayU8, double[], boolean, double, double)} in the caller's scratch (issue 16): the answer in {@code out}, returned. */
+    static double[] check(GrayU8 g, double[] corners, boolean light, double fgLevel, double bgLevel, Homography h, double[] work,
+                          double[] p, double[] out) {
+        if (!h.refit(MarkerCorners.OUTER, corners, work)) { out[0] = 0; out[1] = Double.NaN; return out; }
         double sum = 0;
         int n = 0;
         double level = (fgLevel + bgLevel) / 2, sign = light ? 1 : -1;
-        double[] p = new double[2];
         int clear = 0;
         for (int side = 0; side < 4; side++) {
             boolean ok = true;
@@ -40,6 +44,7 @@ final class QuietZone {
             }
             if (ok) { clear++; sum += sideSum; n += sideN; }
         }
-        return new double[] {clear, n == 0 ? Double.NaN : sum / n};
+        out[0] = clear; out[1] = n == 0 ? Double.NaN : sum / n;
+        return out;
     }
 }

@@ -30,10 +30,21 @@ final class RectangleProposer {
     private float[] gx = new float[0], gy = new float[0], mag = new float[0];
     private final double[] angleHist = new double[ANGLE_BINS], angleTmp = new double[ANGLE_BINS];
     private double[][] proj = new double[4][0];
+    // Issue 16 (q16a): the peaks, hypotheses and bars are this object's own, reused from call to call (the same
+    // arithmetic and order as lists sorted stably: the first MAX_PEAKS peaks, the first max hypotheses).
+    private double[] smoothed = new double[0];
+    private final double[][] peakPos = new double[4][MAX_PEAKS], peakStr = new double[4][MAX_PEAKS];
+    private final int[] peakN = new int[4];
+    private static final int MAX_HYPS = MAX_PEAKS * MAX_PEAKS * MAX_PEAKS * MAX_PEAKS;
+    private final double[] hypScore = new double[MAX_HYPS], hypA = new double[MAX_HYPS], hypB = new double[MAX_HYPS],
+            hypLa = new double[MAX_HYPS], hypLb = new double[MAX_HYPS];
+    private final int[] hypOrder = new int[MAX_HYPS];
+    private final List<FilledBar> out = new ArrayList<>(), bars = new ArrayList<>();
 
     /**
      * Rectangle hypotheses inside [x0, x1) × [y0, y1), best first, as bars (centre, axis, length,
-     * width) for {@link EdgeRefiner}: at most {@code max}.
+     * width) for {@link EdgeRefiner}: at most {@code max}. The list and its bars are this proposer's own, valid until its
+     * next call.
      *
      * @param light marker lighter than its surround (dark→light gradients point into the marker)
      * @param minModule smallest module accepted, pixels
@@ -41,7 +52,8 @@ final class RectangleProposer {
     List<FilledBar> propose(GrayU8 g, int x0, int y0, int x1, int y1, boolean light, double minModule, int max) {
         x0 = Math.max(1, x0); y0 = Math.max(1, y0); x1 = Math.min(g.width - 1, x1); y1 = Math.min(g.height - 1, y1);
         int w = x1 - x0, h = y1 - y0;
-        List<FilledBar> out = new ArrayList<>();
+        List<FilledBar> out = this.out;
+        out.clear();
         if (w < 8 || h < 8) return out;
         int n = w * h;
         if (gx.length < n) { gx = new float[n]; gy = new float[n]; mag = new float[n]; }
@@ -112,34 +124,41 @@ final class RectangleProposer {
             }
         }
         // Peaks (position in the projection, strength) for each direction and sign.
-        double[][][] peaks = new double[4][][];
-        for (int q = 0; q < 4; q++) peaks[q] = peaks(proj[q], bins);
+        for (int q = 0; q < 4; q++) peakN[q] = peaks(proj[q], bins, peakPos[q], peakStr[q]);
         // Light marker: gradient points inward, so the low edge has +, the high edge −; dark: the reverse.
         int lowA = light ? 0 : 1, highA = light ? 1 : 0, lowB = light ? 2 : 3, highB = light ? 3 : 2;
-        List<double[]> hyps = new ArrayList<>();
-        for (double[] a1 : peaks[lowA]) for (double[] a2 : peaks[highA]) {
-            double la = a2[0] - a1[0];
+        int hyps = 0;
+        for (int i1 = 0; i1 < peakN[lowA]; i1++) for (int i2 = 0; i2 < peakN[highA]; i2++) {
+            double a10 = peakPos[lowA][i1], a11 = peakStr[lowA][i1], a20 = peakPos[highA][i2], a21 = peakStr[highA][i2];
+            double la = a20 - a10;
             if (la < 3 * minModule) continue;
-            for (double[] b1 : peaks[lowB]) for (double[] b2 : peaks[highB]) {
-                double lb = b2[0] - b1[0];
+            for (int j1 = 0; j1 < peakN[lowB]; j1++) for (int j2 = 0; j2 < peakN[highB]; j2++) {
+                double b10 = peakPos[lowB][j1], b11 = peakStr[lowB][j1], b20 = peakPos[highB][j2], b21 = peakStr[highB][j2];
+                double lb = b20 - b10;
                 if (lb < 3 * minModule) continue;
                 double longS = Math.max(la, lb), shortS = Math.min(la, lb);
                 if (Math.abs(longS / shortS / ASPECT - 1) > ASPECT_TOL || longS / 7 < minModule) continue;
                 // Strength per unit of edge length: a washed-out stretch lowers its edge, not the others.
-                double score = (a1[1] + a2[1]) / lb + (b1[1] + b2[1]) / la;
-                hyps.add(new double[] {score, (a1[0] + a2[0]) / 2 - half, (b1[0] + b2[0]) / 2 - half, la, lb});
+                double score = (a11 + a21) / lb + (b11 + b21) / la;
+                hypScore[hyps] = score; hypA[hyps] = (a10 + a20) / 2 - half; hypB[hyps] = (b10 + b20) / 2 - half; hypLa[hyps] = la; hypLb[hyps] = lb;
+                // Best first, ties in the order found (a stable sort): inserted after every score not below its own.
+                int k = hyps;
+                while (k > 0 && Double.compare(score, hypScore[hypOrder[k - 1]]) > 0) { hypOrder[k] = hypOrder[k - 1]; k--; }
+                hypOrder[k] = hyps;
+                hyps++;
             }
         }
-        hyps.sort((p, q) -> Double.compare(q[0], p[0]));
-        for (double[] hy : hyps) {
+        for (int o = 0; o < hyps; o++) {
             if (out.size() >= max) break;
-            double ac = hy[1], bc = hy[2], la = hy[3], lb = hy[4];
+            int hy = hypOrder[o];
+            double ac = hypA[hy], bc = hypB[hy], la = hypLa[hy], lb = hypLb[hy];
             double cx = cx0 + ac * ca - bc * sa, cy = cy0 + ac * sa + bc * ca;
             boolean alongA = la >= lb;
             double t = alongA ? theta : theta + Math.PI / 2;
             if (t > Math.PI / 2) t -= Math.PI;
             double len = Math.max(la, lb), wid = Math.min(la, lb);
-            out.add(new FilledBar((int) (len * wid), 0, cx, cy, t, len, wid));
+            if (bars.size() == out.size()) bars.add(new FilledBar());
+            out.add(bars.get(out.size()).set((int) (len * wid), 0, cx, cy, t, len, wid));
         }
         return out;
     }
@@ -151,24 +170,35 @@ final class RectangleProposer {
         if (i + 1 >= 0 && i + 1 < hist.length) hist[i + 1] += weight * f;
     }
 
-    /** Up to {@link #MAX_PEAKS} local maxima of the [1 2 1]-smoothed projection above a fifth of its highest, as {position, strength}. */
-    private static double[][] peaks(double[] p, int bins) {
-        double[] s = new double[bins];
+    /**
+     * Up to {@link #MAX_PEAKS} local maxima of the [1 2 1]-smoothed projection above a fifth of its highest, strongest
+     * first (ties in position order), their positions and strengths into {@code pos} and {@code str}; returns how many.
+     */
+    private int peaks(double[] p, int bins, double[] pos, double[] str) {
+        if (smoothed.length < bins) smoothed = new double[bins];
+        double[] s = smoothed;
         double top = 0;
         for (int i = 0; i < bins; i++) {
             s[i] = (i > 0 ? p[i - 1] : 0) + 2 * p[i] + (i + 1 < bins ? p[i + 1] : 0);
             top = Math.max(top, s[i]);
         }
-        List<double[]> found = new ArrayList<>();
+        int found = 0;
         for (int i = 1; i + 1 < bins; i++) {
             if (s[i] < 0.2 * top || s[i] < s[i - 1] || s[i] <= s[i + 1]) continue;
             // Sub-bin position from a parabola through the three bins.
             double den = s[i - 1] - 2 * s[i] + s[i + 1];
             double off = den < 0 ? 0.5 * (s[i - 1] - s[i + 1]) / den : 0;
             // Strength: the peak with its neighbours (an edge spreads over about three bins).
-            found.add(new double[] {i + off, (p[i - 1] + p[i] + p[i + 1])});
+            double strength = p[i - 1] + p[i] + p[i + 1];
+            // Kept strongest first, ties in position order (a stable sort), at most MAX_PEAKS.
+            int k = Math.min(found, MAX_PEAKS);
+            while (k > 0 && Double.compare(strength, str[k - 1]) > 0) {
+                if (k < MAX_PEAKS) { pos[k] = pos[k - 1]; str[k] = str[k - 1]; }
+                k--;
+            }
+            if (k < MAX_PEAKS) { pos[k] = i + off; str[k] = strength; }
+            found++;
         }
-        found.sort((a, b) -> Double.compare(b[1], a[1]));
-        return found.subList(0, Math.min(MAX_PEAKS, found.size())).toArray(new double[0][]);
+        return Math.min(found, MAX_PEAKS);
     }
 }

@@ -21,8 +21,17 @@ import org.autoid.pose.core.vision.image.GrayU8;
  * module, which the cell reader's ±¼-module samples tolerate.
  */
 final class ThreeEdges {
-    /** A rectangle rebuilt from three edges, and the cells read through it (the reading is this object's own: valid until its next {@link #read}). */
-    record Completed(double[] corners, SideReader.Reading reading, int rebuiltEdge) {}
+    /** A rectangle rebuilt from three edges, and the cells read through it: this object's own, valid until its next {@link #read} (issue 16). */
+    static final class Completed {
+        private double[] corners;
+        private SideReader.Reading reading;
+        private int rebuiltEdge;
+
+        double[] corners() { return corners; }
+        SideReader.Reading reading() { return reading; }
+        int rebuiltEdge() { return rebuiltEdge; }
+    }
+    private final Completed completed = new Completed();
 
     private final double[] k2 = new double[8];
     // Each guess's homography and reading are this object's own (issue 16); a Completed is made only for the one that reads.
@@ -58,7 +67,10 @@ final class ThreeEdges {
             // Four guesses are four chances to misread a marginal cell (a shadow edge across it): a
             // guessed rectangle must read every cell clearly (measured: real-light readings ≥ 0.48,
             // the one wrong side of gradient-shadow at 640×480 read at 0.24).
-            if (r != null && r.margin() >= MIN_MARGIN) return new Completed(k2.clone(), r, e);
+            if (r != null && r.margin() >= MIN_MARGIN) {
+                completed.corners = k2; completed.reading = r; completed.rebuiltEdge = e;
+                return completed;
+            }
         }
         return null;
     }

@@ -98,8 +98,11 @@ public final class ThresholdSelector {
      * Otsu's threshold over the bins {@code lo..hi} only (the other bins ignored): splits one class
      * of a first threshold again, e.g. a light table from the lighter print.
      */
-    public static int otsu(int[] hist, int lo, int hi) {
-        int[] part = new int[256];
+    public static int otsu(int[] hist, int lo, int hi) { return otsu(hist, lo, hi, new int[256]); }
+
+    /** As {@link #otsu(int[], int, int)}, the bins copied into the caller's {@code part} (256 ints, overwritten; issue 16). */
+    static int otsu(int[] hist, int lo, int hi, int[] part) {
+        java.util.Arrays.fill(part, 0);
         for (int i = Math.max(0, lo); i <= Math.min(255, hi); i++) part[i] = hist[i];
         return otsu(part);
     }

@@ -22,6 +22,9 @@ final class WashedEdgeFit {
     private final boolean[] use = new boolean[64];
     private final double[] residual = new double[64], sorted = new double[64];
     private final double[] p = new double[2], q = new double[2], work = new double[8];
+    // Issue 16 (q16a): the fits' homographies and the returned corners are this object's own (the corners valid until its next fit).
+    private final Homography h = new Homography(), inv0 = new Homography(), inv1 = new Homography();
+    private final double[] hWork = new double[Homography.WORK], fitted = new double[8];
     private static final double[] ACROSS = {-0.25, 0, 0.25};
     /** Most the fit may move the edge from its 7:3 place (modules): obliquity moves it by up to about 0.3. */
     static final double MAX_SHIFT = 0.6;
@@ -32,10 +35,11 @@ final class WashedEdgeFit {
      * @param k      the refined corners in the tentative frame (order of {@link MarkerCorners#OUTER})
      * @param edge   the washed edge, as {@link EdgeRefiner.Result#washedEdge()} (0: y = +1.5, 1: x = +3.5, 2: y = −1.5, 3: x = −3.5)
      * @param colour the five cells in the tentative frame, 1 = the print's colour
-     * @return new corners, or null when the transitions do not place the edge
+     * @return new corners (this object's own array, valid until its next fit), or null when the transitions do not place the edge
      */
     double[] fit(GrayU8 g, double[] k, int edge, int[] colour, boolean light) {
-        double[] corners = k.clone();
+        double[] corners = fitted;
+        System.arraycopy(k, 0, corners, 0, 8);
         // Corners that slide (indices into OUTER) and the clean corner each slides away from.
         int a, b, fromA, fromB;
         switch (edge) {
@@ -51,8 +55,7 @@ final class WashedEdgeFit {
         ax /= la; ay /= la; bx /= lb; by /= lb;
         double shift = 0;
         for (int round = 0; round < 2; round++) {
-            Homography h = Homography.fit(MarkerCorners.OUTER, corners);
-            if (h == null) return null;
+            if (!h.refit(MarkerCorners.OUTER, corners, hWork)) return null;
             int n = measure(g, h, alongX, colour, light, module);
             if (n < 3) return null;
             double s = solve(k, a, b, ax, ay, bx, by, n, alongX, shift);
@@ -111,10 +114,10 @@ final class WashedEdgeFit {
             for (int it = 0; it < 4; it++) {
                 double jj = 0, jr = 0;
                 slide(k, work, a, b, ax, ay, bx, by, s);
-                Homography inv0 = Homography.fit(work, MarkerCorners.OUTER);
+                boolean fit0 = inv0.refit(work, MarkerCorners.OUTER, hWork);
                 slide(k, work, a, b, ax, ay, bx, by, s + 0.05);
-                Homography inv1 = Homography.fit(work, MarkerCorners.OUTER);
-                if (inv0 == null || inv1 == null) return Double.NaN;
+                boolean fit1 = inv1.refit(work, MarkerCorners.OUTER, hWork);
+                if (!fit0 || !fit1) return Double.NaN;
                 for (int i = 0; i < n; i++) {
                     if (!use[i]) continue;
                     double e0 = coordinate(inv0, i, alongX) - want[i], e1 = coordinate(inv1, i, alongX) - want[i];
@@ -129,8 +132,8 @@ final class WashedEdgeFit {
             if (pass == 1) break;
             // Drop transitions that disagree (a glare-touched profile): beyond 3× the median residual, at least 0.05 module.
             slide(k, work, a, b, ax, ay, bx, by, s);
-            Homography inv = Homography.fit(work, MarkerCorners.OUTER);
-            if (inv == null) return Double.NaN;
+            Homography inv = inv0;
+            if (!inv.refit(work, MarkerCorners.OUTER, hWork)) return Double.NaN;
             double[] r = residual;
             for (int i = 0; i < n; i++) r[i] = Math.abs(coordinate(inv, i, alongX) - want[i]);
             System.arraycopy(r, 0, sorted, 0, n);

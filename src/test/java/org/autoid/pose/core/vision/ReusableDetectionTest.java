@@ -22,7 +22,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
  */
 class ReusableDetectionTest {
     @ParameterizedTest(name = "{0} at {1}x{2}")
-    @CsvSource({"nominal, 640, 480", "highlight, 320, 240", "real-light, 640, 480", "gradient-shadow, 320, 240", "empty-highlight, 640, 480"})
+    @CsvSource({"nominal, 640, 480", "highlight, 320, 240", "real-light, 640, 480", "gradient-shadow, 320, 240", "motion-blur, 320, 240", "empty-highlight, 640, 480"})
     void theReusableResultReadsEverySceneAsTheReturnedOne(String suite, int w, int h) {
         MarkerDetector returning = new MarkerDetector(), filling = new MarkerDetector();
         ReusableDetection into = new ReusableDetection();

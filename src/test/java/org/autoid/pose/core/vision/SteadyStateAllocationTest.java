@@ -1,5 +1,6 @@
 package org.autoid.pose.core.vision;
 
+import org.autoid.pose.adapter.image.RenderedScenes;
 import org.autoid.pose.core.geometry.CameraParams;
 import org.autoid.pose.core.sim.SceneRenderer;
 import org.autoid.pose.core.sim.SceneSpec;
@@ -148,6 +149,29 @@ class SteadyStateAllocationTest {
                 w, h, everyMarker ? " every marker" : "", bytes, bytes / 100, found, rejections);
         assertThat(found).as("frames with a marker").isEqualTo(100);
         if (everyMarker) assertThat(rejections).as("rejections (their reasons must not be formatted per frame)").isPositive();
+        assertThat(bytes / 100).as("bytes allocated a frame in steady state with a reusable result").isLessThanOrEqualTo(REUSABLE_BOUND_BYTES_PER_FRAME);
+    }
+
+    /**
+     * The rarer paths too, with the reusable result: the blur model (motion-blur), the glare ladder, the second candidate path and
+     * three-edge rectangles (highlight, real-light), tile thresholds and the second path over a whole frame without a marker
+     * (empty-table). Main allocated 29–351 KB a frame on these frames (the returned result: its rejection texts, the second
+     * path's lists, the blur model's homographies), with the returned result now 0.4–90 KB (mostly the texts).
+     */
+    @ParameterizedTest(name = "{0}, every marker {1}")
+    @CsvSource({"motion-blur,false", "highlight,false", "real-light,false", "real-light,true", "empty-table,true"})
+    void theRarerPathsAllocateNothingEither(String suite, boolean everyMarker) {
+        List<RgbU8> frames = new ArrayList<>();
+        for (SceneSpec s : SceneSuites.suite(suite, 10, 2002, 640, 480)) frames.add(RenderedScenes.renderWithJpeg(s).image());
+        MarkerDetector det = new MarkerDetector();
+        ReusableDetection into = new ReusableDetection();
+        for (int r = 0; r < 30; r++) for (RgbU8 f : frames) detect(det, f, into, everyMarker); // buffers and slots sized
+        int rejections = 0;
+        long overhead = readingOverhead(), before = allocatedBytes();
+        for (int i = 0; i < 100; i++) rejections += detect(det, frames.get(i % frames.size()), into, everyMarker).rejectionCount();
+        long bytes = allocatedBytes() - before - overhead;
+        System.out.printf(Locale.ROOT, "[allocation reusable %s 640x480%s] %d bytes over 100 frames (%d a frame), %d rejections%n",
+                suite, everyMarker ? " every marker" : "", bytes, bytes / 100, rejections);
         assertThat(bytes / 100).as("bytes allocated a frame in steady state with a reusable result").isLessThanOrEqualTo(REUSABLE_BOUND_BYTES_PER_FRAME);
     }
 
