@@ -3,7 +3,6 @@ package org.autoid.pose.core.vision;
 import org.autoid.pose.core.vision.image.GrayU8;
 
 import java.util.Arrays;
-import java.util.Locale;
 
 /**
  * Side identification through a blur model, for frames the cell sampler ({@link SideReader})

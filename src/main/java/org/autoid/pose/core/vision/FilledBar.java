@@ -71,8 +71,11 @@ public final class FilledBar {
     @Override
     public int hashCode() {
         int h = 31 * area + holes;
-        for (double d : new double[] {cx, cy, theta, length, width}) h = 31 * h + Double.hashCode(d);
-        return h;
+        h = 31 * h + Double.hashCode(cx);
+        h = 31 * h + Double.hashCode(cy);
+        h = 31 * h + Double.hashCode(theta);
+        h = 31 * h + Double.hashCode(length);
+        return 31 * h + Double.hashCode(width);
     }
 
     @Override

@@ -8,7 +8,6 @@ import org.autoid.pose.core.vision.DetectionResult.Rejection;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
-import java.util.Locale;
 
 /**
  * Finds side markers (marker.md) in a frame with the paper's pipeline (§4): gray + histogram,
