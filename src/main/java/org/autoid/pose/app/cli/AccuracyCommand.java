@@ -70,10 +70,13 @@ public final class AccuracyCommand implements Callable<Integer> {
                 scene++;
                 SceneSpec spec = motionPx == null ? spec0 : spec0.toBuilder().motion(motionPx, spec0.motion().angleDeg()).build();
                 RenderedScene rendered = RenderedScenes.renderWithJpeg(spec);
-                DetectionResult d = det.detect(rendered.image());
+                // As the batch path finds it: the detector's first search, its thorough one where that saw no marker of this box.
+                PoseFinder.Search search = new PoseFinder(new PoseSolver(new ExactCamera(spec.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE))
+                        .find(det, rendered.image(), spec.box());
+                DetectionResult d = search.detection();
                 GroundTruth gt = rendered.truth();
                 if (gt == null) { if (d.found()) falsePositives++; continue; }
-                FramePose fp = new PoseFinder(new PoseSolver(new ExactCamera(spec.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE)).find(d, spec.box());
+                FramePose fp = search.pose();
                 if (fp.status() == FrameStatus.NO_MARKER && fp.message().contains(CELLS_UNREADABLE)) cellsUnreadable++;
                 score(exact, fp, gt, d, "exact");
                 score(paper, new PoseFinder(new PoseSolver(new PaperCamera(spec.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE)).find(d, spec.box()), gt, d, null);

@@ -4,7 +4,9 @@ import org.autoid.pose.core.geometry.BoxDimensions;
 import org.autoid.pose.core.geometry.PoseEstimate;
 import org.autoid.pose.core.geometry.PoseSolver;
 import org.autoid.pose.core.vision.DetectionResult;
+import org.autoid.pose.core.vision.MarkerDetector;
 import org.autoid.pose.core.vision.MarkerObservation;
+import org.autoid.pose.core.vision.image.RgbU8;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -21,6 +23,26 @@ public final class PoseFinder {
     public PoseFinder(PoseSolver solver) { this.solver = solver; }
 
     public PoseSolver solver() { return solver; }
+
+    /** A frame's pose and the detection it came from (the thorough one where that ran). */
+    public record Search(FramePose pose, DetectionResult detection, boolean thorough) {}
+
+    /**
+     * The pose in a frame, detected here: the detector's first (cheap) search, and where that saw
+     * markers but none of them is this box's up side, its thorough search
+     * ({@link MarkerDetector#detectThoroughly}), which does not stop at the first marker read. In a
+     * cluttered view the first marker read can be a second box's while this box's was merged with a
+     * soft halo or not isolated at a coarse level (issue 12, q12). A frame whose box marker the first
+     * search reads, and one where it found no marker at all (it then ran every fallback already), never
+     * pay for the second.
+     */
+    public Search find(MarkerDetector detector, RgbU8 frame, BoxDimensions box) {
+        DetectionResult d = detector.detect(frame);
+        FramePose fp = find(d, box);
+        if (fp.status() != FrameStatus.NO_MARKER || !d.found()) return new Search(fp, d, false);
+        DetectionResult t = detector.detectThoroughly(frame);
+        return new Search(find(t, box), t, true);
+    }
 
     public FramePose find(DetectionResult det, BoxDimensions box) {
         if (det.markers().isEmpty()) {

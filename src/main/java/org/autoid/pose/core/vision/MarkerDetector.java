@@ -165,6 +165,25 @@ public final class MarkerDetector {
         return atFullResolution(frame);
     }
 
+    /**
+     * Every pass at full resolution, whatever an earlier pass found: the tile thresholds run, and the
+     * second candidate path looks at every marker-sized collection the first could not make a marker
+     * of, even where the global threshold found a marker (issue 12, q12). For a caller that knows the
+     * markers found are not the one it looks for ({@code PoseFinder}: none has the box's module): the
+     * first search returns with the first marker it reads, and in a cluttered view that can be a
+     * second box's while this box's marker, merged with a soft halo and a light table into one
+     * collection at the global threshold, or not isolated at a coarse level, was never looked at.
+     * Costs a full-resolution search with every fallback; frames whose marker the first search reads never pay it.
+     */
+    public DetectionResult detectThoroughly(RgbU8 frame) {
+        begin(frame);
+        thorough = true;
+        try { return atFullResolution(frame); } finally { thorough = false; }
+    }
+
+    /** Set during {@link #detectThoroughly}: a marker found does not end the search. */
+    private boolean thorough;
+
     /** A new frame: last frame's blur failures and proposals forgotten, the gray image sized to it. */
     private void begin(RgbU8 frame) {
         forgetBlurFailures();
@@ -310,7 +329,8 @@ public final class MarkerDetector {
         }
         boolean usedLocal = false;
         // Global threshold found nothing: tile thresholds, first min/max (gradients), then mean (shadow edges).
-        for (int pass = 0; pass < 2 && found.isEmpty() && cfg.localFallback(); pass++) {
+        // Searching thoroughly also where a marker was found: it may not be the one the caller looks for.
+        for (int pass = 0; pass < 2 && (found.isEmpty() || thorough) && cfg.localFallback(); pass++) {
             usedLocal = true;
             t = System.nanoTime();
             local.compute(g, LocalThreshold.tileFor(g.width, g.height), choice.value(), 40, pass == 1);
@@ -324,7 +344,7 @@ public final class MarkerDetector {
         // The second path: where nothing was found, or glare is in view (it may hide a marker next to
         // one found). A clean frame with its marker found never runs it: a rejected candidate there
         // is a side face's foreshortened marker.
-        if (!proposals.isEmpty() && (found.isEmpty() || glareInView)) {
+        if (!proposals.isEmpty() && (found.isEmpty() || glareInView || thorough)) {
             t = System.nanoTime();
             secondPath(g, choice.method(), found, rej);
             nanos[3] += System.nanoTime() - t;
@@ -366,17 +386,17 @@ public final class MarkerDetector {
                 // Not bar-shaped, but it has holes like a marker's cells: glare may have joined the
                 // light frame to something. The second path looks here.
                 // With glare in view only those with holes like cells (the fill costs the bounding box);
-                // without, only while nothing is found, and unfilled, so a clean frame pays nothing.
+                // without, only while nothing is found (or searching thoroughly), and unfilled, so a clean frame pays nothing.
                 if (glareInView) {
                     int holes = filler.fill(pcs, c).holes();
                     if (holes >= 1 && holes <= 24) propose(g, c, light);
-                } else if (found.isEmpty()) propose(g, c, light);
+                } else if (found.isEmpty() || thorough) propose(g, c, light);
                 continue;
             }
             candidates[0]++;
             MarkerObservation o = examine(g, c, light, method, rej);
             if (o != null) found.add(o);
-            else if (glareInView || found.isEmpty()) propose(g, c, light);
+            else if (glareInView || found.isEmpty() || thorough) propose(g, c, light);
         }
         nanos[3] += System.nanoTime() - t2;
     }

@@ -155,7 +155,7 @@ public final class BatchCommand implements Callable<Integer> {
             if (frame.width != p.width() || frame.height != p.height())
                 return PoseRecord.error(name, epc, "image is " + frame.width + "x" + frame.height + " but the camera file says "
                         + p.width() + "x" + p.height());
-            FramePose fp = finder.find(det.detect(frame), info.dimensions());
+            FramePose fp = finder.find(det, frame, info.dimensions()).pose();
             return PoseRecord.of(name, epc, fp, finder.solver().moduleTolerance());
         } catch (Exception | OutOfMemoryError e) {
             return PoseRecord.error(name, epc, e.getMessage() != null ? e.getMessage() : e.toString());
