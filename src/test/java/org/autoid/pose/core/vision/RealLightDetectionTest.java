@@ -96,6 +96,81 @@ class RealLightDetectionTest {
         if (fp.status() == FrameStatus.OK) assertThat(fp.estimate().pose().sideUp().number).as("side read").isEqualTo(scene.truth().sideUp());
     }
 
+    /**
+     * Issue 12 (q12): scenes main 3cb5156 did not read because the first search read the second box's
+     * marker (7 mm module, refused by the PML check) and returned with it: this box's marker was merged
+     * with a soft halo (no light at clipping, so no glare paths) and the light table into one collection
+     * too large to be a candidate at the global threshold, or, at 640×480, not isolated at the coarse
+     * level. Read through the batch path: where no marker found is the box's, the pose finder asks for
+     * the detector's thorough search.
+     */
+    @ParameterizedTest(name = "{0} seed {1} {2}x{3}")
+    @CsvSource({
+            "real-light,2002,320,240,'1 62 374 440'",
+            "real-light,7,320,240,'62 108 247 298 345 364 398 469 494'",
+            "real-light,2002,640,480,'1 198 355 374 440'",
+            "real-light,7,640,480,'62 108 268 285 319 398 469'"})
+    void aSecondBoxsMarkerReadFirstNoLongerHidesThisBoxs(String suite, long seed, int w, int h, String scenes) {
+        String[] list = scenes.split(" ");
+        int last = 0;
+        for (String n : list) last = Math.max(last, Integer.parseInt(n));
+        List<SceneSpec> specs = w == 320 && h == 240 ? SceneSuites.suite(suite, last + 1, seed) : SceneSuites.suite(suite, last + 1, seed, w, h);
+        PoseFinder finder = new PoseFinder(new PoseSolver(new ExactCamera(specs.get(0).camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE));
+        MarkerDetector det = new MarkerDetector();
+        List<String> missed = new ArrayList<>(), wrong = new ArrayList<>();
+        for (String n : list) {
+            SceneSpec s = specs.get(Integer.parseInt(n));
+            RenderedScene scene = RenderedScenes.renderWithJpeg(s);
+            FramePose fp = finder.find(det, scene.image(), s.box()).pose();
+            if (fp.status() != FrameStatus.OK) missed.add("#" + n + " " + fp.status().word + ": " + fp.message());
+            else if (fp.estimate().pose().sideUp().number != scene.truth().sideUp())
+                wrong.add("#" + n + " read side " + fp.estimate().pose().sideUp().number + ", truth " + scene.truth().sideUp());
+        }
+        System.out.printf(Locale.ROOT, "[%s seed %d %dx%d, a second box read first on main] %d of %d read, %d wrong sides%n",
+                suite, seed, w, h, list.length - missed.size() - wrong.size(), list.length, wrong.size());
+        assertThat(wrong).as("wrong sides").isEmpty();
+        assertThat(missed).as("scenes not read").isEmpty();
+    }
+
+    /**
+     * The detector's thorough search, on its own: beside the second box's marker (which the first search reads and
+     * returns with) it finds this box's marker, with its true side, at its true centre. At 320×240 a soft halo had
+     * merged it with the table at the global threshold; at 640×480 the coarse level read the second box's marker and stopped.
+     */
+    @ParameterizedTest(name = "seed {0} {1}x{2} #{3}")
+    @CsvSource({"7,320,240,62", "7,320,240,108", "2002,640,480,198", "7,640,480,108"})
+    void theThoroughSearchFindsTheMarkerBesideASecondBoxs(long seed, int w, int h, int n) {
+        List<SceneSpec> specs = w == 320 && h == 240 ? SceneSuites.suite(SceneSuites.REAL_LIGHT, n + 1, seed)
+                : SceneSuites.suite(SceneSuites.REAL_LIGHT, n + 1, seed, w, h);
+        RenderedScene scene = RenderedScenes.renderWithJpeg(specs.get(n));
+        var truth = scene.truth();
+        DetectionResult d = new MarkerDetector().detectThoroughly(scene.image());
+        List<String> seen = new ArrayList<>();
+        boolean box = false;
+        for (MarkerObservation m : d.markers()) {
+            seen.add(String.format(Locale.ROOT, "side %d at %.1f,%.1f", m.side(), m.u(), m.v()));
+            if (m.side() == truth.sideUp() && Math.hypot(m.u() - truth.centreU(), m.v() - truth.centreV()) < truth.modulePx()) box = true;
+        }
+        assertThat(box).as("side %d at %.1f,%.1f among %s", truth.sideUp(), truth.centreU(), truth.centreV(), seen).isTrue();
+    }
+
+    /**
+     * The thorough search costs only where the first one saw markers and none is the box's: a clean frame whose marker the
+     * first search reads, and an empty table (where the first search found nothing and ran every fallback already), never run it.
+     */
+    @Test
+    void cleanFramesAndEmptyTablesNeverRunTheThoroughSearch() {
+        MarkerDetector det = new MarkerDetector();
+        for (String suite : List.of(SceneSuites.NOMINAL, SceneSuites.EMPTY_TABLE))
+            for (SceneSpec s : SceneSuites.suite(suite, 40, 2002)) {
+                RenderedScene scene = RenderedScenes.renderWithJpeg(s);
+                PoseFinder.Search found = new PoseFinder(new PoseSolver(new ExactCamera(s.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE))
+                        .find(det, scene.image(), s.box());
+                assertThat(found.thorough()).as("%s: %s", suite, found.pose().message()).isFalse();
+                assertThat(found.pose().status()).as(suite).isEqualTo(scene.truth() == null ? FrameStatus.NO_MARKER : FrameStatus.OK);
+            }
+    }
+
     /** Out of sample (seed 7): the combination read ≥ 146 of 150 (main 8308184: 143, this branch 148), never a wrong side. */
     @Test
     void theCombinationIsReadOutOfSample() {
