@@ -181,6 +181,19 @@ public final class MarkerDetector {
         try { return atFullResolution(frame); } finally { thorough = false; }
     }
 
+    /**
+     * With glare in view, how much a refined rectangle's opposite edges may differ in length (the larger relative
+     * difference of the two pairs). The rigs' perspective (tilt up to 20°, a 35 mm marker 0.5 m away) makes them
+     * differ by a few per cent; a halo at a corner that pulled one corner out by most of a module made the short
+     * edges differ by 56–66 % and the cells read another side (q12: out-of-sample wrong sides at seed 13, 640×480).
+     */
+    static final double OPPOSITE_EDGES = 0.25;
+
+    private static double oppositeEdgesDiffer(double[] k) {
+        double a = MarkerCorners.dist(k, 0, 1), b = MarkerCorners.dist(k, 3, 2), c = MarkerCorners.dist(k, 0, 3), d = MarkerCorners.dist(k, 1, 2);
+        return Math.max(Math.max(a, b) / Math.min(a, b), Math.max(c, d) / Math.min(c, d)) - 1;
+    }
+
     /** Set during {@link #detectThoroughly}: a marker found does not end the search. */
     private boolean thorough;
 
@@ -450,6 +463,10 @@ public final class MarkerDetector {
         String why;
         // The print's own light and dark, as its edges measured them: the reader's guard against glare.
         double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
+        // Under glare, a quad whose opposite edges differ by far more than perspective makes is no rectangle's image: a halo
+        // pulled a corner. Refused outright, not guessed from (a three-edge guess through it read a shadowed marker 5° off).
+        double skew = glareInView ? oppositeEdgesDiffer(k) : 0;
+        if (skew > OPPOSITE_EDGES) return reject(rej, bar, String.format(Locale.ROOT, "opposite edges differ by %.0f %% (no rectangle's image)", 100 * skew));
         if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
             Homography h = homography.refit(MarkerCorners.OUTER, k, homographyWork) ? homography : null;
             if (h == null) return reject(rej, bar, "degenerate corners");

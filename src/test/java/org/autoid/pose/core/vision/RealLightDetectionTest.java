@@ -171,6 +171,24 @@ class RealLightDetectionTest {
             }
     }
 
+    /**
+     * Issue 12 (q12): out-of-sample wrong sides of main 3cb5156 (seed 13, 640×480): a highlight at a corner pulled one
+     * corner of the refined rectangle out by most of a module (short edges 56–66 % apart), the aspect stayed within
+     * the check, and the cells read through it gave side 5 for 2 ({@code highlight} #431) and 6 for 4
+     * ({@code real-light} #402). Such a quad is no rectangle's image: refused, and the marker is read from its other
+     * rectangles (three edges, full resolution) with its true side.
+     */
+    @ParameterizedTest(name = "{0} seed {1} {2}x{3} #{4}")
+    @CsvSource({"highlight,13,640,480,431", "real-light,13,640,480,402"})
+    void aCornerPulledByAHaloNoLongerReadsAWrongSide(String suite, long seed, int w, int h, int n) {
+        SceneSpec s = SceneSuites.suite(suite, n + 1, seed, w, h).get(n);
+        RenderedScene scene = RenderedScenes.renderWithJpeg(s);
+        FramePose fp = new PoseFinder(new PoseSolver(new ExactCamera(s.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE))
+                .find(new MarkerDetector(), scene.image(), s.box()).pose();
+        assertThat(fp.status()).as(fp.message()).isEqualTo(FrameStatus.OK);
+        assertThat(fp.estimate().pose().sideUp().number).as("side read").isEqualTo(scene.truth().sideUp());
+    }
+
     /** Out of sample (seed 7): the combination read ≥ 146 of 150 (main 8308184: 143, this branch 148), never a wrong side. */
     @Test
     void theCombinationIsReadOutOfSample() {
