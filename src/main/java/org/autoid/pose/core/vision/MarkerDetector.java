@@ -187,7 +187,7 @@ public final class MarkerDetector {
      * differ by a few per cent; a halo at a corner that pulled one corner out by most of a module made the short
      * edges differ by 56–66 % and the cells read another side (q12: out-of-sample wrong sides at seed 13, 640×480).
      */
-    static final double OPPOSITE_EDGES = 0.25;
+    static final double OPPOSITE_EDGES = 0.5;
 
     private static double oppositeEdgesDiffer(double[] k) {
         double a = MarkerCorners.dist(k, 0, 1), b = MarkerCorners.dist(k, 3, 2), c = MarkerCorners.dist(k, 0, 3), d = MarkerCorners.dist(k, 1, 2);
