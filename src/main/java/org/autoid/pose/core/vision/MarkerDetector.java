@@ -223,6 +223,41 @@ public final class MarkerDetector {
         return result();
     }
 
+    /**
+     * Every pass at full resolution, whatever an earlier pass found: the tile thresholds run, and the
+     * second candidate path looks at every marker-sized collection the first could not make a marker
+     * of, even where the global threshold found a marker (issue 12, q12). For a caller that knows the
+     * markers found are not the one it looks for ({@code PoseFinder}: none has the box's module): the
+     * first search returns with the first marker it reads, and in a cluttered view that can be a
+     * second box's while this box's marker, merged with a soft halo and a light table into one
+     * collection at the global threshold, or not isolated at a coarse level, was never looked at.
+     * Costs a full-resolution search with every fallback; frames whose marker the first search reads never pay it.
+     */
+    public DetectionResult detectThoroughly(RgbU8 frame) {
+        begin(frame);
+        thorough = true;
+        try {
+            atFullResolution(frame);
+            return result();
+        } finally { thorough = false; }
+    }
+
+    /**
+     * With glare in view, how much a refined rectangle's opposite edges may differ in length (the larger relative
+     * difference of the two pairs). The rigs' perspective (tilt up to 20°, a 35 mm marker 0.5 m away) makes them
+     * differ by a few per cent; a halo at a corner that pulled one corner out by most of a module made the short
+     * edges differ by 56–66 % and the cells read another side (q12: out-of-sample wrong sides at seed 13, 640×480).
+     */
+    static final double OPPOSITE_EDGES = 0.5;
+
+    private static double oppositeEdgesDiffer(double[] k) {
+        double a = MarkerCorners.dist(k, 0, 1), b = MarkerCorners.dist(k, 3, 2), c = MarkerCorners.dist(k, 0, 3), d = MarkerCorners.dist(k, 1, 2);
+        return Math.max(Math.max(a, b) / Math.min(a, b), Math.max(c, d) / Math.min(c, d)) - 1;
+    }
+
+    /** Set during {@link #detectThoroughly}: a marker found does not end the search. */
+    private boolean thorough;
+
     /** A new frame: last frame's blur failures and proposals forgotten, its stage times zero, the gray image sized to it. */
     private void begin(RgbU8 frame) {
         forgetBlurFailures();
@@ -376,7 +411,8 @@ public final class MarkerDetector {
         }
         boolean usedLocal = false;
         // Global threshold found nothing: tile thresholds, first min/max (gradients), then mean (shadow edges).
-        for (int pass = 0; pass < 2 && found.isEmpty() && cfg.localFallback(); pass++) {
+        // Searching thoroughly also where a marker was found: it may not be the one the caller looks for.
+        for (int pass = 0; pass < 2 && (found.isEmpty() || thorough) && cfg.localFallback(); pass++) {
             usedLocal = true;
             t = System.nanoTime();
             local.compute(g, LocalThreshold.tileFor(g.width, g.height), choice[0], 40, pass == 1);
@@ -390,7 +426,7 @@ public final class MarkerDetector {
         // The second path: where nothing was found, or glare is in view (it may hide a marker next to
         // one found). A clean frame with its marker found never runs it: a rejected candidate there
         // is a side face's foreshortened marker.
-        if (!proposals.isEmpty() && (found.isEmpty() || glareInView)) {
+        if (!proposals.isEmpty() && (found.isEmpty() || glareInView || thorough)) {
             t = System.nanoTime();
             secondPath(g, method, found, rej);
             nanos[3] += System.nanoTime() - t;
@@ -432,17 +468,17 @@ public final class MarkerDetector {
                 // Not bar-shaped, but it has holes like a marker's cells: glare may have joined the
                 // light frame to something. The second path looks here.
                 // With glare in view only those with holes like cells (the fill costs the bounding box);
-                // without, only while nothing is found, and unfilled, so a clean frame pays nothing.
+                // without, only while nothing is found (or searching thoroughly), and unfilled, so a clean frame pays nothing.
                 if (glareInView) {
                     int holes = filler.fillScratch(pcs, c).holes();
                     if (holes >= 1 && holes <= 24) propose(g, c, light);
-                } else if (found.isEmpty()) propose(g, c, light);
+                } else if (found.isEmpty() || thorough) propose(g, c, light);
                 continue;
             }
             candidates[0]++;
             Found o = examine(g, c, light, method, rej);
             if (o != null) found.add(o);
-            else if (glareInView || found.isEmpty()) propose(g, c, light);
+            else if (glareInView || found.isEmpty() || thorough) propose(g, c, light);
         }
         nanos[3] += System.nanoTime() - t2;
     }
@@ -496,6 +532,10 @@ public final class MarkerDetector {
         Reason why = readWhy;
         // The print's own light and dark, as its edges measured them: the reader's guard against glare.
         double lightLevel = light ? edges.fgLevel() : edges.bgLevel(), darkLevel = light ? edges.bgLevel() : edges.fgLevel();
+        // Under glare, a quad whose opposite edges differ by far more than perspective makes is no rectangle's image: a halo
+        // pulled a corner. Refused outright, not guessed from (a three-edge guess through it read a shadowed marker 5° off).
+        double skew = glareInView ? oppositeEdgesDiffer(k) : 0;
+        if (skew > OPPOSITE_EDGES) return reject(rej, bar, reason.of("opposite edges differ by %.0f %% (no rectangle's image)").d(100 * skew));
         if (Math.abs(refinedAspect / ASPECT - 1) <= tol) {
             Homography h = homography.refit(MarkerCorners.OUTER, k, homographyWork) ? homography : null;
             if (h == null) return reject(rej, bar, reason.of("degenerate corners"));
