@@ -74,7 +74,8 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         private int misses = 3;
         private Duration lookupTimeout = Duration.ofSeconds(5);
         private Duration lookupRetry = Duration.ofSeconds(2);
-        private double moduleTolerance = PoseSolver.DEFAULT_MODULE_TOLERANCE;
+        /** NaN: the model's default ({@link PoseSolver#DEFAULT_MODULE_TOLERANCE}, the paper's {@link PoseSolver#PAPER_MODULE_TOLERANCE}). */
+        private double moduleTolerance = Double.NaN;
         private AntennaZones antennaZones = AntennaZones.NONE;
         private Duration startupWait = Duration.ZERO;
         private int fullFrameEvery = RegionSearch.DEFAULT_FULL_FRAME_EVERY;
@@ -101,7 +102,9 @@ public record StationConfig(FrameSource source, TagReader reader, CameraParams c
         public StationConfig build() {
             return new StationConfig(source, reader, camera, paperModel, detector,
                     ons != null ? ons : StaticOnsTable.embedded(), pml != null ? pml : new PmlClient(),
-                    pollPeriod, misses, lookupTimeout, lookupRetry, moduleTolerance, startupWait, fullFrameEvery, antennaZones);
+                    pollPeriod, misses, lookupTimeout, lookupRetry,
+                    !Double.isNaN(moduleTolerance) ? moduleTolerance : paperModel ? PoseSolver.PAPER_MODULE_TOLERANCE : PoseSolver.DEFAULT_MODULE_TOLERANCE,
+                    startupWait, fullFrameEvery, antennaZones);
         }
     }
 }

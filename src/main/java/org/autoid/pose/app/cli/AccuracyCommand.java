@@ -76,7 +76,7 @@ public final class AccuracyCommand implements Callable<Integer> {
                 FramePose fp = new PoseFinder(new PoseSolver(new ExactCamera(spec.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE)).find(d, spec.box());
                 if (fp.status() == FrameStatus.NO_MARKER && fp.message().contains(CELLS_UNREADABLE)) cellsUnreadable++;
                 score(exact, fp, gt, d, "exact");
-                score(paper, new PoseFinder(new PoseSolver(new PaperCamera(spec.camera()), PoseSolver.DEFAULT_MODULE_TOLERANCE)).find(d, spec.box()), gt, d, null);
+                score(paper, new PoseFinder(new PoseSolver(new PaperCamera(spec.camera()), PoseSolver.PAPER_MODULE_TOLERANCE)).find(d, spec.box()), gt, d, null);
             }
             if (SceneSuites.isEmpty(name)) System.out.printf(Locale.ROOT, "| %s%s | %d | false positives: %d | | | | | | | |%n", name, at, count, falsePositives);
             else {

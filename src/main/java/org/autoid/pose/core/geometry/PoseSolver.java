@@ -13,10 +13,23 @@ package org.autoid.pose.core.geometry;
  */
 public final class PoseSolver {
     /**
-     * The relative module error accepted unless configured otherwise (docs/pose.md, "Choosing the
-     * up side"): the one value the batch, the station and the window share.
+     * The relative module error accepted with the exact model unless configured otherwise (docs/pose.md, "Choosing the
+     * up side"): the one value the batch, the station and the window share. 8 %, not the 12 % it was: out of sample
+     * (seeds 13 and 31, the glare suites) a halo pulling one edge of the marker's rectangle out by ¾–1 module let the
+     * cells, read through the shifted rectangle, give another side, every time with the module 9.3–12 % off; genuine
+     * readings stay within 8 % in 10 441 of 10 447 (docs/accuracy.md, "Wrong sides out of sample").
      */
-    public static final double DEFAULT_MODULE_TOLERANCE = 0.12;
+    public static final double DEFAULT_MODULE_TOLERANCE = 0.08;
+    /**
+     * The paper's model (§5.1.5) measures the module through its linear footprint map, off by more than 8 % on a
+     * tilted table (`strong-tilt` would read 39 % instead of 67 %): it keeps the 12 % it always had.
+     */
+    public static final double PAPER_MODULE_TOLERANCE = 0.12;
+
+    /** The default tolerance for {@code camera}: {@link #PAPER_MODULE_TOLERANCE} for the paper's model, else {@link #DEFAULT_MODULE_TOLERANCE}. */
+    public static double defaultModuleTolerance(CameraModel camera) {
+        return camera instanceof PaperCamera ? PAPER_MODULE_TOLERANCE : DEFAULT_MODULE_TOLERANCE;
+    }
 
     private final CameraModel camera;
     private final boolean paper;

@@ -86,7 +86,7 @@ public final class BatchCommand implements Callable<Integer> {
         }
         List<Path> images = ImageList.expand(paths);
         CameraModel cm = model.paper() ? new PaperCamera(cam) : new ExactCamera(cam);
-        PoseFinder finder = new PoseFinder(new PoseSolver(cm, PoseSolver.DEFAULT_MODULE_TOLERANCE));
+        PoseFinder finder = new PoseFinder(new PoseSolver(cm, PoseSolver.defaultModuleTolerance(cm)));
         DetectorConfig dc = DetectorConfig.defaults().withPolarity(polarity);
         ThreadLocal<MarkerDetector> detectors = ThreadLocal.withInitial(() -> new MarkerDetector(dc));
 
