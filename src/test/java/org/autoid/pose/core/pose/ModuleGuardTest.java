@@ -18,14 +18,14 @@ import static org.assertj.core.api.Assertions.assertThat;
 /**
  * The module check as the last guard against a misplaced rectangle (docs/pose.md, "Why 8 %"): the scenes of the
  * glare suites, out of sample, where a halo pulled an edge of the marker's rectangle out and the cells read through
- * it gave another side, with the module 9.3–12 % off. At 12 % each was a wrong side; now each is refused.
+ * it gave another side, with the module 9.3–12 % off. At 12 % each was a wrong side; now each is refused. (Two more of
+ * the seven, seed 13 #402 and #431 at 640×480, no longer reach the pose finder: the detector refuses their quads under
+ * glare, opposite edges 56–66 % apart; RealLightDetectionTest.)
  */
 class ModuleGuardTest {
     @ParameterizedTest(name = "{0} seed {1} #{2} at {3}x{4}")
     @CsvSource({
             "real-light, 31, 24, 320, 240",
-            "real-light, 13, 402, 640, 480",
-            "highlight, 13, 431, 640, 480",
             "highlight-cells, 13, 72, 320, 240",
             "highlight-cells, 13, 207, 320, 240",
             "highlight-cells, 13, 207, 640, 480",
