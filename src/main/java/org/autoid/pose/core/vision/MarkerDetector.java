@@ -324,7 +324,7 @@ public final class MarkerDetector {
         nanos[1] += System.nanoTime() - t;
         usedLocal = false;
         List<Pending> rej = clearedRejections();
-        List<Found> found = clearedFound();
+        List<MarkerSlot> found = clearedFound();
         int[] candidates = levelCandidates;
         candidates[0] = 0;
         Polarity[] order = polarityOrder;
@@ -388,7 +388,7 @@ public final class MarkerDetector {
     private void detectGray(GrayU8 g, long grayNanos) {
         long[] nanos = levelNanos(grayNanos);
         List<Pending> rej = clearedRejections();
-        List<Found> found = clearedFound();
+        List<MarkerSlot> found = clearedFound();
         usedLocal = false;
         if (g.width < 16 || g.height < 8) {
             rej.add(pending(0, 0, reason.of("frame %dx%d is too small to hold a marker").i(g.width).i(g.height)));
@@ -436,7 +436,7 @@ public final class MarkerDetector {
     }
 
     private void scan(GrayU8 g, Polarity p, int threshold, LocalThreshold lt, ThresholdSelector.Method method,
-                      List<Found> found, List<Pending> rej, int[] candidates, long[] nanos) {
+                      List<MarkerSlot> found, List<Pending> rej, int[] candidates, long[] nanos) {
         boolean light = p == Polarity.LIGHT;
         long t = System.nanoTime();
         labeler.label(g, light, threshold, lt, pcs);
@@ -476,14 +476,14 @@ public final class MarkerDetector {
                 continue;
             }
             candidates[0]++;
-            Found o = examine(g, c, light, method, rej);
+            MarkerSlot o = examine(g, c, light, method, rej);
             if (o != null) found.add(o);
             else if (glareInView || found.isEmpty() || thorough) propose(g, c, light);
         }
         nanos[3] += System.nanoTime() - t2;
     }
 
-    private Found examine(GrayU8 g, int c, boolean light, ThresholdSelector.Method method, List<Pending> rej) {
+    private MarkerSlot examine(GrayU8 g, int c, boolean light, ThresholdSelector.Method method, List<Pending> rej) {
         FilledBar bar = filler.fillScratch(pcs, c);
         double tol = cfg.aspectTolerance();
         // On the coarse image the shape checks use the coarse bar; the refinement and every
@@ -521,7 +521,7 @@ public final class MarkerDetector {
     private boolean fromCoarse;
 
     /** Refines the outer rectangle around a bar hypothesis and reads the cells: a marker, or null with the reason in {@code rej}. */
-    private Found read(GrayU8 g, FilledBar bar, boolean light, ThresholdSelector.Method method, List<Pending> rej, boolean second) {
+    private MarkerSlot read(GrayU8 g, FilledBar bar, boolean light, ThresholdSelector.Method method, List<Pending> rej, boolean second) {
         double tol = cfg.aspectTolerance();
         EdgeRefiner.Result edges = fromCoarse ? refiner.refineFromCoarseScratch(g, bar, light, glareInView) : refiner.refineScratch(g, bar, light, glareInView);
         if (edges == null) return reject(rej, bar, reason.of("outer edges not found"));
@@ -633,7 +633,7 @@ public final class MarkerDetector {
      * its own Otsu threshold, clipped pixels left out (they are evidence of nothing), and the
      * dark class likewise for dark prints; both are scanned like the first path.
      */
-    private void glareScans(GrayU8 g, Polarity[] order, int threshold, List<Found> found,
+    private void glareScans(GrayU8 g, Polarity[] order, int threshold, List<MarkerSlot> found,
                             List<Pending> rej, int[] candidates, long[] nanos) {
         for (Polarity p : order) {
             boolean light = p == Polarity.LIGHT;
@@ -748,7 +748,7 @@ public final class MarkerDetector {
      * ({@link RectangleProposer}) are refined and read exactly like the first path's bars. A marker
      * found again (both polarities, several passes) is kept once.
      */
-    private void secondPath(GrayU8 g, ThresholdSelector.Method method, List<Found> found, List<Pending> rej) {
+    private void secondPath(GrayU8 g, ThresholdSelector.Method method, List<MarkerSlot> found, List<Pending> rej) {
         for (int i = 0; i < proposals.size(); i++) {
             Proposal p = proposals.get(i);
             double pcx = (p.x0() + p.x1() + 1) / 2.0, pcy = (p.y0() + p.y1() + 1) / 2.0;
@@ -758,16 +758,16 @@ public final class MarkerDetector {
             for (int b = 0; b < bars.size(); b++) {
                 FilledBar bar = bars.get(b);
                 if (covered(found, bar.cx(), bar.cy())) break;
-                Found o = read(g, bar, p.light(), method, rej, true);
+                MarkerSlot o = read(g, bar, p.light(), method, rej, true);
                 if (o != null) { found.add(o); break; }
             }
         }
     }
 
     /** Whether (u, v) lies within the outer rectangle of a marker already found. */
-    private static boolean covered(List<Found> found, double u, double v) {
+    private static boolean covered(List<MarkerSlot> found, double u, double v) {
         for (int i = 0; i < found.size(); i++) {
-            Found o = found.get(i);
+            MarkerSlot o = found.get(i);
             if (Math.hypot(o.u - u, o.v - v) < 3.5 * o.modulePx) return true;
         }
         return false;
@@ -789,7 +789,7 @@ public final class MarkerDetector {
         return null;
     }
 
-    private Found reject(List<Pending> rej, FilledBar bar, Reason why) {
+    private MarkerSlot reject(List<Pending> rej, FilledBar bar, Reason why) {
         // A marker seen with unreadable cells is the news of its frame: kept even past the cap.
         if (rej.size() < MAX_REJECTIONS || (why.startsWith(SEEN) && rej.size() < 2 * MAX_REJECTIONS)) rej.add(pending(bar.cx(), bar.cy(), why));
         return null;
@@ -831,45 +831,22 @@ public final class MarkerDetector {
     /** The frame's stage times: every level searched for its result. */
     private final long[] frameNanos = new long[DetectionResult.STAGES.length];
 
-    /** A marker the last level found: the detector's own slot, a {@link MarkerObservation} only in the returned result. */
-    private static final class Found {
-        int side;
-        double u, v, angleImgDeg, modulePx, quality, edgeRmsPx;
-        final double[] corners = new double[8];
-        final int[] bits = new int[5];
-        Polarity polarity;
-        ThresholdSelector.Method method;
-
-        Found set(int side, double u, double v, double angleImgDeg, double[] corners, double modulePx, double quality,
-                  Polarity polarity, ThresholdSelector.Method method, int[] bits, double edgeRmsPx) {
-            this.side = side; this.u = u; this.v = v; this.angleImgDeg = angleImgDeg; this.modulePx = modulePx; this.quality = quality;
-            this.edgeRmsPx = edgeRmsPx; this.polarity = polarity; this.method = method;
-            System.arraycopy(corners, 0, this.corners, 0, 8);
-            System.arraycopy(bits, 0, this.bits, 0, 5);
-            return this;
-        }
-
-        MarkerObservation observation() {
-            return new MarkerObservation(side, u, v, angleImgDeg, corners, modulePx, quality, polarity, method, bits, edgeRmsPx);
-        }
-    }
-
     /** A rejection of the last level, its reason unformatted. */
     private static final class Pending {
         double u, v;
         final Reason why = new Reason();
     }
 
-    private final List<Found> levelFound = new ArrayList<>(), foundPool = new ArrayList<>();
+    private final List<MarkerSlot> levelFound = new ArrayList<>(), foundPool = new ArrayList<>();
     private final List<Pending> levelRejections = new ArrayList<>(), pendingPool = new ArrayList<>();
-    private static final Comparator<Found> BEST_FIRST = Comparator.comparingDouble((Found f) -> f.quality).reversed();
+    private static final Comparator<MarkerSlot> BEST_FIRST = Comparator.comparingDouble((MarkerSlot f) -> f.quality).reversed();
 
     /** A new level: no markers found yet (their slots free again). */
-    private List<Found> clearedFound() { levelFound.clear(); return levelFound; }
+    private List<MarkerSlot> clearedFound() { levelFound.clear(); return levelFound; }
 
     /** The next free marker slot (the level's found markers hold the ones before it). */
-    private Found foundSlot() {
-        if (foundPool.size() == levelFound.size()) foundPool.add(new Found());
+    private MarkerSlot foundSlot() {
+        if (foundPool.size() == levelFound.size()) foundPool.add(new MarkerSlot());
         return foundPool.get(levelFound.size());
     }
 
@@ -910,8 +887,8 @@ public final class MarkerDetector {
     private ReusableDetection fill(ReusableDetection into) {
         into.clear();
         for (int i = 0; i < levelFound.size(); i++) {
-            Found f = levelFound.get(i);
-            into.addMarker(f.side, f.u, f.v, f.angleImgDeg, f.corners, f.modulePx, f.quality, f.polarity, f.method, f.bits, f.edgeRmsPx);
+            MarkerSlot f = levelFound.get(i);
+            into.addMarker(f);
         }
         for (int seen = 1; seen >= 0; seen--)
             for (int i = 0; i < levelRejections.size(); i++) {

@@ -15,22 +15,12 @@ import java.util.List;
  * are formatted only when {@link #rejectionReason} asks. Not thread-safe.
  */
 public final class ReusableDetection {
-    /** One marker's slot (reused). */
-    private static final class Marker {
-        int side;
-        double u, v, angleImgDeg, modulePx, quality, edgeRmsPx;
-        final double[] corners = new double[8];
-        final int[] bits = new int[5];
-        Polarity polarity;
-        ThresholdSelector.Method method;
-    }
-
     private static final class Rejected {
         double u, v;
         final Reason why = new Reason();
     }
 
-    private final List<Marker> markers = new ArrayList<>();
+    private final List<MarkerSlot> markers = new ArrayList<>();
     private final List<Rejected> rejections = new ArrayList<>();
     private int markerCount, rejectionCount, candidates;
     private final int[] threshold = new int[ThresholdSelector.CHOICE];
@@ -59,10 +49,7 @@ public final class ReusableDetection {
     public int bit(int i, int k) { return marker(i).bits[k]; }
 
     /** Marker i as an observation of its own (a new object: for a caller that keeps one). */
-    public MarkerObservation observation(int i) {
-        Marker m = marker(i);
-        return new MarkerObservation(m.side, m.u, m.v, m.angleImgDeg, m.corners, m.modulePx, m.quality, m.polarity, m.method, m.bits, m.edgeRmsPx);
-    }
+    public MarkerObservation observation(int i) { return marker(i).observation(); }
 
     public int thresholdValue() { return threshold[0]; }
     public ThresholdSelector.Method thresholdMethod() { return ThresholdSelector.method(threshold); }
@@ -89,7 +76,7 @@ public final class ReusableDetection {
         return new DetectionResult(ms, ThresholdSelector.choice(threshold), usedLocal, candidates, rs, stageNanos);
     }
 
-    private Marker marker(int i) {
+    private MarkerSlot marker(int i) {
         if (i < 0 || i >= markerCount) throw new IndexOutOfBoundsException("marker " + i + " of " + markerCount);
         return markers.get(i);
     }
@@ -103,14 +90,9 @@ public final class ReusableDetection {
 
     void clear() { markerCount = 0; rejectionCount = 0; }
 
-    void addMarker(int side, double u, double v, double angleImgDeg, double[] corners, double modulePx, double quality,
-                   Polarity polarity, ThresholdSelector.Method method, int[] bits, double edgeRmsPx) {
-        if (markers.size() == markerCount) markers.add(new Marker());
-        Marker m = markers.get(markerCount++);
-        m.side = side; m.u = u; m.v = v; m.angleImgDeg = angleImgDeg; m.modulePx = modulePx; m.quality = quality; m.edgeRmsPx = edgeRmsPx;
-        m.polarity = polarity; m.method = method;
-        System.arraycopy(corners, 0, m.corners, 0, 8);
-        System.arraycopy(bits, 0, m.bits, 0, 5);
+    void addMarker(MarkerSlot f) {
+        if (markers.size() == markerCount) markers.add(new MarkerSlot());
+        markers.get(markerCount++).copyOf(f);
     }
 
     void addRejection(double u, double v, Reason why) {
