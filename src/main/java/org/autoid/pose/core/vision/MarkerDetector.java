@@ -250,6 +250,13 @@ public final class MarkerDetector {
      */
     static final double OPPOSITE_EDGES = 0.5;
 
+    /**
+     * Least quality of a marker read through the tile thresholds, which see the table's texture as well as a marker:
+     * out of sample one empty table (seed 31, 640×480, #353) gave a "marker" of module 2.24 px at quality 0.12 there,
+     * while no true marker of any suite read through them had a quality below 0.3 (docs/accuracy.md, session 7).
+     */
+    static final double MIN_LOCAL_QUALITY = 0.25;
+
     private static double oppositeEdgesDiffer(double[] k) {
         double a = MarkerCorners.dist(k, 0, 1), b = MarkerCorners.dist(k, 3, 2), c = MarkerCorners.dist(k, 0, 3), d = MarkerCorners.dist(k, 1, 2);
         return Math.max(Math.max(a, b) / Math.min(a, b), Math.max(c, d) / Math.min(c, d)) - 1;
@@ -612,6 +619,8 @@ public final class MarkerDetector {
         double module = MarkerCorners.modulePx(k);
         double shape = Math.max(0, 1 - Math.abs(refinedAspect / ASPECT - 1) / tol);
         double quality = r.margin() * shape * Math.exp(-edges.rmsPx());
+        if (method == ThresholdSelector.Method.LOCAL && quality < MIN_LOCAL_QUALITY)
+            return reject(rej, bar, reason.of("a weak reading through the tile thresholds (quality %.2f)").d(quality));
         return foundSlot().set(r.side(), centre[0], centre[1], angle, corners, module, quality,
                 light ? Polarity.LIGHT : Polarity.DARK, method, r.bits(), edges.rmsPx());
     }
