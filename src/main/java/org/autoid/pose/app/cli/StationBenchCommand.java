@@ -121,7 +121,7 @@ final class StationBenchCommand {
         List<double[]> trackedRows = samples.stream().filter(r -> r[3] == 1).toList();
         double[] searchTracked = ErrorTable.stats(trackedRows.isEmpty() ? new double[] {Double.NaN}
                 : trackedRows.stream().mapToDouble(r -> r[1] - r[changeCol]).toArray());
-        long tracked = samples.stream().filter(r -> r[3] == 1).count();
+        long tracked = trackedRows.size();
         double trackedFraction = samples.isEmpty() ? 0 : (double) tracked / samples.size();
         double processedFps = (s1.processed() - s0.processed()) / secs, capturedFps = (s1.captured() - s0.captured()) / secs;
         long dropped = s1.dropped() - s0.dropped();

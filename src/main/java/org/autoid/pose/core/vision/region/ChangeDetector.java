@@ -48,6 +48,7 @@ public final class ChangeDetector {
     /** Per row set, the hints (u, v, r triples) of its last reading: a cell that changed there is explained by a marker then too. */
     private double[][] setHints = new double[0][];
     private int[] setHintCount = new int[0];
+    private double[] scratchHints = new double[0];
     private final double grow;
     private byte[] grid = new byte[0];
     private int width = -1, height = -1, step, cols, rows;
@@ -111,6 +112,8 @@ public final class ChangeDetector {
         // uncovered lies in the disc it had then.
         double[] before = setHints[phase];
         int beforeN = fresh ? 0 : setHintCount[phase];
+        int nowN = hints.size();
+        double[] now = copy(hints, scratchHints);
         // Issue 16: one read of each sampled row first, so the rows' page walks and first cache misses overlap instead of
         // queueing a row at a time behind the row loop (the frame is cold: 43 against 47-57 us a 640x480 grid, same values).
         int touch = 0;
@@ -126,7 +129,7 @@ public final class ChangeDetector {
                 int old = g[k] & 0xFF;
                 g[k] = (byte) v;
                 int diff = v - old;
-                if ((diff > th || -diff > th) && !fresh && outside(i * step + half, y, hints) && outside(i * step + half, y, before, beforeN)) {
+                if ((diff > th || -diff > th) && !fresh && outside(i * step + half, y, now, nowN) && outside(i * step + half, y, before, beforeN)) {
                     changed++;
                     if (i < minX) minX = i;
                     if (i > maxX) maxX = i;
@@ -135,36 +138,34 @@ public final class ChangeDetector {
                 }
             }
         }
-        if (fresh) for (int p = 0; p < phases; p++) keep(p, hints);
-        else keep(phase, hints);
+        // This frame's hints become the row set's last; its old array is the next frame's scratch (no allocation once
+        // the arrays hold as many hints).
+        if (fresh) {
+            for (int p = 0; p < phases; p++) { setHints[p] = now.clone(); setHintCount[p] = nowN; }
+            scratchHints = now;
+        } else {
+            setHints[phase] = now;
+            setHintCount[phase] = nowN;
+            scratchHints = before;
+        }
         phase = (phase + 1) % phases;
         return fresh || changed >= minCells;
     }
 
-    /** Keeps this frame's hints as row set {@code p}'s last (no allocation once the arrays hold as many hints). */
-    private void keep(int p, List<SearchHint> hints) {
+    /** The hints as (u, v, r) triples in {@code into}, or a larger array when it cannot hold them. */
+    private static double[] copy(List<SearchHint> hints, double[] into) {
         int n = hints.size();
-        if (setHints[p].length < 3 * n) setHints[p] = new double[3 * Math.max(n, 4)];
-        double[] a = setHints[p];
+        double[] a = into.length >= 3 * n ? into : new double[3 * Math.max(n, 4)];
         for (int h = 0; h < n; h++) {
             SearchHint s = hints.get(h);
             a[3 * h] = s.u(); a[3 * h + 1] = s.v(); a[3 * h + 2] = s.radiusPx();
         }
-        setHintCount[p] = n;
+        return a;
     }
 
     private boolean outside(int x, int y, double[] hints, int n) {
         for (int h = 0; h < n; h++) {
             double r = grow * hints[3 * h + 2] + step, dx = x - hints[3 * h], dy = y - hints[3 * h + 1];
-            if (dx * dx + dy * dy <= r * r) return false;
-        }
-        return true;
-    }
-
-    private boolean outside(int x, int y, List<SearchHint> hints) {
-        for (int h = 0, n = hints.size(); h < n; h++) {
-            SearchHint s = hints.get(h);
-            double r = grow * s.radiusPx() + step, dx = x - s.u(), dy = y - s.v();
             if (dx * dx + dy * dy <= r * r) return false;
         }
         return true;
